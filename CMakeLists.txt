@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.25)
+project(restitution VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Coefficient of restitution of one-dimensional harmonic chains")
+
+option(RESTITUTION_BUILD_TESTS "Build the test suite" ON)
+option(RESTITUTION_NATIVE "Optimise the mode loops for this machine's CPU (-march=native)" ON)
+option(RESTITUTION_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke lapack)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+set(RESTITUTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(RESTITUTION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/restitution/version.hpp @ONLY)
+
+# ---- the library: physics, numerics, io ----
+add_library(restitution_core
+  src/chain.cpp
+  src/spectrum.cpp
+  src/mode_sums_simd.cpp
+  src/modal_state.cpp
+  src/hard_wall.cpp
+  src/observers.cpp
+  src/io.cpp
+)
+add_library(restitution::core ALIAS restitution_core)
+set_target_properties(restitution_core PROPERTIES EXPORT_NAME core OUTPUT_NAME restitution
+                      POSITION_INDEPENDENT_CODE ON)
+target_include_directories(restitution_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
+target_compile_options(restitution_core PRIVATE ${RESTITUTION_WARNINGS})
+target_link_libraries(restitution_core PRIVATE PkgConfig::LAPACKE nlohmann_json::nlohmann_json
+                      PUBLIC m mvec)
+
+# The sums over modes are vectorised with glibc's libmvec sin/cos (declared `omp declare simd`
+# in the source); -fno-builtin-* keeps gcc from fusing them into scalar sincos calls.
+set(RESTITUTION_SIMD_FLAGS -fopenmp-simd -fno-math-errno -fno-builtin-sin -fno-builtin-cos)
+if(RESTITUTION_NATIVE)
+  list(APPEND RESTITUTION_SIMD_FLAGS -march=native)
+endif()
+set_source_files_properties(src/mode_sums_simd.cpp PROPERTIES COMPILE_OPTIONS "${RESTITUTION_SIMD_FLAGS}")
+
+# ---- the command-line tool: build/restitution ----
+add_executable(restitution
+  src/cli/main.cpp
+  src/cli/chain_options.cpp
+  src/cli/hard_command.cpp
+)
+target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS})
+target_link_libraries(restitution PRIVATE restitution::core CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json)
+set_target_properties(restitution PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# ---- examples: library use, run by the tests ----
+add_executable(eta_vs_n examples/eta_vs_n.cpp)
+target_link_libraries(eta_vs_n PRIVATE restitution::core)
+set_target_properties(eta_vs_n PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+
+# ---- install + export: find_package(restitution) gives restitution::core ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS restitution_core EXPORT restitutionTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS restitution RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/restitution DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/restitution/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/restitution)
+install(EXPORT restitutionTargets NAMESPACE restitution::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/restitution)
+configure_package_config_file(cmake/restitutionConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/restitutionConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/restitution)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/restitutionConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/restitutionConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/restitutionConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/restitution)
+
+if(RESTITUTION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

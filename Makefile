@@ -1,0 +1,38 @@
+# Front door: every target installs what it needs (Debian packages), configures and builds.
+#   make run    the main job (a demo of the paper's chains)
+#   make test   every test (C++ unit/physics tests, CLI tests, README snippets)
+#   make bench  benchmarks (speed, memory); never part of `make test`
+#   make build  configure and build only
+PYTHON ?= /usr/bin/python3
+PRESET ?= release
+BUILD_DIR := build
+
+# Debian packages the build, the tests and the benchmarks need.
+DEPS := cmake ninja-build g++ liblapack-dev liblapacke-dev libcli11-dev libfmt-dev \
+        nlohmann-json3-dev libgtest-dev libgmock-dev python3 python3-pytest
+
+.PHONY: all deps build test run bench clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh $(DEPS)
+
+$(BUILD_DIR)/build.ninja:
+	cmake --preset $(PRESET)
+
+build: deps $(BUILD_DIR)/build.ninja
+	cmake --build --preset $(PRESET)
+
+test: build
+	ctest --preset $(PRESET)
+
+run: build
+	$(BUILD_DIR)/restitution hard --preset homogeneous --n 9 --k 8
+	$(BUILD_DIR)/restitution hard --preset cushioned --n 33 --ratio 0.2
+
+bench: build
+	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution
+
+clean:
+	rm -rf $(BUILD_DIR)
