@@ -1,0 +1,54 @@
+#pragma once
+// Normal modes of the free-free chain (paper Eqs. 4-6), mass weighted (conventions.md):
+//
+//   D = M^{-1/2} K M^{-1/2} = L^T L,   L_{i,i} = -sqrt(k_i / m_i),  L_{i,i+1} = sqrt(k_i / m_{i+1})
+//
+// (L is (n-1) x n, one row per spring). The frequencies omega_j are the singular values of L,
+// ascending, omega_1 = 0 the centre-of-mass mode. g_j = (g . e_j) is the first component of the
+// normalised eigenvector e_j of D: all that the hard-wall mapping (Eqs. 11-13) needs.
+//
+// Closed form (homogeneous chain, m_i = m, k_i = k; numerics.md):
+//   omega_q = 2 sqrt(k/m) sin(pi q / 2n),  g_0 = 1/sqrt(n),  g_q = sqrt(2/n) cos(pi q / 2n).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "restitution/chain.hpp"
+
+namespace restitution {
+
+struct Spectrum {
+  std::vector<double> omega;  // omega_j (1/t0), ascending; omega[0] = 0 exactly (c.m. mode).
+  std::vector<double> g;      // g_j >= 0, first components of the normalised eigenvectors of D.
+  std::string solver;         // "closed-form" or "general".
+  double completeness_error = 0.0;  // sum_j g_j^2 - 1 as computed, before renormalisation.
+
+  std::size_t size() const noexcept { return omega.size(); }
+};
+
+enum class SpectrumSolver {
+  automatic,    // closed form for homogeneous chains, general otherwise
+  closed_form,  // homogeneous chains only (throws InputError otherwise)
+  general,      // any chain
+};
+
+Spectrum closed_form_spectrum(const Chain& chain);
+// Any chain, O(n) memory, O(n^2) time. omega_j: LAPACK dbdsqr on the bidiagonal L (dqds, high
+// relative accuracy for every singular value, the small ones that carry the physics included).
+// g_j: LAPACK dlar1v, the twisted factorisation of L^T L - omega_j^2 (the MRRR kernel), which
+// gives the eigenvector entries to high relative accuracy for relatively isolated omega_j.
+Spectrum general_spectrum(const Chain& chain);
+Spectrum spectrum(const Chain& chain, SpectrumSolver solver = SpectrumSolver::automatic);
+
+// Full eigenvectors, O(n^2) memory: only for what needs every particle (trajectories, tests).
+struct NormalModes {
+  std::size_t n = 0;
+  std::vector<double> omega;    // as in Spectrum, from LAPACK dstevd (absolute accuracy only)
+  std::vector<double> vectors;  // column-major n x n: vectors[j * n + i] = e_j[i], e_j[0] >= 0
+
+  double component(std::size_t i, std::size_t j) const noexcept { return vectors[j * n + i]; }
+};
+inline constexpr std::size_t max_normal_modes_size = 4000;  // 128 MB of eigenvectors
+NormalModes normal_modes(const Chain& chain);               // throws InputError if n is larger
+
+}  // namespace restitution

@@ -1,0 +1,185 @@
+#include "restitution/spectrum.hpp"
+
+#include <lapacke.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "restitution/errors.hpp"
+
+// LAPACK's twisted-factorisation kernel (auxiliary routine, exported by liblapack; no LAPACKE
+// wrapper exists). Computes z with z_r = 1 solving (L D L^T - lambda I) z = gamma_r e_r.
+extern "C" void dlar1v_(const int* n, const int* b1, const int* bn, const double* lambda,
+                        const double* d, const double* l, const double* ld, const double* lld,
+                        const double* pivmin, const double* gaptol, double* z, const int* wantnc,
+                        int* negcnt, double* ztz, double* mingma, int* r, int* isuppz,
+                        double* nrminv, double* resid, double* rqcorr, double* work);
+
+namespace restitution {
+namespace {
+
+// The bidiagonal factor: diagonal b_i = sqrt(k_i / m_i) (b_n = 0 pads L to n x n), superdiagonal
+// c_i = sqrt(k_i / m_{i+1}). Signs do not change singular values.
+struct Bidiagonal {
+  std::vector<double> diagonal, superdiagonal;
+};
+
+Bidiagonal bidiagonal_factor(const Chain& chain) {
+  const std::size_t n = chain.size();
+  Bidiagonal b;
+  b.diagonal.assign(n, 0.0);
+  b.superdiagonal.resize(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    b.diagonal[i] = std::sqrt(chain.springs[i] / chain.masses[i]);
+    b.superdiagonal[i] = std::sqrt(chain.springs[i] / chain.masses[i + 1]);
+  }
+  return b;
+}
+
+// Scales the computed g_j (j >= 2) so that sum_j g_j^2 = 1 exactly as in exact arithmetic
+// (completeness of the eigenbasis), keeping the exact c.m. value g_1. Energy conservation of
+// the hard-wall map depends on it: each impact changes the energy by 2 m_1 v^2 (sum g^2 - 1).
+void renormalise(Spectrum& s) {
+  long double internal = 0.0L;
+  for (std::size_t j = 1; j < s.size(); ++j) internal += static_cast<long double>(s.g[j]) * s.g[j];
+  const long double cm = static_cast<long double>(s.g[0]) * s.g[0];
+  s.completeness_error = static_cast<double>(cm + internal - 1.0L);
+  if (!(std::abs(s.completeness_error) < 1e-8)) {
+    throw std::runtime_error(
+        "spectrum: eigenvector first components fail completeness (sum g^2 - 1 = " +
+        std::to_string(s.completeness_error) + ")");
+  }
+  if (internal > 0.0L) {
+    const double factor = static_cast<double>(std::sqrt((1.0L - cm) / internal));
+    for (std::size_t j = 1; j < s.size(); ++j) s.g[j] *= factor;
+  }
+}
+
+}  // namespace
+
+Spectrum closed_form_spectrum(const Chain& chain) {
+  validate(chain);
+  if (!chain.homogeneous()) {
+    throw InputError(
+        "solver", "the closed-form spectrum needs a homogeneous chain (equal masses and springs)");
+  }
+  const std::size_t n = chain.size();
+  const double scale = 2.0 * std::sqrt(chain.springs.front() / chain.masses.front());
+  const double dn = static_cast<double>(n);
+  Spectrum s;
+  s.solver = "closed-form";
+  s.omega.resize(n);
+  s.g.resize(n);
+  s.omega[0] = 0.0;
+  s.g[0] = 1.0 / std::sqrt(dn);
+  for (std::size_t q = 1; q < n; ++q) {
+    const double angle = std::numbers::pi * static_cast<double>(q) / (2.0 * dn);
+    s.omega[q] = scale * std::sin(angle);
+    s.g[q] = std::sqrt(2.0 / dn) * std::cos(angle);
+  }
+  return s;
+}
+
+Spectrum general_spectrum(const Chain& chain) {
+  validate(chain);
+  const std::size_t n = chain.size();
+  const Bidiagonal b = bidiagonal_factor(chain);
+
+  Spectrum s;
+  s.solver = "general";
+  // Singular values of the padded upper bidiagonal (no vectors requested: dqds, dlasq1).
+  s.omega = b.diagonal;
+  {
+    std::vector<double> e = b.superdiagonal;
+    double dummy = 0.0;
+    const int info = LAPACKE_dbdsqr(LAPACK_COL_MAJOR, 'U', static_cast<lapack_int>(n), 0, 0, 0,
+                                    s.omega.data(), e.data(), &dummy, 1, &dummy, 1, &dummy, 1);
+    if (info != 0)
+      throw std::runtime_error("spectrum: LAPACK dbdsqr failed, info = " + std::to_string(info));
+  }
+  std::reverse(s.omega.begin(), s.omega.end());
+  s.omega[0] = 0.0;  // the c.m. mode: exactly zero (the padded row), computed as ~0
+
+  // L^T L = L_u D L_u^T with D_i = b_i^2, L_u,i = c_i / b_i (unit lower bidiagonal), so
+  // L_u D = b_i c_i and L_u^2 D = c_i^2 are formed without any division or cancellation.
+  std::vector<double> d(n), l(n, 0.0), ld(n, 0.0), lld(n, 0.0);
+  double max_off = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    d[i] = b.diagonal[i] * b.diagonal[i];
+    if (i + 1 < n) {
+      l[i] = b.superdiagonal[i] / b.diagonal[i];
+      ld[i] = b.diagonal[i] * b.superdiagonal[i];
+      lld[i] = b.superdiagonal[i] * b.superdiagonal[i];
+      max_off = std::max(max_off, ld[i]);
+    }
+  }
+  const double pivmin = DBL_MIN * std::max(1.0, max_off * max_off);
+  const double gaptol = 0.0;  // keep every entry: we want z_1 even where it is tiny
+  const int ni = static_cast<int>(n), one = 1, wantnc = 0;
+  std::vector<double> z(n), work(4 * n);
+  int isuppz[2];
+  s.g.assign(n, 0.0);
+  s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
+  for (std::size_t j = 1; j < n; ++j) {
+    const double lambda = s.omega[j] * s.omega[j];
+    int negcnt = 0, twist = 0;
+    double ztz = 0, mingma = 0, nrminv = 0, resid = 0, rqcorr = 0;
+    dlar1v_(&ni, &one, &ni, &lambda, d.data(), l.data(), ld.data(), lld.data(), &pivmin, &gaptol,
+            z.data(), &wantnc, &negcnt, &ztz, &mingma, &twist, isuppz, &nrminv, &resid, &rqcorr,
+            work.data());
+    s.g[j] = std::abs(z[0]) / std::sqrt(ztz);
+  }
+  renormalise(s);
+  return s;
+}
+
+Spectrum spectrum(const Chain& chain, SpectrumSolver solver) {
+  switch (solver) {
+    case SpectrumSolver::closed_form:
+      return closed_form_spectrum(chain);
+    case SpectrumSolver::general:
+      return general_spectrum(chain);
+    case SpectrumSolver::automatic:
+      break;
+  }
+  return chain.homogeneous() ? closed_form_spectrum(chain) : general_spectrum(chain);
+}
+
+NormalModes normal_modes(const Chain& chain) {
+  validate(chain);
+  const std::size_t n = chain.size();
+  if (n > max_normal_modes_size) {
+    throw InputError("n", "full eigenvectors (trajectories) are limited to n <= " +
+                              std::to_string(max_normal_modes_size) + ", got " + std::to_string(n));
+  }
+  // D = M^-1/2 K M^-1/2: tridiagonal, diagonal (k_{i-1} + k_i) / m_i, off-diagonal -k_i / sqrt(m_i
+  // m_{i+1}).
+  std::vector<double> diag(n), off(n > 1 ? n - 1 : 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double left = i > 0 ? chain.springs[i - 1] : 0.0;
+    const double right = i + 1 < n ? chain.springs[i] : 0.0;
+    diag[i] = (left + right) / chain.masses[i];
+    if (i + 1 < n) off[i] = -chain.springs[i] / std::sqrt(chain.masses[i] * chain.masses[i + 1]);
+  }
+  NormalModes modes;
+  modes.n = n;
+  modes.vectors.assign(n * n, 0.0);
+  const int info = LAPACKE_dstevd(LAPACK_COL_MAJOR, 'V', static_cast<lapack_int>(n), diag.data(),
+                                  off.data(), modes.vectors.data(), static_cast<lapack_int>(n));
+  if (info != 0)
+    throw std::runtime_error("normal modes: LAPACK dstevd failed, info = " + std::to_string(info));
+  modes.omega.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    modes.omega[j] = j == 0 ? 0.0 : std::sqrt(std::max(diag[j], 0.0));
+    if (modes.vectors[j * n] < 0.0) {
+      for (std::size_t i = 0; i < n; ++i) modes.vectors[j * n + i] = -modes.vectors[j * n + i];
+    }
+  }
+  return modes;
+}
+
+}  // namespace restitution
