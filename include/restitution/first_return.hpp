@@ -1,0 +1,187 @@
+#pragma once
+// The first return of particle 1 to the wall after an impact (paper Eq. 13), found so that no
+// earlier return can be missed.
+//
+// Between impacts y_1(tau) = Y + V tau + sum_j (h_j / omega_j) Re[C_j e^{-i omega_j tau}] is a
+// sum of sinusoids, so its third derivative is bounded for all tau by B_3 = sum_j h_j |C_j|
+// omega_j^2. From a point tau with computed y, y', y'' (each good to eps_k = band * eps * sum of
+// |terms|), Taylor's theorem gives, for every delta >= 0,
+//
+//   y_1(tau + delta) >= (y - eps_0) + (y' - eps_1) delta + (y'' - eps_2) delta^2 / 2 - B_3 delta^3
+//   / 6.
+//
+// Advancing by the first positive root of that cubic (conservative advancement) can never step
+// over a zero of y_1; the steps shrink cubically as a return approaches. Once y_1 is within the
+// rounding band (y <= 2 eps_0), the local quadratic decides: if it reaches 0 the return is an
+// impact at its first root (speed -y'); if not, the particle only grazed the wall within rounding
+// (no impulse: a "graze") and the search goes on, now certifying y_1 > -2 eps_0.
+//
+// The end (conventions.md): with V > 0 and R = B_0 = sum_j h_j |C_j| / omega_j the largest
+// internal excursion of particle 1, y_1 >= Y + V tau - R > 0 for tau > (R - Y) / V, so the search
+// stops there with the proof that no impact can follow ("receded").
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace restitution {
+
+// y_1 and its derivatives at one time, with the scale of their rounding errors.
+template <class Real>
+struct Jet {
+  Real y = 0, dy = 0, d2y = 0;              // y_1, y_1', y_1''
+  Real scale0 = 0, scale1 = 0, scale2 = 0;  // sums of |terms| of y, y', y''
+};
+
+enum class ReturnOutcome {
+  impact,   // the particle reaches the wall at tau with speed `speed`
+  receded,  // proved: no contact is possible for any later time
+  horizon,  // gave up after max_passes evaluations without proof either way
+};
+
+template <class Real>
+struct Return {
+  ReturnOutcome outcome = ReturnOutcome::horizon;
+  Real tau = 0;            // time after the previous impact
+  Real speed = 0;          // impact speed v = -y_1'(tau^-) > 0
+  std::size_t passes = 0;  // evaluations of the jet (passes over the modes)
+  std::size_t grazes = 0;  // tangential touches within the rounding band, no impulse
+};
+
+template <class Real>
+struct ReturnBounds {
+  Real third = 0;                                        // B_3 >= |y_1'''| for all tau
+  Real tau_end = std::numeric_limits<Real>::infinity();  // no contact possible after it
+};
+
+// Rounding band, in units of eps * (sum of |terms|): covers the per-block sequential sums
+// (mode_block terms), the pairwise combination and the few-ulp sin/cos (mode_sums.hpp).
+inline constexpr double rounding_band = 512.0;
+
+// First positive root of c0 + c1 d + c2 d^2/2 - c3 d^3/6 with c0 > 0, c3 >= 0 (the certified
+// lower bound above); +infinity if it has none. Returns a point where the cubic is still > 0.
+template <class Real>
+Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
+  const Real inf = std::numeric_limits<Real>::infinity();
+  auto f = [&](Real d) { return c0 + d * (c1 + d * (c2 / 2 - c3 * d / 6)); };
+  // Critical points: roots of c1 + c2 d - c3 d^2 / 2. Between them f is monotone.
+  Real crit[2];
+  int ncrit = 0;
+  if (c3 > 0) {
+    const Real disc = c2 * c2 + 2 * c3 * c1;
+    if (disc > 0) {
+      const Real root = std::sqrt(disc);
+      crit[ncrit++] = (c2 - root) / c3;
+      crit[ncrit++] = (c2 + root) / c3;
+    }
+  } else if (c2 != 0) {
+    crit[ncrit++] = -c1 / c2;
+  }
+  Real lo = 0;
+  for (int k = 0; k <= ncrit; ++k) {
+    Real hi;
+    if (k < ncrit) {
+      if (crit[k] <= lo) continue;
+      hi = crit[k];
+      if (f(hi) > 0) {  // no sign change on this monotone piece
+        lo = hi;
+        continue;
+      }
+    } else {
+      // Last piece is monotone to +infinity: find an end where f <= 0, or there is no root.
+      const bool falls = c3 > 0 || (c3 == 0 && (c2 < 0 || (c2 == 0 && c1 < 0)));
+      if (!falls) return inf;
+      Real step = std::max(lo, Real(1e-300));
+      hi = lo + step;
+      while (f(hi) > 0) {
+        step *= 2;
+        hi = lo + step;
+        if (!std::isfinite(hi)) return inf;
+      }
+    }
+    // Bisection on a monotone piece with f(lo) > 0 >= f(hi): keep the positive side.
+    for (int it = 0; it < 200 && hi - lo > std::numeric_limits<Real>::epsilon() * hi; ++it) {
+      const Real mid = lo + (hi - lo) / 2;
+      if (mid <= lo || mid >= hi) break;
+      (f(mid) > 0 ? lo : hi) = mid;
+    }
+    return lo;
+  }
+  return inf;
+}
+
+// The search. `jet_at(tau, accurate)` evaluates y_1 and derivatives at tau (one pass over the
+// modes); steps use fast evaluations, and an impact is only declared from an accurate one (whose
+// phases the impulse then reuses, mode_sums.hpp). `start` is the jet just after the impact at
+// tau = 0 (y_1 ~ 0, y_1' = v > 0).
+template <class Real, class JetAt>
+Return<Real> first_return(JetAt&& jet_at, const Jet<Real>& start, const ReturnBounds<Real>& bounds,
+                          std::size_t max_passes) {
+  const Real eps = std::numeric_limits<Real>::epsilon() * static_cast<Real>(rounding_band);
+  const Real third = bounds.third * (1 + eps) + std::numeric_limits<Real>::min();
+  Return<Real> result;
+  Real tau = 0;
+  Jet<Real> jet = start;
+  bool accurate = true;
+  bool in_band = true;  // starts on the wall, leaving
+  while (true) {
+    const Real e0 = eps * jet.scale0, e1 = eps * jet.scale1, e2 = eps * jet.scale2;
+    Real floor_level;  // the step certifies y_1 > -floor_level
+    if (jet.y <= 2 * e0) {
+      // Within rounding of the wall: an impact if the local quadratic y + y' d + y'' d^2/2
+      // reaches 0 while moving in; its slope there, -sqrt(y'^2 - 2 y y''), is the impact speed.
+      if (jet.dy < 0) {
+        Real delta = -1, speed = 0;
+        if (jet.y <= 0) {
+          delta = 0;
+          speed = -jet.dy;
+        } else {
+          const Real disc = jet.dy * jet.dy - 2 * jet.y * jet.d2y;
+          if (disc > 0) {
+            speed = std::sqrt(disc);
+            delta = 2 * jet.y / (-jet.dy + speed);
+          }
+        }
+        // Trust the quadratic only where the neglected cubic term is below rounding; farther
+        // out, a band step (certifying y_1 > -2 eps_0) moves closer first.
+        const Real trust = std::cbrt(6 * e0 / third);
+        if (delta >= 0 && speed > 0 && delta <= trust) {
+          if (!accurate) {  // decide again from the accurate jet at the same point
+            jet = jet_at(tau, true);
+            accurate = true;
+            ++result.passes;
+            continue;
+          }
+          result.outcome = ReturnOutcome::impact;
+          result.tau = tau + delta;
+          result.speed = speed;
+          return result;
+        }
+      }
+      if (!in_band) ++result.grazes;  // arrived from above, touched within rounding, no impulse
+      in_band = true;
+      floor_level = 2 * e0;
+    } else {
+      in_band = false;
+      floor_level = 0;
+    }
+    const Real c0 = std::max(jet.y - e0 + floor_level, std::numeric_limits<Real>::min());
+    const Real step = first_positive_root(c0, jet.dy - e1, jet.d2y - e2, third);
+    if (!(tau + step < bounds.tau_end)) {
+      result.outcome = ReturnOutcome::receded;
+      result.tau = bounds.tau_end;
+      return result;
+    }
+    if (result.passes >= max_passes) {
+      result.outcome = ReturnOutcome::horizon;
+      result.tau = tau;
+      return result;
+    }
+    tau += step;
+    jet = jet_at(tau, false);
+    accurate = false;
+    ++result.passes;
+  }
+}
+
+}  // namespace restitution

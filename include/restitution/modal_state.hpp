@@ -1,0 +1,84 @@
+#pragma once
+// The chain between wall impacts, in normal-mode form (paper Eqs. 5-6 and 9):
+//
+//   y(t) = Y + V (t - t_p)                                         (c.m. mode, omega_1 -> 0+)
+//        + M^{-1/2} sum_{j>=2} e_j Re[C_j e^{-i omega_j (t - t_p)}] / omega_j
+//
+// Y, V are the c.m. displacement and velocity: the limit omega_1 -> 0 of Eq. 6 is alpha_1 = A_1 +
+// B_1 t, kept explicitly, never a division by a tiny omega. C_j = omega_j alpha_j + i alpha_j' are
+// the mass-weighted amplitudes at the reference time t_p (the last impact), so the energy in mode
+// j is E_j = |C_j|^2 / 2 (Eq. 7; equal masses m: (m/2)|C_j|^2 in the paper's normalisation) and
+// E_1 = M V^2 / 2. Particle 1's coordinate y_1 needs only g_j = e_j[1] (mode_sums.hpp).
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "restitution/chain.hpp"
+#include "restitution/first_return.hpp"
+#include "restitution/mode_sums.hpp"
+#include "restitution/spectrum.hpp"
+
+namespace restitution {
+
+template <class Real>
+struct Flight {               // what a search needs right after an impact
+  Jet<Real> start;            // y_1 and derivatives at the impact (y_1 ~ 0, y_1' = v)
+  ReturnBounds<Real> bounds;  // B_3 and the end-of-contact time
+};
+
+template <class Real>
+class ModalState {
+ public:
+  // The paper's initial state (Sec. II): unstrained, every particle moving at -velocity, particle
+  // 1 at x = 0 (so the first impact is at t = 0 with speed `velocity`). The c.m. and the lowest
+  // `extended_modes` internal modes are carried in long double (see below).
+  ModalState(const Chain& chain, const Spectrum& spectrum, double velocity,
+             std::size_t extended_modes = default_extended_modes);
+
+  // y_1 and derivatives tau after the reference time (one pass). `accurate`: scalar sin/cos,
+  // phases kept for the next impact (mode_sums.hpp); otherwise the fast vectorised pass.
+  Jet<Real> jet(Real tau, bool accurate = false);
+
+  // Advances the reference time by tau and applies the wall's impulse at speed v (Eq. 11):
+  // C_j <- C_j e^{-i omega_j tau} + 2 i sqrt(m_1) g_j v, Y <- Y + V tau, V <- V + 2 m_1 v / M.
+  Flight<Real> impact(Real tau, Real speed);
+
+  std::size_t size() const noexcept { return omega_.size(); }
+  const std::vector<double>& omega() const noexcept { return omega_; }  // omega_j, j = 0 is c.m.
+  double cm_position() const noexcept { return static_cast<double>(cm_position_); }  // Y (a)
+  double cm_velocity() const noexcept { return static_cast<double>(cm_velocity_); }  // V (a/t0)
+  double total_mass() const noexcept { return static_cast<double>(total_mass_); }
+  // C_j at the reference time for j >= 1 (0-based; j = 0 is the c.m. mode, C = 0 there).
+  double amplitude_re(std::size_t j) const noexcept;
+  double amplitude_im(std::size_t j) const noexcept;
+  double mode_energy(std::size_t j) const noexcept;  // E_j, 0-based; j = 0: M V^2 / 2
+  double internal_energy() const noexcept;           // sum_{j>=1} E_j
+  double total_energy() const noexcept;
+
+  // Why long double for the head: during contact the c.m. displacement Y and the lowest modes'
+  // terms in y_1 are O(n) (the chain is compressed by ~n/2 a) while y_1 itself is ~0 at an
+  // impact, so their rounding (eps n per impact) is what limits eta. Carrying them in long
+  // double (and the rest in double) removes that term; the tail modes' terms decay like 1/j^2.
+  static constexpr std::size_t default_extended_modes = 64;
+
+ private:
+  using Wide = long double;
+  std::vector<double> omega_;
+  ModeArrays<Real> modes_;  // every internal mode: fast passes, and the tail
+  Amplitudes<Real> amp_;    // every internal amplitude; the head entries mirror head_amp_
+  Phases<Real> phases_;     // tail phases from the last accurate jet; tau = NaN when stale
+  std::size_t head_ = 0;    // internal modes [0, head_) are carried in Wide
+  ModeArrays<Wide> head_modes_;
+  Amplitudes<Wide> head_amp_;
+  Phases<Wide> head_phases_;
+  Wide cm_position_ = 0, cm_velocity_ = 0;
+  Wide total_mass_ = 0, first_mass_ = 0;
+  std::array<Wide, 4> bound_{};  // B_k of the current amplitudes (mode_sums.hpp)
+
+  Jet<Real> make_jet(const std::array<Wide, 4>& sums, Wide tau) const;
+};
+
+extern template class ModalState<double>;
+extern template class ModalState<long double>;
+
+}  // namespace restitution

@@ -1,0 +1,78 @@
+#include "restitution/hard_wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "restitution/errors.hpp"
+
+namespace restitution {
+namespace {
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  const double upper = values[mid];
+  if (values.size() % 2 == 1) return upper;
+  const double lower =
+      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+  return (lower + upper) / 2;
+}
+
+}  // namespace
+
+const char* to_string(StopReason reason) noexcept {
+  switch (reason) {
+    case StopReason::receded:
+      return "receded";
+    case StopReason::max_impacts:
+      return "max_impacts";
+    case StopReason::horizon:
+      return "horizon";
+  }
+  return "unknown";
+}
+
+namespace detail {
+
+HardWallOptions resolved(const HardWallOptions& options, std::size_t n) {
+  HardWallOptions out = options;
+  if (out.max_impacts == 0) out.max_impacts = 100 * n + 1000;
+  if (out.max_passes == 0) out.max_passes = 1000000;
+  return out;
+}
+
+void check_inputs(const Chain& chain, const Spectrum& spectrum, const HardWallOptions& options) {
+  validate(chain);
+  if (spectrum.size() != chain.size() || spectrum.g.size() != chain.size()) {
+    throw InputError("spectrum", "has " + std::to_string(spectrum.size()) +
+                                     " modes for a chain of " + std::to_string(chain.size()) +
+                                     " particles");
+  }
+  if (!std::isfinite(options.velocity) || options.velocity <= 0.0) {
+    throw InputError("velocity", "must be positive and finite");
+  }
+}
+
+void finish(HardWallResult& result, const Chain& chain, double velocity, double energy_start,
+            double energy_end, double cm_velocity) {
+  result.n = chain.size();
+  result.collisions = result.impact_times.size();
+  result.contact_time = result.impact_times.back() - result.impact_times.front();
+  result.cm_velocity = cm_velocity;
+  result.eta = (cm_velocity * cm_velocity) / (velocity * velocity);
+  result.velocity_ratio = cm_velocity / velocity;
+  result.energy_error = std::abs(energy_end - energy_start) / energy_start;
+  std::vector<double> intervals;
+  for (std::size_t p = 1; p < result.impact_times.size(); ++p) {
+    intervals.push_back(result.impact_times[p] - result.impact_times[p - 1]);
+  }
+  result.plateau_interval = median(intervals);
+  result.plateau_speed = median(result.impact_speeds);
+  result.lambda = result.plateau_interval / std::sqrt(chain.masses.front() / chain.springs.front());
+  result.kappa = result.plateau_speed / velocity;
+}
+
+}  // namespace detail
+}  // namespace restitution
