@@ -1,0 +1,106 @@
+#include "chain_options.hpp"
+
+#include <cmath>
+
+#include "restitution/errors.hpp"
+#include "restitution/io.hpp"
+
+namespace restitution::cli {
+
+CLI::Validator number_in(double lo, double hi, bool lo_closed, bool hi_closed) {
+  std::string range = std::string(lo_closed ? "[" : "(") + CLI::detail::to_string(lo) + ", " +
+                      (std::isinf(hi) ? std::string("inf") : CLI::detail::to_string(hi)) +
+                      (hi_closed ? "]" : ")");
+  if (lo == 0.0 && std::isinf(hi)) range = "positive and finite";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double x = 0.0;
+        std::size_t used = 0;
+        try {
+          x = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        const bool ok = used == text.size() && std::isfinite(x) && (lo_closed ? x >= lo : x > lo) &&
+                        (hi_closed ? x <= hi : x < hi);
+        const std::string want =
+            range.front() == 'p' ? "a positive finite number" : "a number in " + range;
+        return ok ? std::string() : "must be " + want + ", got '" + text + "'";
+      },
+      "", "NUMBER");
+}
+
+void ChainOptions::add_to(CLI::App& app) {
+  const std::string group = "Chain";
+  preset_opt = app.add_option("--preset", preset,
+                              "Chain preset: homogeneous (k_i = k), cushioned (weak front half, "
+                              "K = 1), random (k_i = 1 +- spread)")
+                   ->check(CLI::IsMember({"homogeneous", "cushioned", "random"}))
+                   ->default_str("homogeneous")
+                   ->group(group);
+  n_opt = app.add_option("--n", n, "Number of particles n >= 2 (default 100)")
+              ->check(CLI::Range(std::size_t{2}, std::size_t{100'000'000}))
+              ->group(group);
+  k_opt = app.add_option("--k", k, "Spring constant of the homogeneous chain, m/t0^2 (default 1)")
+              ->check(positive_finite())
+              ->group(group);
+  ratio_opt = app.add_option("--ratio", ratio, "Cushion ratio k_w/k_s in (0, 1] (default 0.2)")
+                  ->check(number_in(0.0, 1.0, false, true))
+                  ->group(group);
+  seed_opt = app.add_option("--seed", seed, "Random chain seed (default 1)")->group(group);
+  spread_opt =
+      app.add_option("--spread", spread,
+                     "Random springs k_i = 1 + spread (2u - 1), spread in [0, 1) (default 0.5)")
+          ->check(number_in(0.0, 1.0, true, false))
+          ->group(group);
+  mass_spread_opt =
+      app.add_option("--mass-spread", mass_spread,
+                     "Random masses m_i = 1 + mass_spread (2u - 1), in [0, 1) (default 0)")
+          ->check(number_in(0.0, 1.0, true, false))
+          ->group(group);
+  CLI::Option* file = app.add_option("--chain", chain_file,
+                                     "Chain file (JSON): {\"springs\": [...], \"masses\": [...]}; "
+                                     "masses optional (default 1). Excludes the preset options")
+                          ->check(CLI::ExistingFile)
+                          ->group(group);
+  for (CLI::Option* o :
+       {preset_opt, n_opt, k_opt, ratio_opt, seed_opt, spread_opt, mass_spread_opt}) {
+    file->excludes(o);
+  }
+  app.add_option("--solver", solver,
+                 "Spectrum solver: auto (closed form for homogeneous chains), closed-form, general")
+      ->check(CLI::IsMember({"auto", "closed-form", "general"}))
+      ->default_str("auto")
+      ->group(group);
+}
+
+Chain ChainOptions::chain() const {
+  if (!chain_file.empty()) return chain_from_file(chain_file);
+  auto only_for = [&](CLI::Option* opt, const char* wanted) {
+    if (opt->count() > 0 && preset != wanted) {
+      throw InputError(opt->get_name(), std::string("applies only to --preset ") + wanted +
+                                            " (got --preset " + preset + ")");
+    }
+  };
+  only_for(k_opt, "homogeneous");
+  only_for(ratio_opt, "cushioned");
+  only_for(seed_opt, "random");
+  only_for(spread_opt, "random");
+  only_for(mass_spread_opt, "random");
+  try {
+    if (preset == "cushioned") return cushioned(n, ratio);
+    if (preset == "random") return random_chain(n, seed, spread, mass_spread);
+    return homogeneous(n, k);
+  } catch (const InputError& e) {  // the presets name their parameters; the CLI names flags
+    std::string flag = e.field() == "mass_spread" ? "mass-spread" : e.field();
+    throw InputError("--" + flag, std::string(e.what()).substr(e.field().size() + 2));
+  }
+}
+
+SpectrumSolver ChainOptions::spectrum_solver() const {
+  if (solver == "closed-form") return SpectrumSolver::closed_form;
+  if (solver == "general") return SpectrumSolver::general;
+  return SpectrumSolver::automatic;
+}
+
+}  // namespace restitution::cli

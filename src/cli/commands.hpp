@@ -1,0 +1,21 @@
+#pragma once
+// The subcommands of build/restitution. Each registers its options on the parent app and runs
+// after a successful parse, returning the process exit code.
+#include <CLI/CLI.hpp>
+#include <memory>
+
+namespace restitution::cli {
+
+class Command {
+ public:
+  virtual ~Command() = default;
+  virtual CLI::App* app() const = 0;
+  virtual int run() = 0;  // 0 ok; 2 bad input (thrown as InputError); 3 not proved over
+};
+
+std::unique_ptr<Command> make_hard_command(CLI::App& parent);
+
+// Peak resident memory of this process so far (MB), from getrusage.
+double peak_memory_mb();
+
+}  // namespace restitution::cli
