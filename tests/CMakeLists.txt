@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests mirror the source files: test_<concern>.cpp for src/<concern>.cpp.
+add_executable(restitution_tests
+  support.cpp
+  test_support.cpp
+  test_chain.cpp
+  test_io.cpp
+  test_spectrum.cpp
+  test_first_return.cpp
+  test_hard_wall.cpp
+  test_md_crosscheck.cpp
+  test_observers.cpp
+)
+target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS})
+target_link_libraries(restitution_tests PRIVATE restitution::core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(restitution_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The command line, end to end (exit codes, one-line errors, JSON keys, CSV files), and every
+# `build/restitution ...` line of README.md, run by Debian's Python.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>" TIMEOUT 600)
+
+add_test(NAME example_eta_vs_n COMMAND eta_vs_n)
+set_tests_properties(example_eta_vs_n PROPERTIES PASS_REGULAR_EXPRESSION "p = 8  E_1")

@@ -1,0 +1,188 @@
+"""The command line end to end: exit codes, one-line errors, JSON keys, record files, and every
+`build/restitution ...` command shown in README.md."""
+import csv
+import json
+import os
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+EXE = os.environ.get("RESTITUTION_EXE", str(ROOT / "build" / "restitution"))
+
+
+def run(*args, timeout=120):
+    return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=timeout)
+
+
+def test_version_and_help():
+    r = run("--version")
+    assert r.returncode == 0 and r.stdout.startswith("restitution ")
+    r = run("--help")
+    assert r.returncode == 0 and "hard" in r.stdout
+    r = run("hard", "--help")
+    assert r.returncode == 0
+    for flag in ("--preset", "--n", "--k", "--ratio", "--seed", "--chain", "--velocity", "--json",
+                 "--record", "--out", "--solver"):
+        assert flag in r.stdout, flag
+
+
+def test_json_has_the_contract_keys():
+    r = run("hard", "--preset", "homogeneous", "--n", "9", "--k", "8", "--json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    for key in ("eta", "velocity_ratio", "collisions", "contact_time", "energy_error", "n"):
+        assert key in doc, key
+    assert doc["n"] == 9 and doc["collisions"] == 8
+    assert abs(doc["velocity_ratio"] ** 2 - doc["eta"]) < 1e-15
+    assert doc["energy_error"] < 1e-12
+    assert doc["stop_reason"] == "receded"
+
+
+def test_summary_names_fields_with_units():
+    r = run("hard", "--preset", "cushioned", "--n", "33", "--ratio", "0.2")
+    assert r.returncode == 0, r.stderr
+    assert "eta" in r.stdout and "K_a/K_b" in r.stdout and "t0" in r.stdout
+    assert re.search(r"collisions\s+24", r.stdout)
+
+
+BAD = [
+    (["hard", "--n", "1"], "--n"),
+    (["hard", "--n", "abc"], "--n"),
+    (["hard", "--k", "0"], "--k"),
+    (["hard", "--k", "-2"], "--k"),
+    (["hard", "--k", "inf"], "--k"),
+    (["hard", "--k", "nan"], "--k"),
+    (["hard", "--preset", "cushioned", "--ratio", "0"], "--ratio"),
+    (["hard", "--preset", "cushioned", "--ratio", "1.5"], "--ratio"),
+    (["hard", "--preset", "cushioned", "--k", "2"], "--k"),
+    (["hard", "--preset", "homogeneous", "--ratio", "0.5"], "--ratio"),
+    (["hard", "--seed", "3"], "--seed"),
+    (["hard", "--preset", "random", "--spread", "1"], "--spread"),
+    (["hard", "--preset", "bogus"], "--preset"),
+    (["hard", "--velocity", "0"], "--velocity"),
+    (["hard", "--record", "movies"], "--record"),
+    (["hard", "--out", "x"], "--out"),
+    (["hard", "--modes", "1,2"], "--modes"),
+    (["hard", "--record", "modes", "--modes", "0"], "--modes"),
+    (["hard", "--record-dt", "0.1"], "--record-dt"),
+    (["hard", "--max-impacts", "0"], "--max-impacts"),
+    (["hard", "--chain", "/no/such/file.json"], "--chain"),
+    (["hard", "--bogus"], "--bogus"),
+    ([], "subcommand"),
+]
+
+
+@pytest.mark.parametrize("args,field", BAD)
+def test_bad_flags_give_one_line_and_exit_2(args, field):
+    r = run(*args)
+    assert r.returncode == 2, (args, r.returncode, r.stderr)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, lines
+    assert lines[0].startswith("error: ") and field in lines[0], lines[0]
+
+
+BAD_FILES = [
+    ('{"springs": [1, 1', "chain.json: malformed JSON: parse error at line 1"),
+    ('{"springs": [1, -1]}', "springs[1]"),
+    ('{"springs": [1, 1], "masses": [1, 1]}', "masses"),
+    ('{"springs": [1, 1], "masses": [1, 0, 1]}', "masses[1]"),
+    ('{"springs": []}', "n"),
+    ('{"springs": [1, "x"]}', "springs[1]"),
+    ('{"masses": [1, 2]}', "springs"),
+    ('{"springs": [1], "extra": 1}', "extra"),
+]
+
+
+@pytest.mark.parametrize("text,field", BAD_FILES)
+def test_bad_chain_files_give_one_line_and_exit_2(tmp_path, text, field):
+    path = tmp_path / "chain.json"
+    path.write_text(text)
+    r = run("hard", "--chain", str(path))
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and field in lines[0], lines
+
+
+def test_chain_file_conflicts_with_preset_flags(tmp_path):
+    path = tmp_path / "chain.json"
+    path.write_text('{"springs": [1, 1, 1]}')
+    r = run("hard", "--chain", str(path), "--n", "5")
+    assert r.returncode == 2 and r.stderr.startswith("error: ")
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_chain_file_reproduces_the_preset(tmp_path):
+    springs = [19.2] * 16 + [96.0] * 16  # cushioned(33, 0.2), K = 1
+    path = tmp_path / "cushion.json"
+    path.write_text(json.dumps({"springs": springs}))
+    a = json.loads(run("hard", "--chain", str(path), "--json").stdout)
+    b = json.loads(run("hard", "--preset", "cushioned", "--n", "33", "--ratio", "0.2", "--json").stdout)
+    assert a["collisions"] == b["collisions"] == 24
+    assert abs(a["eta"] - b["eta"]) < 1e-12
+
+
+def test_unequal_masses_from_a_file(tmp_path):
+    path = tmp_path / "masses.json"
+    path.write_text(json.dumps({"springs": [1, 2, 1, 2], "masses": [1, 3, 1, 3, 1]}))
+    r = run("hard", "--chain", str(path), "--json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert 0 < doc["eta"] <= 1 and doc["energy_error"] < 1e-12
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.reader(f))
+
+
+def test_records_are_written_with_units(tmp_path):
+    out = tmp_path / "rec"
+    r = run("hard", "--n", "9", "--k", "8", "--json", "--record", "impacts,modes,trajectory",
+            "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    f = doc["collisions"]
+    impacts = read_csv(out / "impacts.csv")
+    assert impacts[0] == ["p", "t_p[t0]", "dt_p[t0]", "v_p[a/t0]", "dt_p_star", "v_p_star"]
+    assert len(impacts) == f + 1
+    assert float(impacts[1][1]) == 0.0 and float(impacts[1][3]) == 1.0  # t_1 = 0, v_1 = v_c
+    energies = read_csv(out / "mode_energies.csv")
+    assert energies[0][0] == "p" and energies[0][1] == "E_1[m a^2/t0^2]" and len(energies[0]) == 10
+    assert len(energies) == f + 2  # header + p = 0..f
+    final = read_csv(out / "final_modes.csv")
+    assert final[0] == ["j", "omega_j[1/t0]", "g_j", "E_j[m a^2/t0^2]"] and len(final) == 10
+    assert abs(float(final[1][3]) - doc["eta"] * 4.5) < 1e-12  # E_1^(f) = eta M v_c^2 / 2
+    traj = read_csv(out / "trajectory.csv")
+    assert traj[0][0] == "t[t0]" and len(traj[0]) == 10 and len(traj) > 50
+    assert min(float(row[1]) for row in traj[1:]) > -1e-10  # x_1 never behind the wall
+
+
+def test_max_impacts_is_reported_not_hidden():
+    r = run("hard", "--n", "50", "--max-impacts", "3", "--json")
+    assert r.returncode == 3
+    assert json.loads(r.stdout)["stop_reason"] == "max_impacts"
+    assert "warning" in r.stderr and "not final" in r.stderr
+
+
+def readme_commands():
+    text = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```(?:sh|bash)\n(.*?)```", text, re.S)
+    return [line.strip() for block in blocks for line in block.splitlines()
+            if line.strip().startswith("build/restitution ")]
+
+
+def test_readme_has_commands():
+    assert len(readme_commands()) >= 4
+
+
+@pytest.mark.parametrize("command", readme_commands())
+def test_readme_command_runs(command, tmp_path):
+    args = command.split()[1:]
+    if "--out" in args:  # keep the repository clean: records go to a temporary directory
+        i = args.index("--out") + 1
+        args[i] = str(tmp_path / args[i])
+    r = subprocess.run([EXE, *args], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert r.returncode == 0, (command, r.stderr)
