@@ -46,12 +46,14 @@ target_include_directories(restitution_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
 target_compile_options(restitution_core PRIVATE ${RESTITUTION_WARNINGS})
+# The mode loops carry `omp simd` reductions (no OpenMP runtime needed).
+target_compile_options(restitution_core PUBLIC -fopenmp-simd)
 target_link_libraries(restitution_core PRIVATE PkgConfig::LAPACKE nlohmann_json::nlohmann_json
                       PUBLIC m mvec)
 
-# The sums over modes are vectorised with glibc's libmvec sin/cos (declared `omp declare simd`
-# in the source); -fno-builtin-* keeps gcc from fusing them into scalar sincos calls.
-set(RESTITUTION_SIMD_FLAGS -fopenmp-simd -fno-math-errno -fno-builtin-sin -fno-builtin-cos)
+# The fast sums over modes are vectorised with glibc's libmvec sin/cos (declared `omp declare
+# simd` in the source); -fno-builtin-* keeps gcc from fusing them into scalar sincos calls.
+set(RESTITUTION_SIMD_FLAGS -fno-math-errno -fno-builtin-sin -fno-builtin-cos)
 if(RESTITUTION_NATIVE)
   list(APPEND RESTITUTION_SIMD_FLAGS -march=native)
 endif()

@@ -27,3 +27,13 @@ set_tests_properties(cli PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:r
 
 add_test(NAME example_eta_vs_n COMMAND eta_vs_n)
 set_tests_properties(example_eta_vs_n PROPERTIES PASS_REGULAR_EXPRESSION "p = 8  E_1")
+
+# Install into a scratch prefix and build examples/downstream against it with find_package.
+add_test(NAME install_and_find_package
+         COMMAND ${CMAKE_COMMAND}
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/downstream
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
+set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "eta = 0.9087639327"
+                     TIMEOUT 300)

@@ -70,15 +70,6 @@ struct KickSums {
 // Largest |omega_j delta| for which rotate_and_kick's series is used (truncation < 3e-21).
 inline constexpr double kick_series_limit = 0.01;
 
-// Each pass covers the modes [begin, end) of the arrays.
-template <class Real>
-ModeSums<Real> mode_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c, Real tau,
-                         std::size_t begin, std::size_t end);
-template <class Real>
-KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
-                               const Phases<Real>& phases, Real delta, Real speed,
-                               std::size_t begin, std::size_t end);
-
 // Pairwise sum of per-block partial results, in a fixed order.
 template <class T>
 T pairwise_sum(const T* parts, std::size_t count) {
@@ -95,63 +86,6 @@ inline std::size_t mode_blocks(std::size_t begin, std::size_t end) {
   return (end - begin + mode_block - 1) / mode_block;
 }
 
-// One term of the jet sums: adds mode j's contribution with phase (cs, sn) to s.
-template <class Real, class Sums>
-inline void add_jet_terms(const ModeArrays<Real>& m, const Amplitudes<Real>& c, std::size_t j,
-                          Real cs, Real sn, Sums& s) {
-  const Real re = c.re[j] * cs + c.im[j] * sn, im = c.im[j] * cs - c.re[j] * sn;
-  const Real hw = m.h[j] * m.omega[j];
-  s[0] += m.h_omega[j] * re;
-  s[1] += m.h[j] * im;
-  s[2] -= hw * re;
-  s[3] -= hw * m.omega[j] * im;
-}
-
-// The accurate jet: scalar sin/cos, phases kept for rotate_and_kick. Generic for every type
-// (double is compiled in an ordinary translation unit, so std::sin/std::cos are glibc's).
-template <class Real>
-ModeSums<Real> mode_sums_accurate(const ModeArrays<Real>& modes, const Amplitudes<Real>& c,
-                                  Real tau, Phases<Real>& phases, std::size_t begin,
-                                  std::size_t end) {
-  phases.cos.resize(modes.size());
-  phases.sin.resize(modes.size());
-  phases.tau = tau;
-  std::vector<std::array<Real, 4>> parts(mode_blocks(begin, end));
-  for (std::size_t b = 0; b < parts.size(); ++b) {
-    std::array<Real, 4> s{};
-    const std::size_t first = begin + b * mode_block, last = std::min(end, first + mode_block);
-    for (std::size_t j = first; j < last; ++j) {
-      const Real sn = std::sin(modes.omega[j] * tau), cs = std::cos(modes.omega[j] * tau);
-      phases.cos[j] = cs;
-      phases.sin[j] = sn;
-      add_jet_terms(modes, c, j, cs, sn, s);
-    }
-    parts[b] = s;
-  }
-  ModeSums<Real> out;
-  out.derivative = pairwise_sum(parts.data(), parts.size());
-  return out;
-}
-
-// Generic versions (long double is the reference in tests); the double specialisations in
-// mode_sums_simd.cpp run the same arithmetic vectorised.
-template <class Real>
-ModeSums<Real> mode_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c, Real tau,
-                         std::size_t begin, std::size_t end) {
-  std::vector<std::array<Real, 4>> parts(mode_blocks(begin, end));
-  for (std::size_t b = 0; b < parts.size(); ++b) {
-    std::array<Real, 4> s{};
-    const std::size_t first = begin + b * mode_block, last = std::min(end, first + mode_block);
-    for (std::size_t j = first; j < last; ++j) {
-      add_jet_terms(modes, c, j, std::cos(modes.omega[j] * tau), std::sin(modes.omega[j] * tau), s);
-    }
-    parts[b] = s;
-  }
-  ModeSums<Real> out;
-  out.derivative = pairwise_sum(parts.data(), parts.size());
-  return out;
-}
-
 // e^{-i x} for |x| <= kick_series_limit: cos x = 1 - x^2/2 + x^4/24 - x^6/720, sin x = x -
 // x^3/6 + x^5/120 - x^7/5040; truncation below x^8/8! = 2.5e-21.
 template <class Real>
@@ -161,37 +95,100 @@ inline void small_angle(Real x, Real& cs, Real& sn) {
   sn = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
 }
 
+// The jet sums at tau over the modes [begin, end). With keep_phases the phases are stored for
+// rotate_and_kick (the accurate pass); without, the loop vectorises (the fast pass).
+template <bool keep_phases, class Real>
+ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c, Real tau,
+                        Phases<Real>* phases, std::size_t begin, std::size_t end) {
+  const Real* __restrict w = modes.omega.data();
+  const Real* __restrict h = modes.h.data();
+  const Real* __restrict hw = modes.h_omega.data();
+  const Real* __restrict cr = c.re.data();
+  const Real* __restrict ci = c.im.data();
+  std::vector<std::array<Real, 4>> parts(mode_blocks(begin, end));
+  for (std::size_t b = 0; b < parts.size(); ++b) {
+    const std::size_t first = begin + b * mode_block, last = std::min(end, first + mode_block);
+    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3)
+    for (std::size_t j = first; j < last; ++j) {
+      const Real sn = std::sin(w[j] * tau), cs = std::cos(w[j] * tau);
+      if constexpr (keep_phases) {
+        phases->cos[j] = cs;
+        phases->sin[j] = sn;
+      }
+      const Real re = cr[j] * cs + ci[j] * sn, im = ci[j] * cs - cr[j] * sn;
+      const Real how = h[j] * w[j];
+      s0 += hw[j] * re;
+      s1 += h[j] * im;
+      s2 -= how * re;
+      s3 -= how * w[j] * im;
+    }
+    parts[b] = {s0, s1, s2, s3};
+  }
+  return ModeSums<Real>{pairwise_sum(parts.data(), parts.size())};
+}
+
+// The fast pass (search steps): for double, vectorised libmvec sin/cos (mode_sums_simd.cpp).
+template <class Real>
+ModeSums<Real> mode_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c, Real tau,
+                         std::size_t begin, std::size_t end) {
+  return jet_sums<false>(modes, c, tau, static_cast<Phases<Real>*>(nullptr), begin, end);
+}
+
+// The accurate pass: scalar sin/cos (this is instantiated in ordinary translation units, where
+// std::sin/std::cos are glibc's scalar functions), phases kept for rotate_and_kick.
+template <class Real>
+ModeSums<Real> mode_sums_accurate(const ModeArrays<Real>& modes, const Amplitudes<Real>& c,
+                                  Real tau, Phases<Real>& phases, std::size_t begin,
+                                  std::size_t end) {
+  phases.cos.resize(modes.size());
+  phases.sin.resize(modes.size());
+  phases.tau = tau;
+  return jet_sums<true>(modes, c, tau, &phases, begin, end);
+}
+
+// The impulse: C_j <- C_j e^{-i omega_j (phases.tau + delta)} + i speed kick_j over [begin, end),
+// with the sums and bounds of the result; no transcendental function.
 template <class Real>
 KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
                                const Phases<Real>& phases, Real delta, Real speed,
                                std::size_t begin, std::size_t end) {
+  const Real* __restrict w = modes.omega.data();
+  const Real* __restrict h = modes.h.data();
+  const Real* __restrict hw = modes.h_omega.data();
+  const Real* __restrict kick = modes.kick.data();
+  const Real* __restrict pc = phases.cos.data();
+  const Real* __restrict ps = phases.sin.data();
+  Real* __restrict cr = c.re.data();
+  Real* __restrict ci = c.im.data();
   std::vector<std::array<Real, 9>> parts(mode_blocks(begin, end));
   for (std::size_t b = 0; b < parts.size(); ++b) {
-    std::array<Real, 9> s{};
     const std::size_t first = begin + b * mode_block, last = std::min(end, first + mode_block);
+    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0, e = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3, b0, b1, b2, b3, e)
     for (std::size_t j = first; j < last; ++j) {
       Real dc, ds;
-      small_angle(modes.omega[j] * delta, dc, ds);
-      const Real cs = phases.cos[j] * dc - phases.sin[j] * ds;
-      const Real sn = phases.sin[j] * dc + phases.cos[j] * ds;
-      const Real re = c.re[j] * cs + c.im[j] * sn;
-      const Real im = c.im[j] * cs - c.re[j] * sn + speed * modes.kick[j];
-      c.re[j] = re;
-      c.im[j] = im;
-      const Real hw = modes.h[j] * modes.omega[j];
+      small_angle(w[j] * delta, dc, ds);
+      const Real cs = pc[j] * dc - ps[j] * ds;
+      const Real sn = ps[j] * dc + pc[j] * ds;
+      const Real re = cr[j] * cs + ci[j] * sn;
+      const Real im = ci[j] * cs - cr[j] * sn + speed * kick[j];
+      cr[j] = re;
+      ci[j] = im;
+      const Real how = h[j] * w[j];
       const Real mag2 = re * re + im * im;
       const Real mag = std::sqrt(mag2);
-      s[0] += modes.h_omega[j] * re;
-      s[1] += modes.h[j] * im;
-      s[2] -= hw * re;
-      s[3] -= hw * modes.omega[j] * im;
-      s[4] += modes.h_omega[j] * mag;
-      s[5] += modes.h[j] * mag;
-      s[6] += hw * mag;
-      s[7] += hw * modes.omega[j] * mag;
-      s[8] += mag2 / 2;
+      s0 += hw[j] * re;
+      s1 += h[j] * im;
+      s2 -= how * re;
+      s3 -= how * w[j] * im;
+      b0 += hw[j] * mag;
+      b1 += h[j] * mag;
+      b2 += how * mag;
+      b3 += how * w[j] * mag;
+      e += mag2 / 2;
     }
-    parts[b] = s;
+    parts[b] = {s0, s1, s2, s3, b0, b1, b2, b3, e};
   }
   const std::array<Real, 9> total = pairwise_sum(parts.data(), parts.size());
   KickSums<Real> out;
@@ -203,13 +200,14 @@ KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   return out;
 }
 
+// The double fast pass and kick are instantiated in mode_sums_simd.cpp, with vector sin/cos.
 #ifndef RESTITUTION_GENERIC_SUMS  // (defined only by experiments comparing the two paths)
-template <>
-ModeSums<double> mode_sums(const ModeArrays<double>&, const Amplitudes<double>&, double,
-                           std::size_t, std::size_t);
-template <>
-KickSums<double> rotate_and_kick(const ModeArrays<double>&, Amplitudes<double>&,
-                                 const Phases<double>&, double, double, std::size_t, std::size_t);
+extern template ModeSums<double> jet_sums<false, double>(const ModeArrays<double>&,
+                                                         const Amplitudes<double>&, double,
+                                                         Phases<double>*, std::size_t, std::size_t);
+extern template KickSums<double> rotate_and_kick<double>(const ModeArrays<double>&,
+                                                         Amplitudes<double>&, const Phases<double>&,
+                                                         double, double, std::size_t, std::size_t);
 #endif
 
 }  // namespace restitution

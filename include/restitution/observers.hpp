@@ -53,7 +53,7 @@ class TrajectoryRecorder : public NullObserver {
   // Samples at t = k dt (t0) during contact, then for a tail of max(tail_fraction T, 20 dt)
   // after the last impact. Throws InputError if the record would exceed max_values numbers.
   TrajectoryRecorder(const Chain& chain, double dt, double tail_fraction = 0.25,
-                     std::size_t max_values = 50'000'000);
+                     std::size_t max_values = 20'000'000);
   void on_flight(const ModalState<double>& state, double t_begin, double t_end);
 
   const std::vector<double>& times() const noexcept { return times_; }

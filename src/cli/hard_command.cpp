@@ -110,6 +110,10 @@ class HardCommand : public Command {
       throw InputError("--record-dt", "needs --record trajectory");
 
     const Chain chain = chain_.chain();
+    if (chain_.spectrum_solver() == SpectrumSolver::closed_form && !chain.homogeneous()) {
+      throw InputError("--solver",
+                       "closed-form needs a homogeneous chain (equal masses and springs)");
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const Spectrum spectrum = restitution::spectrum(chain, chain_.spectrum_solver());
     const auto t1 = std::chrono::steady_clock::now();
@@ -141,7 +145,7 @@ class HardCommand : public Command {
     const HardWallResult result =
         precision_ == "extended"
             ? run_hard_wall<long double>(chain, spectrum, options, ProgressObserver{{}, &progress})
-            : run_hard_wall<double>(chain, spectrum, options, recorders);
+            : run_recorded(chain, spectrum, options, recorders);
     const auto t2 = std::chrono::steady_clock::now();
     const double spectrum_s = std::chrono::duration<double>(t1 - t0).count();
     const double dynamics_s = std::chrono::duration<double>(t2 - t1).count();
@@ -207,6 +211,16 @@ class HardCommand : public Command {
   std::string precision_ = "double";
   CLI::Option *record_opt_ = nullptr, *out_opt_ = nullptr, *modes_opt_ = nullptr,
               *dt_opt_ = nullptr;
+
+  static HardWallResult run_recorded(const Chain& chain, const Spectrum& spectrum,
+                                     const HardWallOptions& options, RecorderSet& recorders) {
+    try {
+      return run_hard_wall<double>(chain, spectrum, options, recorders);
+    } catch (const InputError& e) {  // the trajectory recorder's size guard names its step
+      if (e.field() != "record_dt") throw;
+      throw InputError("--record-dt", std::string(e.what()).substr(e.field().size() + 2));
+    }
+  }
 
   bool wants(const char* name) const {
     return std::find(record_.begin(), record_.end(), name) != record_.end();
