@@ -67,6 +67,14 @@ class HardCommand : public Command {
         "(paper Eqs. 8-13). Initial state: unstrained, every particle at -v_c, particle 1 at the\n"
         "wall at t = 0. Prints eta = K_a/K_b (translational kinetic energy after/before) and the\n"
         "per-impact story; the run ends when a bound proves no further impact is possible.");
+    app_->footer(
+        "Examples:\n"
+        "  restitution hard --n 9 --k 8                         the paper's Fig. 2-4 chain\n"
+        "  restitution hard --preset cushioned --n 33 --ratio 0.2 --json\n"
+        "  restitution hard --chain chain.json --record impacts,modes --out out/run1\n"
+        "Units: m = a = v_c = 1; times in t0 = a/v_c, energies in m a^2/t0^2.\n"
+        "Exit codes: 0 done (end proved), 2 bad input (one line on stderr), 3 stopped before the\n"
+        "end was proved (--max-impacts), 1 internal error.");
     chain_.add_to(*app_);
     app_->add_option("--velocity", velocity_,
                      "Approach speed v_c, a/t0 (default 1; eta does not depend on it)")
