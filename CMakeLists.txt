@@ -35,6 +35,11 @@ add_library(restitution_core
   src/mode_sums_simd.cpp
   src/modal_state.cpp
   src/hard_wall.cpp
+  src/md.cpp
+  src/wall_modes.cpp
+  src/soft_wall.cpp
+  src/exact.cpp
+  src/perturbation.cpp
   src/observers.cpp
   src/io.cpp
 )
@@ -54,18 +59,24 @@ target_link_libraries(restitution_core PRIVATE PkgConfig::LAPACKE nlohmann_json:
 # The fast sums over modes are vectorised with glibc's libmvec sin/cos (declared `omp declare
 # simd` in the source); -fno-builtin-* keeps gcc from fusing them into scalar sincos calls.
 set(RESTITUTION_SIMD_FLAGS -fno-math-errno -fno-builtin-sin -fno-builtin-cos)
+# Vector loops everywhere (mode sums, MD) use this machine's widest SIMD; the build happens where
+# it runs (make), so the binary is not meant to be copied to older CPUs.
 if(RESTITUTION_NATIVE)
-  list(APPEND RESTITUTION_SIMD_FLAGS -march=native)
+  set(RESTITUTION_ARCH_FLAGS -march=native)
 endif()
+target_compile_options(restitution_core PRIVATE ${RESTITUTION_ARCH_FLAGS})
 set_source_files_properties(src/mode_sums_simd.cpp PROPERTIES COMPILE_OPTIONS "${RESTITUTION_SIMD_FLAGS}")
 
 # ---- the command-line tool: build/restitution ----
 add_executable(restitution
   src/cli/main.cpp
   src/cli/chain_options.cpp
+  src/cli/output.cpp
   src/cli/hard_command.cpp
+  src/cli/md_command.cpp
+  src/cli/soft_command.cpp
 )
-target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS})
+target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_ARCH_FLAGS})
 target_link_libraries(restitution PRIVATE restitution::core CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
 set_target_properties(restitution PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

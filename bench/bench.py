@@ -29,11 +29,32 @@ def run_case(exe, args):
     return doc
 
 
+def md_versus_modes(exe, sizes):
+    """The paper's Sec. II claim: normal modes ~20x faster than Euler-Cromer at dt = 0.001."""
+    print()
+    print("Euler-Cromer MD (dt = 0.001 sqrt(m/k), the paper's) vs normal modes, same chain, this run;")
+    print("compute times as each run reports them (process start-up excluded), best of 3 for NM")
+    print(f"{'n':>6} {'EC s':>8} {'NM s':>9} {'EC/NM':>7}  {'eta EC':>15} {'eta NM':>17} "
+          f"{'EC error':>9} {'NM error':>9}")
+    for n in sizes:
+        chain = ["--preset", "homogeneous", "--n", str(n)]
+        md = run_case(exe, ["md", *chain, "--integrator", "euler-cromer"])
+        nm = min((run_case(exe, ["hard", *chain]) for _ in range(3)),
+                 key=lambda d: d["timing"]["dynamics_s"])
+        ext = run_case(exe, ["hard", *chain, "--precision", "extended"])
+        md_s = md["timing"]["md_s"]
+        nm_s = nm["timing"]["spectrum_s"] + nm["timing"]["dynamics_s"]
+        print(f"{n:>6} {md_s:>8.3f} {nm_s:>9.5f} {md_s / nm_s:>7.0f}  {md['eta']:>15.12f} "
+              f"{nm['eta']:>17.15f} {abs(md['eta'] - nm['eta']):>9.2e} {abs(nm['eta'] - ext['eta']):>9.1e}")
+    print("(EC error: |eta_EC - eta_NM|; NM error: |eta_NM - eta with --precision extended|)")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--exe", default="build/restitution")
     parser.add_argument("--sizes", default="1000,10000", help="comma-separated n (homogeneous chain)")
     parser.add_argument("--repeat", type=int, default=3, help="runs per case; the best is reported")
+    parser.add_argument("--md-sizes", default="100,1000", help="n for the MD comparison ('' to skip)")
     opts = parser.parse_args()
 
     print(f"restitution hard, homogeneous chain (k = 1), {os.cpu_count()} CPU(s) visible")
@@ -48,6 +69,8 @@ def main():
         print(f"{n:>8} {best['collisions']:>7} {best['wall_s']:>8.3f} {t['dynamics_s']:>10.3f} "
               f"{t['ns_per_impact_mode']:>17.2f} {t['passes_per_impact']:>13.2f} "
               f"{max(d['peak_mb'] for d in runs):>8.1f}  {best['eta']:.15f}")
+    if opts.md_sizes:
+        md_versus_modes(opts.exe, [int(s) for s in opts.md_sizes.split(",")])
 
 
 if __name__ == "__main__":

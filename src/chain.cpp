@@ -120,4 +120,26 @@ Chain random_chain(std::size_t n, std::uint64_t seed, double spread, double mass
   return chain;
 }
 
+// D x = P e_1 (P removes the c.m. part) is, in particle coordinates u = M^-1/2 x, the free
+// chain loaded by f_i = sqrt(m_1) (delta_i1 - m_i / M): a pull on particle 1 balanced by a uniform
+// inertial load. Force balance gives the spring tensions tau_i = -sqrt(m_1) (1 - S_i / M), S_i the
+// mass of particles 1..i; stretches are tau_i / k_i; sum m_i u_i = 0 fixes the rigid shift.
+std::vector<double> first_particle_response(const Chain& chain) {
+  validate(chain);
+  const std::size_t n = chain.size();
+  const double mass = chain.total_mass(), root_m1 = std::sqrt(chain.masses[0]);
+  std::vector<long double> offset(n, 0.0L);  // u_i - u_1
+  long double partial_mass = 0, weighted = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    partial_mass += chain.masses[i];
+    const long double tension = -root_m1 * (1.0L - partial_mass / mass);
+    offset[i + 1] = offset[i] + tension / chain.springs[i];
+    weighted += chain.masses[i + 1] * offset[i + 1];
+  }
+  const long double u1 = -weighted / mass;
+  std::vector<double> u(n);
+  for (std::size_t i = 0; i < n; ++i) u[i] = static_cast<double>(u1 + offset[i]);
+  return u;
+}
+
 }  // namespace restitution

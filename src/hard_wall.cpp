@@ -56,13 +56,14 @@ void check_inputs(const Chain& chain, const Spectrum& spectrum, const HardWallOp
 }
 
 void finish(HardWallResult& result, const Chain& chain, double velocity, double energy_start,
-            double energy_end, double cm_velocity) {
+            double energy_end, double internal_energy, double cm_velocity) {
   result.n = chain.size();
   result.collisions = result.impact_times.size();
   result.contact_time = result.impact_times.back() - result.impact_times.front();
   result.cm_velocity = cm_velocity;
   result.eta = (cm_velocity * cm_velocity) / (velocity * velocity);
   result.velocity_ratio = cm_velocity / velocity;
+  result.inelasticity = internal_energy / energy_start;
   result.energy_error = std::abs(energy_end - energy_start) / energy_start;
   std::vector<double> intervals;
   for (std::size_t p = 1; p < result.impact_times.size(); ++p) {

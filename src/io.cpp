@@ -97,6 +97,7 @@ nlohmann::json to_json(const HardWallResult& r) {
   return {{"n", r.n},
           {"eta", r.eta},
           {"velocity_ratio", r.velocity_ratio},
+          {"inelasticity", r.inelasticity},
           {"collisions", r.collisions},
           {"contact_time", r.contact_time},
           {"energy_error", r.energy_error},
@@ -111,17 +112,15 @@ nlohmann::json to_json(const HardWallResult& r) {
           {"stop_reason", to_string(r.stop_reason)}};
 }
 
-void write_impacts_csv(const std::filesystem::path& path, const HardWallResult& r,
-                       const Chain& chain, double velocity) {
+void write_impacts_csv(const std::filesystem::path& path, const std::vector<double>& times,
+                       const std::vector<double>& speeds, const Chain& chain, double velocity) {
   std::ofstream out = open_csv(path);
   const double time_scale = std::sqrt(chain.masses.front() / chain.springs.front());
   out << "p,t_p[t0],dt_p[t0],v_p[a/t0],dt_p_star,v_p_star\n";
-  for (std::size_t p = 0; p < r.impact_times.size(); ++p) {
-    const double dt =
-        p + 1 < r.impact_times.size() ? r.impact_times[p + 1] - r.impact_times[p] : NAN;
-    out << p + 1 << ',' << exact(r.impact_times[p]) << ',' << exact(dt) << ','
-        << exact(r.impact_speeds[p]) << ',' << exact(dt / time_scale) << ','
-        << exact(r.impact_speeds[p] / velocity) << '\n';
+  for (std::size_t p = 0; p < times.size(); ++p) {
+    const double dt = p + 1 < times.size() ? times[p + 1] - times[p] : NAN;
+    out << p + 1 << ',' << exact(times[p]) << ',' << exact(dt) << ',' << exact(speeds[p]) << ','
+        << exact(dt / time_scale) << ',' << exact(speeds[p] / velocity) << '\n';
   }
 }
 
@@ -147,15 +146,15 @@ void write_final_modes_csv(const std::filesystem::path& path, const FinalModeRec
   }
 }
 
-void write_trajectory_csv(const std::filesystem::path& path, const TrajectoryRecorder& rec) {
+void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory) {
   std::ofstream out = open_csv(path);
   out << "t[t0]";
-  const std::size_t n = rec.positions().empty() ? 0 : rec.positions().front().size();
+  const std::size_t n = trajectory.positions.empty() ? 0 : trajectory.positions.front().size();
   for (std::size_t i = 0; i < n; ++i) out << ",x_" << i + 1 << "[a]";
   out << '\n';
-  for (std::size_t s = 0; s < rec.times().size(); ++s) {
-    out << exact(rec.times()[s]);
-    for (double x : rec.positions()[s]) out << ',' << exact(x);
+  for (std::size_t s = 0; s < trajectory.times.size(); ++s) {
+    out << exact(trajectory.times[s]);
+    for (double x : trajectory.positions[s]) out << ',' << exact(x);
     out << '\n';
   }
 }

@@ -49,7 +49,7 @@ void TrajectoryRecorder::on_flight(const ModalState<double>& state, double t_beg
   if (!std::isfinite(t_end)) t_end = t_begin + std::max(tail_fraction_ * t_begin, 20.0 * dt_);
   for (; static_cast<double>(next_sample_) * dt_ < t_end; ++next_sample_) {
     const double t = static_cast<double>(next_sample_) * dt_;
-    if ((times_.size() + 1) * n > max_values_) {
+    if ((trajectory_.times.size() + 1) * n > max_values_) {
       throw InputError("record_dt", "the trajectory would hold more than " +
                                         std::to_string(max_values_) + " values; use a larger step");
     }
@@ -70,9 +70,18 @@ void TrajectoryRecorder::on_flight(const ModalState<double>& state, double t_beg
       for (std::size_t j = 1; j < n; ++j) internal += modes_.component(i, j) * alpha[j];
       x[i] = rest_position_[i] + cm + internal * inv_root_mass_[i];
     }
-    times_.push_back(t);
-    positions_.push_back(std::move(x));
+    trajectory_.times.push_back(t);
+    trajectory_.positions.push_back(std::move(x));
   }
+}
+
+void MdTrajectoryRecorder::on_sample(double t, const std::vector<double>& x) {
+  if ((trajectory_.times.size() + 1) * x.size() > max_values_) {
+    throw InputError("record_dt", "the trajectory would hold more than " +
+                                      std::to_string(max_values_) + " values; use a larger step");
+  }
+  trajectory_.times.push_back(t);
+  trajectory_.positions.push_back(x);
 }
 
 }  // namespace restitution

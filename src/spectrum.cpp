@@ -40,23 +40,60 @@ Bidiagonal bidiagonal_factor(const Chain& chain) {
   return b;
 }
 
-// Scales the computed g_j (j >= 2) so that sum_j g_j^2 = 1 exactly as in exact arithmetic
-// (completeness of the eigenbasis), keeping the exact c.m. value g_1. Energy conservation of
-// the hard-wall map depends on it: each impact changes the energy by 2 m_1 v^2 (sum g^2 - 1).
-void renormalise(Spectrum& s) {
-  long double internal = 0.0L;
-  for (std::size_t j = 1; j < s.size(); ++j) internal += static_cast<long double>(s.g[j]) * s.g[j];
-  const long double cm = static_cast<long double>(s.g[0]) * s.g[0];
-  s.completeness_error = static_cast<double>(cm + internal - 1.0L);
+// Scales the computed g_j so that sum_j g_j^2 = 1 exactly as in exact arithmetic (completeness
+// of the eigenbasis), keeping the first `exact` values (the free chain's c.m. g_1 is exact).
+// Energy conservation of the hard-wall map depends on it: each impact changes the energy by
+// 2 m_1 v^2 (sum g^2 - 1).
+void renormalise(Spectrum& s, std::size_t exact = 1) {
+  long double fixed = 0.0L, rest = 0.0L;
+  for (std::size_t j = 0; j < s.size(); ++j)
+    (j < exact ? fixed : rest) += static_cast<long double>(s.g[j]) * s.g[j];
+  s.completeness_error = static_cast<double>(fixed + rest - 1.0L);
   if (!(std::abs(s.completeness_error) < 1e-8)) {
     throw std::runtime_error(
         "spectrum: eigenvector first components fail completeness (sum g^2 - 1 = " +
         std::to_string(s.completeness_error) + ")");
   }
-  if (internal > 0.0L) {
-    const double factor = static_cast<double>(std::sqrt((1.0L - cm) / internal));
-    for (std::size_t j = 1; j < s.size(); ++j) s.g[j] *= factor;
+  if (rest > 0.0L) {
+    const double factor = static_cast<double>(std::sqrt((1.0L - fixed) / rest));
+    for (std::size_t j = exact; j < s.size(); ++j) s.g[j] *= factor;
   }
+}
+
+// A tridiagonal T = L D L^T (L unit lower bidiagonal) in the form LAPACK's dlar1v takes.
+struct Factored {
+  std::vector<double> d, l, ld, lld;  // D_i, L_i, L_i D_i, L_i^2 D_i
+  std::vector<double> z, work;
+  explicit Factored(std::size_t n) : d(n), l(n, 0.0), ld(n, 0.0), lld(n, 0.0), z(n), work(4 * n) {}
+
+  // |z_index| / |z| for the eigenvector of T at eigenvalue lambda: dlar1v solves
+  // (T - lambda) z = gamma_r e_r with the twist r where the vector is large, propagating outward
+  // with relatively accurate differential transforms, so small entries keep their digits.
+  double component(double lambda, std::size_t index) {
+    const int n = static_cast<int>(d.size()), one = 1, wantnc = 0;
+    double max_off = 0.0;
+    for (double x : ld) max_off = std::max(max_off, std::abs(x));
+    const double pivmin = DBL_MIN * std::max(1.0, max_off * max_off);
+    const double gaptol = 0.0;  // keep every entry: we want z at `index` even where it is tiny
+    int negcnt = 0, twist = 0, isuppz[2];
+    double ztz = 0, mingma = 0, nrminv = 0, resid = 0, rqcorr = 0;
+    dlar1v_(&n, &one, &n, &lambda, d.data(), l.data(), ld.data(), lld.data(), &pivmin, &gaptol,
+            z.data(), &wantnc, &negcnt, &ztz, &mingma, &twist, isuppz, &nrminv, &resid, &rqcorr,
+            work.data());
+    return std::abs(z[index]) / std::sqrt(ztz);
+  }
+};
+
+std::vector<double> singular_values_ascending(char uplo, std::vector<double> diagonal,
+                                              std::vector<double> off) {
+  double dummy = 0.0;
+  const int info =
+      LAPACKE_dbdsqr(LAPACK_COL_MAJOR, uplo, static_cast<lapack_int>(diagonal.size()), 0, 0, 0,
+                     diagonal.data(), off.data(), &dummy, 1, &dummy, 1, &dummy, 1);
+  if (info != 0)
+    throw std::runtime_error("spectrum: LAPACK dbdsqr failed, info = " + std::to_string(info));
+  std::reverse(diagonal.begin(), diagonal.end());
+  return diagonal;
 }
 
 }  // namespace
@@ -88,52 +125,59 @@ Spectrum general_spectrum(const Chain& chain) {
   validate(chain);
   const std::size_t n = chain.size();
   const Bidiagonal b = bidiagonal_factor(chain);
-
   Spectrum s;
   s.solver = "general";
   // Singular values of the padded upper bidiagonal (no vectors requested: dqds, dlasq1).
-  s.omega = b.diagonal;
-  {
-    std::vector<double> e = b.superdiagonal;
-    double dummy = 0.0;
-    const int info = LAPACKE_dbdsqr(LAPACK_COL_MAJOR, 'U', static_cast<lapack_int>(n), 0, 0, 0,
-                                    s.omega.data(), e.data(), &dummy, 1, &dummy, 1, &dummy, 1);
-    if (info != 0)
-      throw std::runtime_error("spectrum: LAPACK dbdsqr failed, info = " + std::to_string(info));
-  }
-  std::reverse(s.omega.begin(), s.omega.end());
+  s.omega = singular_values_ascending('U', b.diagonal, b.superdiagonal);
   s.omega[0] = 0.0;  // the c.m. mode: exactly zero (the padded row), computed as ~0
-
   // L^T L = L_u D L_u^T with D_i = b_i^2, L_u,i = c_i / b_i (unit lower bidiagonal), so
   // L_u D = b_i c_i and L_u^2 D = c_i^2 are formed without any division or cancellation.
-  std::vector<double> d(n), l(n, 0.0), ld(n, 0.0), lld(n, 0.0);
-  double max_off = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    d[i] = b.diagonal[i] * b.diagonal[i];
-    if (i + 1 < n) {
-      l[i] = b.superdiagonal[i] / b.diagonal[i];
-      ld[i] = b.diagonal[i] * b.superdiagonal[i];
-      lld[i] = b.superdiagonal[i] * b.superdiagonal[i];
-      max_off = std::max(max_off, ld[i]);
-    }
+  Factored f(n);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    f.d[i] = b.diagonal[i] * b.diagonal[i];
+    f.l[i] = b.superdiagonal[i] / b.diagonal[i];
+    f.ld[i] = b.diagonal[i] * b.superdiagonal[i];
+    f.lld[i] = b.superdiagonal[i] * b.superdiagonal[i];
   }
-  const double pivmin = DBL_MIN * std::max(1.0, max_off * max_off);
-  const double gaptol = 0.0;  // keep every entry: we want z_1 even where it is tiny
-  const int ni = static_cast<int>(n), one = 1, wantnc = 0;
-  std::vector<double> z(n), work(4 * n);
-  int isuppz[2];
+  f.d[n - 1] = 0.0;  // the zero pad: L^T L is singular (the c.m. mode)
   s.g.assign(n, 0.0);
   s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
-  for (std::size_t j = 1; j < n; ++j) {
-    const double lambda = s.omega[j] * s.omega[j];
-    int negcnt = 0, twist = 0;
-    double ztz = 0, mingma = 0, nrminv = 0, resid = 0, rqcorr = 0;
-    dlar1v_(&ni, &one, &ni, &lambda, d.data(), l.data(), ld.data(), lld.data(), &pivmin, &gaptol,
-            z.data(), &wantnc, &negcnt, &ztz, &mingma, &twist, isuppz, &nrminv, &resid, &rqcorr,
-            work.data());
-    s.g[j] = std::abs(z[0]) / std::sqrt(ztz);
-  }
+  for (std::size_t j = 1; j < n; ++j) s.g[j] = f.component(s.omega[j] * s.omega[j], 0);
   renormalise(s);
+  return s;
+}
+
+Spectrum wall_spectrum(const Chain& chain, double zeta) {
+  validate(chain);
+  if (!std::isfinite(zeta) || zeta <= 0.0) throw InputError("zeta", "must be positive and finite");
+  const std::size_t n = chain.size();
+  // D' = L'^T L', L' lower bidiagonal: row 0 the wall spring, row i spring i-1:
+  // diagonal d_0 = sqrt(zeta / m_1), d_i = sqrt(k_{i-1} / m_i); subdiagonal e_i = sqrt(k_{i-1} /
+  // m_{i-1}).
+  std::vector<double> diagonal(n), sub(n - 1);
+  diagonal[0] = std::sqrt(zeta / chain.masses[0]);
+  for (std::size_t i = 1; i < n; ++i) {
+    diagonal[i] = std::sqrt(chain.springs[i - 1] / chain.masses[i]);
+    sub[i - 1] = std::sqrt(chain.springs[i - 1] / chain.masses[i - 1]);
+  }
+  Spectrum s;
+  s.solver = "general";
+  s.omega = singular_values_ascending('L', diagonal, sub);
+  // Reversing the particle order turns L'^T L' = U U^T into L D L^T with D_p = d_{n-1-p}^2 and
+  // L_p = e_{n-1-p} / d_{n-1-p}; particle 1 is then the last index.
+  Factored f(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::size_t i = n - 1 - p;
+    f.d[p] = diagonal[i] * diagonal[i];
+    if (p + 1 < n) {
+      f.l[p] = sub[i - 1] / diagonal[i];
+      f.ld[p] = sub[i - 1] * diagonal[i];
+      f.lld[p] = sub[i - 1] * sub[i - 1];
+    }
+  }
+  s.g.resize(n);
+  for (std::size_t j = 0; j < n; ++j) s.g[j] = f.component(s.omega[j] * s.omega[j], n - 1);
+  renormalise(s, 0);
   return s;
 }
 

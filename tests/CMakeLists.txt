@@ -11,6 +11,8 @@ add_executable(restitution_tests
   test_first_return.cpp
   test_hard_wall.cpp
   test_md_crosscheck.cpp
+  test_md.cpp
+  test_soft_wall.cpp
   test_observers.cpp
 )
 target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS})

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
+
+#include "restitution/chain.hpp"
 
 namespace restitution::testing {
 
@@ -14,5 +17,13 @@ namespace restitution::testing {
 
 // Least-squares slope of log(y) against log(x): the fitted order of a power law y ~ x^slope.
 double fitted_power(const std::vector<double>& x, const std::vector<double>& y);
+
+// Independent reference spectrum: cyclic Jacobi on the dense D = M^-1/2 K M^-1/2 (plus a wall
+// spring zeta on particle 1 when zeta > 0) in long double. Ascending eigenvalues and |first
+// components| of the eigenvectors.
+struct Reference {
+  std::vector<long double> lambda, g;
+};
+Reference jacobi_reference(const Chain& chain, double zeta = 0.0);
 
 }  // namespace restitution::testing

@@ -56,7 +56,7 @@ TEST(Csv, ImpactsFileHasUnitsAndOneRowPerImpact) {
   r.impact_times = {0.0, 2.25};
   r.impact_speeds = {1.0, 0.5};
   const auto path = std::filesystem::temp_directory_path() / "restitution_test_impacts.csv";
-  write_impacts_csv(path, r, homogeneous(3, 4.0), 1.0);
+  write_impacts_csv(path, r.impact_times, r.impact_speeds, homogeneous(3, 4.0), 1.0);
   std::ifstream in(path);
   std::string header, row1, row2;
   std::getline(in, header);

@@ -115,15 +115,14 @@ TEST(Observers, FinalModesAndTrajectory) {
   EXPECT_TRUE(near_relative(e[0], r.eta * 33 / 2.0, 1e-13));
   // Paper Fig. 11: E_2^(f) is the largest trapped energy.
   EXPECT_EQ(std::max_element(e.begin() + 1, e.end()) - e.begin(), 1);
-  const auto& traj = *set.trajectory;
-  ASSERT_GT(traj.times().size(), r.contact_time / 0.01);
+  const Trajectory& traj = set.trajectory->trajectory();
+  ASSERT_GT(static_cast<double>(traj.times.size()), r.contact_time / 0.01);
   for (std::size_t i = 0; i < c.size(); ++i)
-    EXPECT_NEAR(traj.positions()[0][i], static_cast<double>(i), 1e-12);
-  for (const auto& x : traj.positions())
-    EXPECT_GT(x[0], -1e-10);  // particle 1 never behind the wall
+    EXPECT_NEAR(traj.positions[0][i], static_cast<double>(i), 1e-12);
+  for (const auto& x : traj.positions) EXPECT_GT(x[0], -1e-10);  // particle 1 never behind the wall
   // After the interaction the c.m. moves at V_after.
-  const auto& last = traj.positions().back();
-  const auto& before = traj.positions()[traj.positions().size() - 2];
+  const auto& last = traj.positions.back();
+  const auto& before = traj.positions[traj.positions.size() - 2];
   const double cm_last = std::accumulate(last.begin(), last.end(), 0.0) / 33.0;
   const double cm_before = std::accumulate(before.begin(), before.end(), 0.0) / 33.0;
   EXPECT_TRUE(near_relative((cm_last - cm_before) / 0.01, r.cm_velocity, 1e-9));

@@ -38,6 +38,12 @@ Chain cushioned(std::size_t n, double ratio);
 Chain random_chain(std::size_t n, std::uint64_t seed, double spread = 0.5,
                    double mass_spread = 0.0);
 
+// Statics of particle 1 against the c.m. frame, without the spectrum (O(n)): the particle
+// displacements u with x = M^{1/2} u = D^+ e_1 in mass-weighted coordinates. So
+//   sqrt(m_1) u_1     = e_1 . D^+ e_1   = sum_{j>=2} g_j^2 / omega_j^2   (compliance; md.hpp)
+//   sum_i m_i u_i^2   = |D^+ e_1|^2     = sum_{j>=2} g_j^2 / omega_j^4   (paper Eq. 20's sum)
+std::vector<double> first_particle_response(const Chain& chain);
+
 // Throws InputError unless n >= 2, springs.size() == n - 1, all m_i, k_i, a positive and finite.
 void validate(const Chain& chain);
 

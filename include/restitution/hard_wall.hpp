@@ -45,6 +45,7 @@ struct HardWallResult {
   std::size_t n = 0;            // number of particles
   double eta = 0;               // K_a / K_b: c.m. kinetic energy after / before (Eq. 1)
   double velocity_ratio = 0;    // e = V_after / v_c = sqrt(eta), the engineering coefficient
+  double inelasticity = 0;      // 1 - eta as E_internal / E_0 at the end: full relative precision
   std::size_t collisions = 0;   // f: impacts of particle 1, the one at t = 0 included
   double contact_time = 0;      // T = t_f - t_1 (t0)
   double energy_error = 0;      // |E_end - E_0| / E_0, E the total energy
@@ -86,7 +87,7 @@ namespace detail {
 HardWallOptions resolved(const HardWallOptions& options, std::size_t n);
 void check_inputs(const Chain& chain, const Spectrum& spectrum, const HardWallOptions& options);
 void finish(HardWallResult& result, const Chain& chain, double velocity, double energy_start,
-            double energy_end, double cm_velocity);
+            double energy_end, double internal_energy, double cm_velocity);
 }  // namespace detail
 
 template <class Real = double, class Observer = NullObserver>
@@ -138,7 +139,7 @@ HardWallResult run_hard_wall(const Chain& chain, const Spectrum& spectrum,
   }
   result.impulse = static_cast<double>(impulse);
   detail::finish(result, chain, opt.velocity, energy_start, state.total_energy(),
-                 state.cm_velocity());
+                 state.internal_energy(), state.cm_velocity());
   observer.on_finish(state, result);
   return result;
 }

@@ -23,14 +23,14 @@ nlohmann::json to_json(const HardWallResult& result);  // scalars only; impacts 
 
 // impacts.csv: p, t_p, dt_p = t_{p+1} - t_p (nan for the last), v_p, and the paper's starred
 // units dt_p* = dt_p / sqrt(m_1 / k_1), v_p* = v_p / v_c.
-void write_impacts_csv(const std::filesystem::path& path, const HardWallResult& result,
-                       const Chain& chain, double velocity);
+void write_impacts_csv(const std::filesystem::path& path, const std::vector<double>& times,
+                       const std::vector<double>& speeds, const Chain& chain, double velocity);
 // mode_energies.csv: p, then E_j for each recorded mode (1-based j in the header).
 void write_mode_energies_csv(const std::filesystem::path& path, const ModeEnergyRecorder& recorder);
 // final_modes.csv: j (1-based), omega_j, g_j, E_j^(f).
 void write_final_modes_csv(const std::filesystem::path& path, const FinalModeRecorder& recorder,
                            const Spectrum& spectrum);
 // trajectory.csv: t, x_1 .. x_n.
-void write_trajectory_csv(const std::filesystem::path& path, const TrajectoryRecorder& recorder);
+void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory);
 
 }  // namespace restitution

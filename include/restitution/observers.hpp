@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "restitution/hard_wall.hpp"
+#include "restitution/md.hpp"
 #include "restitution/modal_state.hpp"
 #include "restitution/spectrum.hpp"
 
@@ -48,6 +49,12 @@ class FinalModeRecorder : public NullObserver {
   std::vector<double> energies_, omega_;
 };
 
+// Positions on a time grid: times()[s] (t0), positions()[s][i] = x_i (a).
+struct Trajectory {
+  std::vector<double> times;
+  std::vector<std::vector<double>> positions;
+};
+
 class TrajectoryRecorder : public NullObserver {
  public:
   // Samples at t = k dt (t0) during contact, then for a tail of max(tail_fraction T, 20 dt)
@@ -56,9 +63,7 @@ class TrajectoryRecorder : public NullObserver {
                      std::size_t max_values = 20'000'000);
   void on_flight(const ModalState<double>& state, double t_begin, double t_end);
 
-  const std::vector<double>& times() const noexcept { return times_; }
-  // positions()[s][i]: x_i at times()[s] (a).
-  const std::vector<std::vector<double>>& positions() const noexcept { return positions_; }
+  const Trajectory& trajectory() const noexcept { return trajectory_; }
 
  private:
   NormalModes modes_;
@@ -66,8 +71,21 @@ class TrajectoryRecorder : public NullObserver {
   double dt_, tail_fraction_;
   std::size_t max_values_;
   std::size_t next_sample_ = 0;
-  std::vector<double> times_;
-  std::vector<std::vector<double>> positions_;
+  Trajectory trajectory_;
+};
+
+// MD positions every `every` steps (md.hpp), with the same size guard.
+class MdTrajectoryRecorder : public MdObserver {
+ public:
+  explicit MdTrajectoryRecorder(std::size_t every, std::size_t max_values = 20'000'000)
+      : every_(every), max_values_(max_values) {}
+  std::size_t sample_every() const override { return every_; }
+  void on_sample(double t, const std::vector<double>& x) override;
+  const Trajectory& trajectory() const noexcept { return trajectory_; }
+
+ private:
+  std::size_t every_, max_values_;
+  Trajectory trajectory_;
 };
 
 // Any subset of the recorders plus an optional per-impact callback (progress display).

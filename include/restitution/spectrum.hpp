@@ -40,6 +40,11 @@ Spectrum closed_form_spectrum(const Chain& chain);
 Spectrum general_spectrum(const Chain& chain);
 Spectrum spectrum(const Chain& chain, SpectrumSolver solver = SpectrumSolver::automatic);
 
+// The chain with particle 1 in a harmonic well H_I = zeta x_1^2 / 2 (paper Sec. V: K' is K with
+// k_0 = zeta): D' = M^-1/2 K' M^-1/2 = L'^T L', L' the n x n lower bidiagonal with the wall
+// spring as its first row. No zero mode; omega'_j ascending, g'_j = e'_j[1] >= 0. Same solvers.
+Spectrum wall_spectrum(const Chain& chain, double zeta);
+
 // Full eigenvectors, O(n^2) memory: only for what needs every particle (trajectories, tests).
 struct NormalModes {
   std::size_t n = 0;

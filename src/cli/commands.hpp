@@ -14,8 +14,7 @@ class Command {
 };
 
 std::unique_ptr<Command> make_hard_command(CLI::App& parent);
-
-// Peak resident memory of this process so far (MB), from getrusage.
-double peak_memory_mb();
+std::unique_ptr<Command> make_md_command(CLI::App& parent);
+std::unique_ptr<Command> make_soft_command(CLI::App& parent);
 
 }  // namespace restitution::cli

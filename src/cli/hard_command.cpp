@@ -1,6 +1,5 @@
 // `restitution hard`: a chain hitting a hard wall, exact normal-mode dynamics (hard_wall.hpp).
 #include <fmt/core.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +13,7 @@
 
 #include "chain_options.hpp"
 #include "commands.hpp"
+#include "output.hpp"
 #include "progress.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
@@ -22,12 +22,6 @@
 #include "restitution/version.hpp"
 
 namespace restitution::cli {
-
-double peak_memory_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
 
 namespace {
 
@@ -159,16 +153,17 @@ class HardCommand : public Command {
     const double dynamics_s = std::chrono::duration<double>(t2 - t1).count();
 
     if (!record_.empty()) {
-      const std::filesystem::path dir(out_);
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
-      if (ec) throw InputError("--out", "cannot create " + out_ + ": " + ec.message());
-      if (want_impacts) write_impacts_csv(dir / "impacts.csv", result, chain, velocity_);
+      const std::filesystem::path dir = record_directory(out_);
+      if (want_impacts) {
+        write_impacts_csv(dir / "impacts.csv", result.impact_times, result.impact_speeds, chain,
+                          velocity_);
+      }
       if (want_modes) {
         write_mode_energies_csv(dir / "mode_energies.csv", *recorders.mode_energies);
         write_final_modes_csv(dir / "final_modes.csv", *recorders.final_modes, spectrum);
       }
-      if (want_traj) write_trajectory_csv(dir / "trajectory.csv", *recorders.trajectory);
+      if (want_traj)
+        write_trajectory_csv(dir / "trajectory.csv", recorders.trajectory->trajectory());
     }
 
     const double per_impact_mode =
@@ -187,11 +182,7 @@ class HardCommand : public Command {
                                                  static_cast<double>(result.collisions)}};
       doc["peak_memory_mb"] = peak_memory_mb();
       doc["version"] = version;
-      doc["units"] = {{"time", "t0 = a/v_c (v_c = 1 by default)"},
-                      {"length", "a"},
-                      {"mass", "m"},
-                      {"velocity", "a/t0"},
-                      {"energy", "m a^2/t0^2"}};
+      doc["units"] = units_json();
       std::puts(doc.dump(2).c_str());
     } else {
       print_summary(chain, spectrum, result, spectrum_s, dynamics_s);

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<std::unique_ptr<cli::Command>> commands;
   commands.push_back(cli::make_hard_command(app));
+  commands.push_back(cli::make_md_command(app));
+  commands.push_back(cli::make_soft_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

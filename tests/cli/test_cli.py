@@ -77,6 +77,24 @@ BAD = [
     (["hard", "--chain", "/no/such/file.json"], "--chain"),
     (["hard", "--bogus"], "--bogus"),
     ([], "subcommand"),
+    (["md", "--wall", "soft"], "--zeta"),
+    (["md", "--zeta", "3"], "--zeta"),
+    (["md", "--wall", "well", "--zeta", "1", "--impact", "located"], "--impact"),
+    (["md", "--integrator", "rk4"], "--integrator"),
+    (["md", "--dt", "0"], "--dt"),
+    (["md", "--dt", "-1"], "--dt"),
+    (["md", "--wall", "glass", "--zeta", "1"], "--wall"),
+    (["md", "--record", "modes"], "--record"),
+    (["md", "--record-dt", "0.1"], "--record-dt"),
+    (["soft"], "--zeta"),
+    (["soft", "--zeta", "0"], "--zeta"),
+    (["soft", "--zeta", "1", "--zeta-scan", "1:2:3"], "--zeta"),
+    (["soft", "--zeta-scan", "2:1:3"], "--zeta-scan"),
+    (["soft", "--zeta-scan", "1:2"], "--zeta-scan"),
+    (["soft", "--zeta-scan", "1:2:0"], "--zeta-scan"),
+    (["soft", "--zeta", "1", "--model", "rubber"], "--model"),
+    (["soft", "--zeta", "1", "--out", "x"], "--out"),
+    (["soft", "--zeta-scan", "1:2:3", "--json"], "--json"),
 ]
 
 
@@ -136,6 +154,60 @@ def test_unequal_masses_from_a_file(tmp_path):
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
     assert 0 < doc["eta"] <= 1 and doc["energy_error"] < 1e-12
+
+
+def test_md_json_and_compare():
+    r = run("md", "--n", "100", "--integrator", "euler-cromer", "--json", "--compare")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    for key in ("eta", "velocity_ratio", "collisions", "energy_drift", "steps", "eta_exact", "eta_difference"):
+        assert key in doc, key
+    assert doc["dt"] == 0.001 and doc["integrator"] == "euler-cromer" and doc["impact_rule"] == "step-end"
+    assert doc["energy_drift"] < 5e-4  # the paper's claim, n = 100
+    assert doc["collisions"] == doc["collisions_exact"] == 87
+    assert abs(doc["eta_difference"]) < 1e-3 and doc["stop_reason"] == "receded"
+
+
+def test_md_soft_wall_agrees_with_the_exact_solver():
+    r = run("md", "--n", "9", "--k", "8", "--wall", "soft", "--zeta", "10", "--json", "--compare")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["wall"] == "soft" and doc["zeta"] == 10
+    assert abs(doc["eta_difference"]) < 1e-6 and doc["collisions"] == doc["collisions_exact"]
+
+
+def test_md_records(tmp_path):
+    r = run("md", "--n", "9", "--k", "8", "--record", "impacts,trajectory", "--record-dt", "0.05",
+            "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    impacts = read_csv(tmp_path / "impacts.csv")
+    assert len(impacts) == 9 and impacts[0][0] == "p"
+    traj = read_csv(tmp_path / "trajectory.csv")
+    assert traj[0][0] == "t[t0]" and len(traj[0]) == 10 and len(traj) > 100
+
+
+def test_soft_json_keys():
+    r = run("soft", "--n", "30", "--zeta", "1e-4", "--json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    for key in ("eta", "eta_perturbative", "eta_asymptotic", "contacts", "contact_time", "energy_error"):
+        assert key in doc, key
+    assert doc["contacts"] == 1 and doc["energy_error"] < 1e-12 and doc["model"] == "one-sided"
+    assert 0 < doc["inelasticity"] < 1e-5
+    r = run("soft", "--preset", "cushioned", "--n", "33", "--zeta", "1e-3", "--model", "well", "--json")
+    doc = json.loads(r.stdout)
+    assert r.returncode == 0 and doc["eta_asymptotic"] is None and doc["half_period"] > 0
+
+
+def test_soft_zeta_scan(tmp_path):
+    r = run("soft", "--n", "20", "--zeta-scan", "1e-4:1e4:9", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    rows = read_csv(tmp_path / "zeta_scan.csv")
+    assert rows[0][0] == "zeta[m/t0^2]" and len(rows) == 10
+    zetas = [float(row[0]) for row in rows[1:]]
+    assert abs(zetas[0] - 1e-4) < 1e-18 and abs(zetas[-1] - 1e4) < 1e-8
+    r = run("soft", "--n", "10", "--zeta-scan", "1:1:1")  # to stdout
+    assert r.returncode == 0 and r.stdout.count("\n") == 2
 
 
 def read_csv(path):

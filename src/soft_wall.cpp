@@ -1,0 +1,254 @@
+#include "restitution/soft_wall.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "restitution/errors.hpp"
+#include "restitution/first_return.hpp"
+#include "restitution/modal_state.hpp"
+#include "restitution/mode_sums.hpp"
+#include "restitution/wall_modes.hpp"
+
+namespace restitution {
+namespace {
+
+// Constants of one basis's oscillating modes (the free c.m. mode is kept apart as Y, V).
+ModeArrays<double> mode_arrays(const std::vector<double>& omega, const std::vector<double>& g,
+                               std::size_t first, double first_mass) {
+  ModeArrays<double> m;
+  const double root_m1 = std::sqrt(first_mass);
+  for (std::size_t j = first; j < omega.size(); ++j) {
+    m.omega.push_back(omega[j]);
+    m.h.push_back(g[j] / root_m1);
+    m.h_omega.push_back(g[j] / root_m1 / omega[j]);
+    m.kick.push_back(0.0);
+  }
+  m.omega_max = m.omega.empty() ? 0.0 : m.omega.back();
+  return m;
+}
+
+// The chain in one of its two harmonic regimes, with the switch between them.
+class PiecewiseState {
+ public:
+  PiecewiseState(const Chain& chain, const Spectrum& free, double zeta, double velocity)
+      : walls_(free, zeta / chain.masses[0]),
+        mass_(chain.total_mass()),
+        free_(mode_arrays(free.omega, free.g, 1, chain.masses[0])),
+        wall_(mode_arrays(walls_.spectrum().omega, walls_.spectrum().g, 0, chain.masses[0])),
+        free_omega_(free.omega) {
+    // Start in contact at t = 0: x = 0, every velocity -v_c, i.e. alpha = 0 and only the free
+    // c.m. mode moving, alpha'_0 = -v_c sqrt(M).
+    const std::size_t n = chain.size();
+    std::vector<double> a(n, 0.0), b(n, 0.0), a_wall, b_wall;
+    b[0] = -velocity * std::sqrt(mass_);
+    walls_.to_wall(a, b, a_wall, b_wall);
+    energy0_ = 0.5 * mass_ * velocity * velocity;
+    enter(true, a_wall, b_wall);
+  }
+
+  bool in_contact() const { return contact_; }
+  std::size_t size() const { return free_omega_.size(); }
+
+  Jet<double> jet(double tau, bool accurate) {
+    const ModeArrays<double>& m = modes();
+    const ModeSums<double> s = accurate ? mode_sums_accurate(m, amp_, tau, phases_, 0, m.size())
+                                        : mode_sums(m, amp_, tau, 0, m.size());
+    return make_jet(s.derivative, tau);
+  }
+
+  const Flight<double>& flight() const { return flight_; }
+
+  // Moves tau ahead (rotation from the accurate phases, as for an impact) and changes basis.
+  void switch_at(double tau) {
+    const ModeArrays<double>& m = modes();
+    double delta = tau - phases_.tau;
+    if (!(std::abs(m.omega_max * delta) <= kick_series_limit)) {
+      mode_sums_accurate(m, amp_, tau, phases_, 0, m.size());
+      delta = 0.0;
+    }
+    rotate_and_kick(m, amp_, phases_, delta, 0.0, 0, m.size());
+    const std::size_t n = size();
+    std::vector<double> a(n), b(n), a_new, b_new;
+    const std::size_t offset = contact_ ? 0 : 1;
+    if (!contact_) {  // the free c.m. mode: alpha_0 = sqrt(M) Y, alpha_0' = sqrt(M) V
+      a[0] = std::sqrt(mass_) * (cm_position_ + cm_velocity_ * tau);
+      b[0] = std::sqrt(mass_) * cm_velocity_;
+    }
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      a[j + offset] = amp_.re[j] / m.omega[j];
+      b[j + offset] = amp_.im[j];
+    }
+    if (contact_) {
+      walls_.to_free(a, b, a_new, b_new);
+    } else {
+      walls_.to_wall(a, b, a_new, b_new);
+    }
+    enter(!contact_, a_new, b_new);
+  }
+
+  double energy() const {
+    long double e = contact_ ? 0.0L : 0.5L * mass_ * cm_velocity_ * cm_velocity_;
+    for (std::size_t j = 0; j < amp_.re.size(); ++j) {
+      e += 0.5L * (static_cast<long double>(amp_.re[j]) * amp_.re[j] +
+                   static_cast<long double>(amp_.im[j]) * amp_.im[j]);
+    }
+    return static_cast<double>(e);
+  }
+  double energy0() const { return energy0_; }
+  double internal_energy() const {  // free phase: all but the c.m. mode
+    long double e = 0;
+    for (std::size_t j = 0; j < amp_.re.size(); ++j) {
+      e += 0.5L * (static_cast<long double>(amp_.re[j]) * amp_.re[j] +
+                   static_cast<long double>(amp_.im[j]) * amp_.im[j]);
+    }
+    return static_cast<double>(e);
+  }
+  double cm_velocity() const { return cm_velocity_; }
+  double entry_speed() const { return flight_.start.dy; }  // -xdot_1 at contact start
+
+ private:
+  WallModes walls_;
+  double mass_;
+  ModeArrays<double> free_, wall_;
+  std::vector<double> free_omega_;
+  bool contact_ = false;
+  Amplitudes<double> amp_;
+  Phases<double> phases_;
+  double cm_position_ = 0, cm_velocity_ = 0, energy0_ = 0;
+  std::array<double, 4> bound_{};
+  Flight<double> flight_;
+
+  const ModeArrays<double>& modes() const { return contact_ ? wall_ : free_; }
+  double sign() const { return contact_ ? -1.0 : 1.0; }  // the searched coordinate y = sign x_1
+
+  Jet<double> make_jet(const std::array<double, 4>& s, double tau) const {
+    Jet<double> j;
+    const double cm = contact_ ? 0.0 : cm_position_ + cm_velocity_ * tau;
+    const double cm_v = contact_ ? 0.0 : cm_velocity_;
+    j.y = sign() * (cm + s[0]);
+    j.dy = sign() * (cm_v + s[1]);
+    j.d2y = sign() * s[2];
+    j.scale0 =
+        contact_ ? bound_[0] : std::abs(cm_position_) + std::abs(cm_velocity_ * tau) + bound_[0];
+    j.scale1 = std::abs(cm_v) + bound_[1];
+    j.scale2 = bound_[2];
+    return j;
+  }
+
+  // Takes positions a and velocities b in the new basis (contact: all wall modes; free: c.m.
+  // first) as the state at a new reference time 0.
+  void enter(bool contact, const std::vector<double>& a, const std::vector<double>& b) {
+    contact_ = contact;
+    const ModeArrays<double>& m = modes();
+    const std::size_t offset = contact ? 0 : 1;
+    if (!contact) {
+      cm_position_ = a[0] / std::sqrt(mass_);
+      cm_velocity_ = b[0] / std::sqrt(mass_);
+    }
+    amp_.re.resize(m.size());
+    amp_.im.resize(m.size());
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      amp_.re[j] = m.omega[j] * a[j + offset];
+      amp_.im[j] = b[j + offset];
+    }
+    phases_.cos.assign(m.size(), 1.0);
+    phases_.sin.assign(m.size(), 0.0);
+    phases_.tau = 0.0;
+    const KickSums<double> s =
+        rotate_and_kick(m, amp_, phases_, 0.0, 0.0, 0, m.size());  // sums, bounds
+    phases_.tau = std::numeric_limits<double>::quiet_NaN();
+    bound_ = s.bound;
+    flight_.start = make_jet(s.derivative, 0.0);
+    flight_.bounds.third = bound_[3];
+    flight_.bounds.tau_end = std::numeric_limits<double>::infinity();
+    if (!contact && cm_velocity_ > 0) {  // free and receding: y_1 >= Y + V tau - B_0
+      const double eps = std::numeric_limits<double>::epsilon() * rounding_band;
+      const double reach = bound_[0] * (1 + eps) + eps * std::abs(cm_position_);
+      flight_.bounds.tau_end = std::max(0.0, (reach - cm_position_) / cm_velocity_);
+    }
+  }
+};
+
+}  // namespace
+
+SoftWallResult run_soft_wall(const Chain& chain, const Spectrum& free,
+                             const SoftWallOptions& options) {
+  validate(chain);
+  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
+  if (!(std::isfinite(options.zeta) && options.zeta > 0))
+    throw InputError("zeta", "must be positive and finite");
+  if (!(std::isfinite(options.velocity) && options.velocity > 0))
+    throw InputError("velocity", "must be positive and finite");
+  const std::size_t max_contacts =
+      options.max_contacts ? options.max_contacts : 100 * chain.size() + 1000;
+  const std::size_t max_passes = options.max_passes ? options.max_passes : 1000000;
+  PiecewiseState state(chain, free, options.zeta, options.velocity);
+  SoftWallResult r;
+  r.n = chain.size();
+  long double time = 0;
+  r.contact_starts.push_back(0.0);
+  r.entry_speeds.push_back(options.velocity);
+  while (true) {
+    const Return<double> next =
+        first_return<double>([&](double t, bool accurate) { return state.jet(t, accurate); },
+                             state.flight().start, state.flight().bounds, max_passes);
+    r.passes += next.passes + 1;  // the searches, and one pass per switch (rotation)
+    r.grazes += next.grazes;
+    if (next.outcome != ReturnOutcome::impact) {
+      r.stop_reason =
+          next.outcome == ReturnOutcome::receded ? StopReason::receded : StopReason::horizon;
+      break;
+    }
+    time += next.tau;
+    const bool leaving = state.in_contact();
+    state.switch_at(next.tau);  // O(n^2): the basis change
+    if (leaving) {
+      r.contact_ends.push_back(static_cast<double>(time));
+    } else {
+      r.contact_starts.push_back(static_cast<double>(time));
+      r.entry_speeds.push_back(state.entry_speed());
+      if (r.contact_starts.size() >= max_contacts) {
+        r.stop_reason = StopReason::max_impacts;
+        break;
+      }
+    }
+  }
+  r.contacts = r.contact_starts.size();
+  r.contact_time = r.contact_ends.empty() ? 0.0 : r.contact_ends.back() - r.contact_starts.front();
+  r.cm_velocity = state.in_contact() ? 0.0 : state.cm_velocity();
+  r.eta = r.cm_velocity * r.cm_velocity / (options.velocity * options.velocity);
+  r.velocity_ratio = r.cm_velocity / options.velocity;
+  r.inelasticity = state.in_contact() ? 1.0 : state.internal_energy() / state.energy0();
+  r.energy_error = std::abs(state.energy() / state.energy0() - 1.0);
+  return r;
+}
+
+WellResult run_harmonic_well(const Chain& chain, const Spectrum& free, double zeta) {
+  validate(chain);
+  if (!(std::isfinite(zeta) && zeta > 0)) throw InputError("zeta", "must be positive and finite");
+  const WallModes walls(free, zeta / chain.masses[0]);
+  const Spectrum& s = walls.spectrum();
+  WellResult r;
+  r.lowest_frequency = s.omega[0];
+  r.half_period = std::numbers::pi / s.omega[0];
+  // v = sum_j c_j^2 cos(phi_j), phi_j = omega'_j t_half; 1 - v = 2 sum c_j^2 sin^2(phi_j / 2) and
+  // 1 + v = 2 sum c_j^2 cos^2(phi_j / 2) carry no cancellation, so 1 - eta = (1 - v)(1 + v) keeps
+  // its digits when it is tiny (zeta -> 0).
+  long double one_minus = 0, one_plus = 0;
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    const long double c2 =
+        static_cast<long double>(walls.overlap(j, 0)) * walls.overlap(j, 0);  // (e'_j . e_cm)^2
+    const long double half = 0.5L * s.omega[j] * r.half_period;
+    one_minus += 2 * c2 * std::sin(half) * std::sin(half);
+    one_plus += 2 * c2 * std::cos(half) * std::cos(half);
+    if (j == 0) r.cm_weight = static_cast<double>(c2);
+  }
+  const long double v = one_plus - 1;  // = sum c_j^2 cos(phi_j), -V/v_c ~ 1 - ...
+  r.velocity_ratio = static_cast<double>(-v);
+  r.eta = static_cast<double>(v * v);
+  r.inelasticity = static_cast<double>(one_minus * one_plus);
+  return r;
+}
+
+}  // namespace restitution

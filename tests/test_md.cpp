@@ -1,0 +1,192 @@
+// The MD module (md.hpp) against the exact engines: the paper's energy claim, fitted orders of
+// convergence for each integrator and impact rule, soft walls, the end-of-contact proof and a
+// plugged-in anharmonic bond.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "restitution/errors.hpp"
+#include "restitution/exact.hpp"
+#include "restitution/md.hpp"
+#include "restitution/soft_wall.hpp"
+#include "support.hpp"
+
+using namespace restitution;
+using restitution::testing::fitted_power;
+using restitution::testing::near_absolute;
+using restitution::testing::near_relative;
+
+namespace {
+
+// |eta_md - eta_exact| over dt halvings from dt0, and the fitted order.
+struct Convergence {
+  std::vector<double> steps, errors;
+  double order = 0;
+};
+
+Convergence convergence(const Chain& c, MdOptions o, double exact, double dt0, int levels) {
+  Convergence out;
+  for (int level = 0; level < levels; ++level) {
+    o.dt = dt0 / std::pow(2.0, level);
+    const MdResult r = run_md(c, o);
+    out.steps.push_back(o.dt);
+    out.errors.push_back(std::abs(r.eta - exact));
+  }
+  out.order = fitted_power(out.steps, out.errors);
+  return out;
+}
+
+std::string describe(const Convergence& c) {
+  std::string s;
+  for (double e : c.errors) s += std::to_string(e) + " ";
+  return s + "order " + std::to_string(c.order);
+}
+
+// FPU-beta spring: V = k r^2 / 2 + beta r^4 / 4.
+struct FpuBond {
+  static constexpr bool linear = false;
+  const double* k;
+  double beta;
+  double tension(std::size_t i, double r) const { return k[i] * r + beta * r * r * r; }
+  double energy(std::size_t i, double r) const {
+    return 0.5 * k[i] * r * r + 0.25 * beta * r * r * r * r;
+  }
+};
+
+}  // namespace
+
+// Paper Sec. II: Euler-Cromer with dt = 0.001 sqrt(m/k) keeps the energy within 0.05% for n = 100.
+TEST(Md, PaperEnergyClaimEulerCromer) {
+  const Chain c = homogeneous(100, 1.0);
+  MdOptions o;
+  o.integrator = Integrator::euler_cromer;
+  const MdResult r = run_md(c, o);
+  EXPECT_EQ(r.dt, 0.001);
+  EXPECT_LT(r.energy_drift, 5e-4);
+  EXPECT_GT(r.energy_drift, 1e-6);  // it is a real, first-order drift (measured 8.2e-5)
+  EXPECT_EQ(r.stop_reason, MdStop::receded);
+  RecordProperty("energy_drift", std::to_string(r.energy_drift));
+}
+
+// Fitted orders with the hard wall: located impacts keep each integrator's order; the paper's
+// step-end reflection is first order with an erratic constant.
+TEST(Md, HardWallConvergenceOrders) {
+  for (const Chain& c :
+       {homogeneous(20, 1.0), cushioned(15, 0.3), random_chain(12, 21, 0.4, 0.5)}) {
+    const double exact = exact_eta(c, WallKind::hard, 0.0, 1.0).eta;
+    // Steps from 4x down to 1/4 of the paper's 0.001 sqrt(m/k): the asymptotic range (coarser,
+    // located Euler-Cromer is still pre-asymptotic on the cushioned chain).
+    MdOptions o;
+    const double dt0 = 4.0 * default_md_step(c, o);
+    o.integrator = Integrator::velocity_verlet;
+    o.impact = ImpactRule::located;
+    const Convergence vv = convergence(c, o, exact, dt0, 5);
+    EXPECT_NEAR(vv.order, 2.0, 0.1) << c.name << " VV located: " << describe(vv);
+    EXPECT_LT(vv.errors.back(), 1e-7) << c.name;  // agreement as dt -> 0
+    o.integrator = Integrator::euler_cromer;
+    const Convergence ec = convergence(c, o, exact, dt0 / 4, 5);
+    EXPECT_NEAR(ec.order, 1.0, 0.1) << c.name << " EC located: " << describe(ec);
+    o.impact = ImpactRule::step_end;
+    const Convergence paper = convergence(c, o, exact, 2 * dt0, 7);
+    EXPECT_GT(paper.order, 0.6) << c.name << " EC step-end: " << describe(paper);
+    EXPECT_LT(paper.order, 1.5) << c.name << " EC step-end: " << describe(paper);
+  }
+}
+
+// Soft walls: Verlet converges to the exact piecewise-normal-mode solution (one-sided) and the
+// exact harmonic well, at second order.
+TEST(Md, SoftWallsConvergeToTheExactSolvers) {
+  struct Case {
+    Chain chain;
+    WallKind wall;
+    double zeta;
+  };
+  for (const Case& k : {Case{homogeneous(9, 8.0), WallKind::soft, 10.0},
+                        Case{cushioned(15, 0.3), WallKind::soft, 2.0},
+                        Case{random_chain(12, 21, 0.4, 0.5), WallKind::soft, 0.5},
+                        Case{homogeneous(20, 1.0), WallKind::soft, 100.0},
+                        Case{homogeneous(5, 1.0), WallKind::well, 0.05},
+                        Case{random_chain(8, 2, 0.5, 0.5), WallKind::well, 0.2}}) {
+    const ExactResult exact = exact_eta(k.chain, k.wall, k.zeta, 1.0);
+    MdOptions o;
+    o.wall = k.wall;
+    o.zeta = k.zeta;
+    const double dt0 = 4.0 * default_md_step(k.chain, o);
+    const Convergence vv = convergence(k.chain, o, exact.eta, dt0, 4);
+    EXPECT_NEAR(vv.order, 2.0, 0.25) << k.chain.name << " zeta " << k.zeta << ": " << describe(vv);
+    EXPECT_LT(vv.errors.back(), 1e-6) << k.chain.name;
+    if (k.wall == WallKind::soft) {
+      o.dt = dt0 / 8;
+      EXPECT_EQ(run_md(k.chain, o).collisions, exact.collisions) << k.chain.name;
+    }
+  }
+}
+
+// The end is proved from the state, soon after the last contact.
+TEST(Md, EndIsReadOffTheState) {
+  const Chain c = cushioned(33, 0.2);
+  const MdResult r = run_md(c, {});
+  EXPECT_EQ(r.stop_reason, MdStop::receded);
+  EXPECT_EQ(r.collisions, 24u);
+  EXPECT_LT(r.end_time, r.contact_time + 20.0);
+  // Giving up early is reported, not hidden.
+  MdOptions short_run;
+  short_run.duration = 5.0;
+  EXPECT_EQ(run_md(c, short_run).stop_reason, MdStop::horizon);
+}
+
+TEST(Md, ComplianceMatchesTheSpectrum) {
+  for (const Chain& c :
+       {homogeneous(2, 3.0), homogeneous(40, 1.0), random_chain(30, 7, 0.8, 0.8)}) {
+    const Spectrum s = general_spectrum(c);
+    long double sum = 0;
+    for (std::size_t j = 1; j < s.size(); ++j) sum += s.g[j] * s.g[j] / (s.omega[j] * s.omega[j]);
+    EXPECT_TRUE(near_relative(first_particle_compliance(c), static_cast<double>(sum), 1e-12))
+        << c.name;
+  }
+  EXPECT_TRUE(
+      near_relative(first_particle_compliance(homogeneous(2, 3.0)), 1.0 / 12.0, 1e-15));  // 1/(4k)
+}
+
+// A new force law is a small evaluator: FPU-beta with beta = 0 is the harmonic chain; with beta > 0
+// Verlet's energy error is O(dt^2).
+TEST(Md, PluggableBond) {
+  const Chain c = homogeneous(16, 1.0);
+  MdOptions o;
+  o.duration = 40.0;  // nonlinear bonds have no end proof: run a fixed time
+  const MdResult harmonic = run_md_with(c, HarmonicBond{c.springs.data()}, o);
+  const MdResult zero_beta = run_md_with(c, FpuBond{c.springs.data(), 0.0}, o);
+  EXPECT_TRUE(near_relative(zero_beta.eta, harmonic.eta, 1e-12));
+  EXPECT_EQ(zero_beta.collisions, harmonic.collisions);
+  EXPECT_EQ(zero_beta.stop_reason, MdStop::horizon);
+  const MdResult fpu = run_md_with(c, FpuBond{c.springs.data(), 2.0}, o);
+  o.dt = default_md_step(c, o) / 2;
+  const MdResult fpu_fine = run_md_with(c, FpuBond{c.springs.data(), 2.0}, o);
+  EXPECT_LT(fpu.energy_drift, 1e-6);
+  EXPECT_NEAR(fpu.energy_drift / fpu_fine.energy_drift, 4.0, 0.8);
+  EXPECT_GT(std::abs(fpu.eta - harmonic.eta), 1e-6);  // the anharmonicity matters
+}
+
+TEST(Md, BadOptionsNameTheField) {
+  const Chain c = homogeneous(5);
+  auto field_of = [&](MdOptions o) {
+    try {
+      resolved(c, o);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  MdOptions o;
+  o.zeta = 1.0;  // hard wall with a zeta
+  EXPECT_EQ(field_of(o), "zeta");
+  o = {};
+  o.wall = WallKind::soft;  // soft without zeta
+  EXPECT_EQ(field_of(o), "zeta");
+  o = {};
+  o.dt = -1.0;
+  EXPECT_EQ(field_of(o), "dt");
+  o = {};
+  o.duration = std::nan("");
+  EXPECT_EQ(field_of(o), "duration");
+}
