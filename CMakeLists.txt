@@ -19,6 +19,7 @@ pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke lapack)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 set(RESTITUTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(RESTITUTION_SANITIZE)
@@ -51,8 +52,8 @@ target_include_directories(restitution_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
 target_compile_options(restitution_core PRIVATE ${RESTITUTION_WARNINGS})
-# The mode loops carry `omp simd` reductions (no OpenMP runtime needed).
-target_compile_options(restitution_core PUBLIC -fopenmp-simd)
+# The mode loops carry `omp simd` reductions and run their blocks on OpenMP threads for large n.
+target_link_libraries(restitution_core PUBLIC OpenMP::OpenMP_CXX)
 target_link_libraries(restitution_core PRIVATE PkgConfig::LAPACKE nlohmann_json::nlohmann_json
                       PUBLIC m mvec)
 

@@ -40,12 +40,18 @@ void init_at_rest(Amplitudes<T>& a, Phases<T>& p, std::size_t count) {
   p.tau = 0;
 }
 
+long double factorial(int k) {
+  long double f = 1;
+  for (int i = 2; i <= k; ++i) f *= i;
+  return f;
+}
+
 }  // namespace
 
 template <class Real>
 ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, double velocity,
-                             std::size_t extended_modes)
-    : omega_(spectrum.omega) {
+                             std::size_t extended_modes, bool fast_path)
+    : omega_(spectrum.omega), fast_(fast_path) {
   const std::size_t internal = spectrum.size() - 1;
   // In long double everything already is wide: no separate head.
   head_ = std::is_same_v<Real, Wide> ? 0 : std::min(extended_modes, internal);
@@ -71,8 +77,67 @@ Jet<Real> ModalState<Real>::make_jet(const std::array<Wide, 4>& sums, Wide tau) 
   return j;
 }
 
+// A model's jet at tau: the Taylor polynomial and its certified remainder. Model B (about the
+// predicted return) where it is as accurate as a pass; for search steps whichever model is
+// nearer, within half the predicted interval of its centre.
+template <class Real>
+bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out) const {
+  const Wide t = tau;
+  const Wide db = t - model_b_.center, da = t - model_a_.center;
+  const Wide radius = model_a_.center;  // tau_B / 2: model A covers [0, tau_B]
+  const Model* m = nullptr;
+  Wide d = 0;
+  if (std::abs(db) <= model_b_reach_ ||
+      (!accurate && std::abs(db) <= std::abs(da) && std::abs(db) <= radius)) {
+    m = &model_b_;
+    d = db;
+  } else if (!accurate && std::abs(da) <= radius) {
+    m = &model_a_;
+    d = da;
+  } else {
+    return false;
+  }
+  constexpr int K = model_order;
+  // Horner in d for the value and the first two derivatives.
+  Wide y = 0, dy = 0, d2y = 0;
+  for (int k = K; k >= 0; --k) y = y * d / (k + 1) + m->coeff[k];
+  for (int k = K; k >= 1; --k) dy = dy * d / k + m->coeff[k];
+  for (int k = K; k >= 2; --k) d2y = d2y * d / (k - 1) + m->coeff[k];
+  const Wide r = std::abs(d);
+  Wide rk = 1;
+  for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
+  out.y = static_cast<Real>(y);
+  out.dy = static_cast<Real>(dy);
+  out.d2y = static_cast<Real>(d2y);
+  out.err2 = static_cast<Real>(top_bound_ * rk / factorial(K - 1));
+  out.err1 = static_cast<Real>(top_bound_ * rk * r / factorial(K));
+  out.err0 = static_cast<Real>(top_bound_ * rk * r * r / factorial(K + 1));
+  // Rounding: the coefficients carry eps * B_k; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
+  const Wide growth = std::exp(static_cast<Wide>(modes_.omega_max) * r);
+  out.scale0 =
+      static_cast<Real>(std::abs(cm_position_) + std::abs(cm_velocity_ * t) + bound_[0] * growth);
+  out.scale1 = static_cast<Real>(std::abs(cm_velocity_) + bound_[1] * growth);
+  out.scale2 = static_cast<Real>(bound_[2] * growth);
+  // A model is only worth its evaluation where its remainder is small against what it certifies;
+  // near a return (y -> 0) only the accurate model B or a real pass decides.
+  if (!accurate &&
+      !(out.err0 <= 0.25 * std::abs(out.y) && out.err1 <= 0.25 * std::abs(out.dy) + out.err0)) {
+    return false;
+  }
+  return true;
+}
+
 template <class Real>
 Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
+  if (fast_ && models_) {
+    Jet<Real> j;
+    if (model_jet(tau, accurate, j)) {
+      last_jet_model_b_ = accurate;
+      return j;
+    }
+  }
+  last_jet_model_b_ = false;
+  ++passes_;
   const std::size_t n = modes_.size();
   if (!accurate) return make_jet(widen<Wide>(mode_sums(modes_, amp_, tau, 0, n).derivative), tau);
   std::array<Wide, 4> sums =
@@ -85,32 +150,102 @@ Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
 }
 
 template <class Real>
+void ModalState<Real>::take_anchor(Real tau_b) {
+  anchor_pass(modes_, anchor_, tau_b, head_, modes_.size());
+  anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
+  anchored_ = true;
+  passes_ += 2;  // two sin/cos per mode
+}
+
+template <class Real>
 Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
   const std::size_t n = modes_.size();
-  // The rotation e^{-i omega_j tau} comes from the phases of the accurate jet at phases_.tau,
-  // times a short series in the small rest delta; if they are stale or delta is not small,
-  // fresh accurate phases are computed at tau itself.
-  Real delta = tau - phases_.tau;
-  if (!(std::abs(modes_.omega_max * delta) <= static_cast<Real>(kick_series_limit))) {
-    jet(tau, true);
-    delta = 0;
+  std::array<Wide, 4> sums{};
+  // The fast path from the second impact on (the first, at tau = 0, predicts nothing).
+  if (fast_ && tau > 0) {
+    // Keep the anchor while this return fell well within model B's reach (the next one will
+    // too, on a plateau); else take a new one at this interval, the prediction for the next.
+    const bool near =
+        anchored_ && models_ &&
+        std::abs(static_cast<Wide>(tau) - static_cast<Wide>(anchor_.tau_b)) <= model_b_reach_ / 2;
+    if (!near) take_anchor(tau);
+    const Real delta = tau - anchor_.tau_b;
+    const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
+    const KickModel<Real> tail = kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n);
+    const KickModel<Wide> head =
+        kick_and_model(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
+                       2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
+    ++passes_;
+    for (int k = 0; k < 4; ++k) {
+      sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];
+      bound_[k] = static_cast<Wide>(tail.bound[k]) + head.bound[k];
+    }
+    top_bound_ = static_cast<Wide>(tail.top_bound) + head.top_bound;
+    tail_bound_ = {static_cast<Wide>(tail.bound[0]), static_cast<Wide>(tail.bound[1])};
+    for (int k = 0; k <= model_order; ++k) {
+      model_a_.coeff[k] = static_cast<Wide>(tail.at_a[k]) + head.at_a[k];
+      model_b_.coeff[k] = static_cast<Wide>(tail.at_b[k]) + head.at_b[k];
+    }
+    models_ = true;
+  } else {
+    // The rotation e^{-i omega_j tau} comes from the phases of the accurate jet at phases_.tau,
+    // times a short series in the small rest delta; if they are stale or delta is not small,
+    // fresh accurate phases are computed at tau itself.
+    Real delta = tau - phases_.tau;
+    if (!(std::abs(modes_.omega_max * delta) <= static_cast<Real>(kick_series_limit))) {
+      jet(tau, true);
+      delta = 0;
+    }
+    const KickSums<Real> tail = rotate_and_kick(modes_, amp_, phases_, delta, speed, head_, n);
+    const KickSums<Wide> head =
+        rotate_and_kick(head_modes_, head_amp_, head_phases_, static_cast<Wide>(delta),
+                        static_cast<Wide>(speed), 0, head_);
+    ++passes_;
+    for (int k = 0; k < 4; ++k) {
+      sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];
+      bound_[k] = static_cast<Wide>(tail.bound[k]) + head.bound[k];
+    }
+    models_ = false;
   }
-  const KickSums<Real> tail = rotate_and_kick(modes_, amp_, phases_, delta, speed, head_, n);
-  const KickSums<Wide> head =
-      rotate_and_kick(head_modes_, head_amp_, head_phases_, static_cast<Wide>(delta),
-                      static_cast<Wide>(speed), 0, head_);
+  return finish_impact(tau, speed, sums);
+}
+
+template <class Real>
+Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
+                                             const std::array<Wide, 4>& sums) {
+  const std::size_t n = modes_.size();
   for (std::size_t j = 0; j < head_; ++j) {  // the fast passes read the head from amp_
     amp_.re[j] = static_cast<Real>(head_amp_.re[j]);
     amp_.im[j] = static_cast<Real>(head_amp_.im[j]);
   }
+  (void)n;
   phases_.tau = std::numeric_limits<Real>::quiet_NaN();  // the reference time moved
   head_phases_.tau = std::numeric_limits<Wide>::quiet_NaN();
   cm_position_ += cm_velocity_ * static_cast<Wide>(tau);
   cm_velocity_ += 2 * first_mass_ * static_cast<Wide>(speed) / total_mass_;
-  std::array<Wide, 4> sums{};
-  for (int k = 0; k < 4; ++k) {
-    sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];
-    bound_[k] = static_cast<Wide>(tail.bound[k]) + head.bound[k];
+  if (models_) {  // centres tau_B / 2 and tau_B of the new flight; the c.m. terms added here
+    const Wide tau_b = static_cast<Wide>(anchor_.tau_b);
+    model_a_.center = tau_b / 2;
+    model_b_.center = tau_b;
+    for (Model* m : {&model_a_, &model_b_}) {
+      m->coeff[0] += cm_position_ + cm_velocity_ * m->center;
+      m->coeff[1] += cm_velocity_;
+    }
+    // Model B stands in for an accurate pass where the remainders of y and of y' (which gives
+    // the impact speed) are below what such a pass actually errs by: one ulp of the double tail's
+    // terms B_0, B_1 (the c.m. and the head are summed in long double and add nothing). The
+    // 512-ulp band of first_return.hpp, or an ulp of the O(n) c.m. terms, would be far looser:
+    // at n = 10^4 that looser reach cost eta 1e-13. The next impact's series also needs
+    // |omega_max delta| <= anchor_series_limit.
+    constexpr int K = model_order;
+    const Wide eps = static_cast<Wide>(std::numeric_limits<Real>::epsilon());
+    Wide reach = static_cast<Wide>(anchor_series_limit) / static_cast<Wide>(modes_.omega_max);
+    if (top_bound_ > 0) {
+      reach = std::min(
+          reach, std::pow(factorial(K + 1) * eps * tail_bound_[0] / top_bound_, 1.0L / (K + 1)));
+      reach = std::min(reach, std::pow(factorial(K) * eps * tail_bound_[1] / top_bound_, 1.0L / K));
+    }
+    model_b_reach_ = reach;
   }
   Flight<Real> f;
   f.start = make_jet(sums, 0);

@@ -30,7 +30,8 @@ namespace restitution {
 template <class Real>
 struct Jet {
   Real y = 0, dy = 0, d2y = 0;              // y_1, y_1', y_1''
-  Real scale0 = 0, scale1 = 0, scale2 = 0;  // sums of |terms| of y, y', y''
+  Real scale0 = 0, scale1 = 0, scale2 = 0;  // sums of |terms| of y, y', y'' (for the rounding band)
+  Real err0 = 0, err1 = 0, err2 = 0;        // further error bounds (a Taylor model's remainder)
 };
 
 enum class ReturnOutcome {
@@ -110,10 +111,11 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
   return inf;
 }
 
-// The search. `jet_at(tau, accurate)` evaluates y_1 and derivatives at tau (one pass over the
-// modes); steps use fast evaluations, and an impact is only declared from an accurate one (whose
-// phases the impulse then reuses, mode_sums.hpp). `start` is the jet just after the impact at
-// tau = 0 (y_1 ~ 0, y_1' = v > 0).
+// The search. `jet_at(tau, accurate)` evaluates y_1 and derivatives at tau: a pass over the
+// modes, or a certified Taylor model (modal_state.hpp) whose remainder comes in the jet's err_k.
+// Steps use fast evaluations, and an impact is only declared from an accurate one (a scalar
+// sin/cos pass or a model as accurate as one). `start` is the jet just after the impact at
+// tau = 0 (y_1 ~ 0, y_1' = v > 0). Return::passes counts evaluations (max_passes caps them).
 template <class Real, class JetAt>
 Return<Real> first_return(JetAt&& jet_at, const Jet<Real>& start, const ReturnBounds<Real>& bounds,
                           std::size_t max_passes) {
@@ -125,7 +127,8 @@ Return<Real> first_return(JetAt&& jet_at, const Jet<Real>& start, const ReturnBo
   bool accurate = true;
   bool in_band = true;  // starts on the wall, leaving
   while (true) {
-    const Real e0 = eps * jet.scale0, e1 = eps * jet.scale1, e2 = eps * jet.scale2;
+    const Real e0 = eps * jet.scale0 + jet.err0, e1 = eps * jet.scale1 + jet.err1,
+               e2 = eps * jet.scale2 + jet.err2;
     Real floor_level;  // the step certifies y_1 > -floor_level
     if (jet.y <= 2 * e0) {
       // Within rounding of the wall: an impact if the local quadratic y + y' d + y'' d^2/2

@@ -28,10 +28,11 @@ struct HardWallOptions {
   double velocity = 1.0;        // v_c > 0: initial speed of every particle towards the wall (a/t0).
   std::size_t max_impacts = 0;  // stop after this many impacts; 0: automatic, 100 n + 1000.
   std::size_t max_passes = 0;   // per return search; 0: automatic, 10^6 evaluations.
-  std::size_t extended_modes =
-      ModalState<double>::default_extended_modes;  // lowest internal
-                                                   // modes carried in long double with the c.m.
-                                                   // (modal_state.hpp)
+  // The lowest internal modes carried in long double with the c.m. (modal_state.hpp).
+  std::size_t extended_modes = ModalState<double>::default_extended_modes;
+  // Anchored phases and Taylor models: one pass per plateau impact (modal_state.hpp); false: the
+  // reference search, ~6 passes per impact. Both give the same eta to ~1e-14.
+  bool fast_path = true;
 };
 
 enum class StopReason {
@@ -96,7 +97,7 @@ HardWallResult run_hard_wall(const Chain& chain, const Spectrum& spectrum,
                              Observer&& observer = Observer{}) {
   detail::check_inputs(chain, spectrum, options);
   const HardWallOptions opt = detail::resolved(options, chain.size());
-  ModalState<Real> state(chain, spectrum, opt.velocity, opt.extended_modes);
+  ModalState<Real> state(chain, spectrum, opt.velocity, opt.extended_modes, opt.fast_path);
   const double energy_start = state.total_energy();
   HardWallResult result;
   observer.on_start(state);
@@ -109,7 +110,6 @@ HardWallResult run_hard_wall(const Chain& chain, const Spectrum& spectrum,
     const Flight<Real> flight = state.impact(tau, speed);
     time += tau;
     impulse += two_m1 * speed;
-    ++result.passes;
     result.impact_times.push_back(static_cast<double>(time));
     result.impact_speeds.push_back(static_cast<double>(speed));
     const ImpactEvent event{result.impact_times.size(), static_cast<double>(time),
@@ -119,7 +119,6 @@ HardWallResult run_hard_wall(const Chain& chain, const Spectrum& spectrum,
     const Return<Real> next =
         first_return<Real>([&](Real t, bool accurate) { return state.jet(t, accurate); },
                            flight.start, flight.bounds, opt.max_passes);
-    result.passes += next.passes;
     result.grazes += next.grazes;
     const bool hit = next.outcome == ReturnOutcome::impact;
     observer.on_flight(
@@ -138,6 +137,7 @@ HardWallResult run_hard_wall(const Chain& chain, const Spectrum& spectrum,
     speed = next.speed;
   }
   result.impulse = static_cast<double>(impulse);
+  result.passes = state.passes();
   detail::finish(result, chain, opt.velocity, energy_start, state.total_energy(),
                  state.internal_energy(), state.cm_velocity());
   observer.on_finish(state, result);

@@ -9,6 +9,16 @@
 // the mass-weighted amplitudes at the reference time t_p (the last impact), so the energy in mode
 // j is E_j = |C_j|^2 / 2 (Eq. 7; equal masses m: (m/2)|C_j|^2 in the paper's normalisation) and
 // E_1 = M V^2 / 2. Particle 1's coordinate y_1 needs only g_j = e_j[1] (mode_sums.hpp).
+//
+// The fast path (on by default). Between impacts of a plateau (paper Sec. III: dt_p ~ lambda) the
+// next return is near the last interval tau_B. The state keeps "anchor" phases e^{-i omega_j
+// tau_B} and e^{-i omega_j tau_B / 2}; the impulse at tau_B + delta then needs no sin/cos, and
+// the same pass yields Taylor models of y_1 of degree K = 8 about tau_B / 2 and tau_B, with the
+// remainder bound B_{K+1} r^{K+1} / (K+1)!, B_{K+1} = sum_j h_j |C_j| omega_j^K. The search
+// (first_return.hpp) runs on the models, their remainders in the jets' err_k, so a plateau
+// impact costs one pass over the modes. Where a model does not reach (first and last impacts,
+// irregular chains), jets fall back to real passes, and a new anchor is taken at the new
+// interval. Models serve an "accurate" jet only where their remainder is below rounding.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -33,16 +43,18 @@ class ModalState {
   // 1 at x = 0 (so the first impact is at t = 0 with speed `velocity`). The c.m. and the lowest
   // `extended_modes` internal modes are carried in long double (see below).
   ModalState(const Chain& chain, const Spectrum& spectrum, double velocity,
-             std::size_t extended_modes = default_extended_modes);
+             std::size_t extended_modes = default_extended_modes, bool fast_path = true);
 
-  // y_1 and derivatives tau after the reference time (one pass). `accurate`: scalar sin/cos,
-  // phases kept for the next impact (mode_sums.hpp); otherwise the fast vectorised pass.
+  // y_1 and derivatives tau after the reference time: a Taylor model where one reaches (fast
+  // path), else one pass. `accurate`: as good as scalar sin/cos, with phases kept for the next
+  // impact; otherwise a fast vectorised pass or a looser model.
   Jet<Real> jet(Real tau, bool accurate = false);
 
   // Advances the reference time by tau and applies the wall's impulse at speed v (Eq. 11):
   // C_j <- C_j e^{-i omega_j tau} + 2 i sqrt(m_1) g_j v, Y <- Y + V tau, V <- V + 2 m_1 v / M.
   Flight<Real> impact(Real tau, Real speed);
 
+  std::size_t passes() const noexcept { return passes_; }  // passes over all modes so far
   std::size_t size() const noexcept { return omega_.size(); }
   const std::vector<double>& omega() const noexcept { return omega_; }  // omega_j, j = 0 is c.m.
   double cm_position() const noexcept { return static_cast<double>(cm_position_); }  // Y (a)
@@ -63,19 +75,40 @@ class ModalState {
 
  private:
   using Wide = long double;
+  struct Model {  // y_1(center + d) = sum_k coeff[k] d^k / k! + remainder
+    Wide center = 0;
+    std::array<Wide, model_order + 1> coeff{};
+  };
+
   std::vector<double> omega_;
   ModeArrays<Real> modes_;  // every internal mode: fast passes, and the tail
   Amplitudes<Real> amp_;    // every internal amplitude; the head entries mirror head_amp_
-  Phases<Real> phases_;     // tail phases from the last accurate jet; tau = NaN when stale
+  Phases<Real> phases_;     // tail phases from the last accurate pass; tau = NaN when stale
   std::size_t head_ = 0;    // internal modes [0, head_) are carried in Wide
   ModeArrays<Wide> head_modes_;
   Amplitudes<Wide> head_amp_;
   Phases<Wide> head_phases_;
   Wide cm_position_ = 0, cm_velocity_ = 0;
   Wide total_mass_ = 0, first_mass_ = 0;
-  std::array<Wide, 4> bound_{};  // B_k of the current amplitudes (mode_sums.hpp)
+  std::array<Wide, 4> bound_{};  // B_0..B_3 of the current amplitudes (mode_sums.hpp)
+  std::size_t passes_ = 0;
+
+  // The fast path.
+  bool fast_ = true;
+  bool anchored_ = false;     // anchor phases valid for tau_B
+  Anchor<Real> anchor_;       // tail
+  Anchor<Wide> head_anchor_;  // head
+  bool models_ = false;       // the models describe the current flight
+  Model model_a_, model_b_;
+  Wide top_bound_ = 0;                // B_{K+1} of the current amplitudes
+  std::array<Wide, 2> tail_bound_{};  // B_0, B_1 of the double tail alone (its rounding scale)
+  Wide model_b_reach_ = 0;            // |d| within which model B is as accurate as a pass
+  bool last_jet_model_b_ = false;     // the last accurate jet came from model B (no fresh phases)
 
   Jet<Real> make_jet(const std::array<Wide, 4>& sums, Wide tau) const;
+  bool model_jet(Real tau, bool accurate, Jet<Real>& out) const;
+  void take_anchor(Real tau_b);
+  Flight<Real> finish_impact(Real tau, Real speed, const std::array<Wide, 4>& sums);
 };
 
 extern template class ModalState<double>;

@@ -11,18 +11,25 @@
 // The wall's impulse at speed v (Eq. 11): C_j <- C_j e^{-i omega_j tau} + i v b_j, b_j = 2
 // sqrt(m_1) g_j.
 //
-// Three passes:
+// The passes:
 //   mode_sums           search steps; for double, vectorised libmvec sin/cos (<= 4 ulp)
 //   mode_sums_accurate  the jet at an impact; scalar sin/cos (<= 1 ulp), phases kept
 //   rotate_and_kick     the impulse; rotates by the kept phases times e^{-i omega_j delta} for
-//                       the small remaining delta, summed as a Taylor series: no transcendental.
+//                       the small remaining delta, summed as a Taylor series: no transcendental
+//   anchor_pass         phases at tau_A = tau_B / 2 and tau_B, a predicted return (scalar sin/cos)
+//   kick_and_model      the fast path's one pass per impact: the impulse at tau_B + delta from
+//                       the anchor phases and, in the same loop, the Taylor coefficients y^(k)
+//                       of the next flight at tau_A and tau_B (k = 0..model_order) with the bound
+//                       B_{K+1} >= |y^(K+1)| that makes them certified models (first_return.hpp)
 // Only accurate phases enter the dynamics, so the 4-ulp search never degrades eta: measured at
 // n = 1000, eta from libmvec rotations was off by 1.4e-11, from accurate ones by 4e-13.
 //
 // Summation order is fixed: blocks of `mode_block` modes, each summed in order (SIMD lanes for
-// double), block sums combined pairwise. So results are bit-identical from run to run, and the
-// rounding error of each sum is at most ~(mode_block + log2(blocks) + sin/cos ulps) eps *
-// sum|terms|, inside the band that first_return.hpp allows for.
+// double), block sums combined pairwise. Blocks run on OpenMP threads for large n, but neither a
+// block's sum nor the pairwise combination depends on which thread ran what, so results are
+// bit-identical for any thread count; the rounding error of each sum is at most
+// ~(mode_block + log2(blocks) + sin/cos ulps) eps * sum|terms|, inside the band that
+// first_return.hpp allows for.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,6 +39,8 @@
 namespace restitution {
 
 inline constexpr std::size_t mode_block = 256;
+// Passes over at least this many blocks (8192 modes) run their blocks on OpenMP threads.
+inline constexpr std::size_t parallel_blocks = 32;
 
 template <class Real>
 struct ModeArrays {           // constants of the internal modes j >= 2 (index 0 is mode 2)
@@ -86,13 +95,31 @@ inline std::size_t mode_blocks(std::size_t begin, std::size_t end) {
   return (end - begin + mode_block - 1) / mode_block;
 }
 
+// The sum over the blocks of [begin, end) of body(first, last) -> std::array, in a fixed order.
+template <class Part, class Body>
+Part block_sum(std::size_t begin, std::size_t end, const Body& body) {
+  const std::size_t blocks = mode_blocks(begin, end);
+  std::vector<Part> parts(blocks);
+  const auto run = [&](std::size_t b) {
+    const std::size_t first = begin + b * mode_block;
+    parts[b] = body(first, std::min(end, first + mode_block));
+  };
+  if (blocks >= parallel_blocks) {  // (an OpenMP `if` clause would still cost a fork per pass)
+#pragma omp parallel for schedule(static)
+    for (std::size_t b = 0; b < blocks; ++b) run(b);
+  } else {
+    for (std::size_t b = 0; b < blocks; ++b) run(b);
+  }
+  return pairwise_sum(parts.data(), parts.size());
+}
+
 // e^{-i x} for |x| <= kick_series_limit: cos x = 1 - x^2/2 + x^4/24 - x^6/720, sin x = x -
 // x^3/6 + x^5/120 - x^7/5040; truncation below x^8/8! = 2.5e-21.
 template <class Real>
 inline void small_angle(Real x, Real& cs, Real& sn) {
   const Real x2 = x * x;
-  cs = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
-  sn = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
+  cs = 1 - x2 * Real(1.0L / 2) * (1 - x2 * Real(1.0L / 12) * (1 - x2 * Real(1.0L / 30)));
+  sn = x * (1 - x2 * Real(1.0L / 6) * (1 - x2 * Real(1.0L / 20) * (1 - x2 * Real(1.0L / 42))));
 }
 
 // The jet sums at tau over the modes [begin, end). With keep_phases the phases are stored for
@@ -100,21 +127,29 @@ inline void small_angle(Real x, Real& cs, Real& sn) {
 template <bool keep_phases, class Real>
 ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c, Real tau,
                         Phases<Real>* phases, std::size_t begin, std::size_t end) {
-  const Real* __restrict w = modes.omega.data();
-  const Real* __restrict h = modes.h.data();
-  const Real* __restrict hw = modes.h_omega.data();
-  const Real* __restrict cr = c.re.data();
-  const Real* __restrict ci = c.im.data();
-  std::vector<std::array<Real, 4>> parts(mode_blocks(begin, end));
-  for (std::size_t b = 0; b < parts.size(); ++b) {
-    const std::size_t first = begin + b * mode_block, last = std::min(end, first + mode_block);
+  const Real* const w_ = modes.omega.data();
+  const Real* const h_ = modes.h.data();
+  const Real* const hw_ = modes.h_omega.data();
+  const Real* const cr_ = c.re.data();
+  const Real* const ci_ = c.im.data();
+  Real* const pc_ = keep_phases ? phases->cos.data() : nullptr;
+  Real* const ps_ = keep_phases ? phases->sin.data() : nullptr;
+  const auto body = [=](std::size_t first, std::size_t last) {
+    // Local restrict copies: through the closure gcc would reload every pointer after a store.
+    const Real* __restrict w = w_;
+    const Real* __restrict h = h_;
+    const Real* __restrict hw = hw_;
+    const Real* __restrict cr = cr_;
+    const Real* __restrict ci = ci_;
+    Real* __restrict pc = pc_;
+    Real* __restrict ps = ps_;
     Real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
 #pragma omp simd reduction(+ : s0, s1, s2, s3)
     for (std::size_t j = first; j < last; ++j) {
       const Real sn = std::sin(w[j] * tau), cs = std::cos(w[j] * tau);
       if constexpr (keep_phases) {
-        phases->cos[j] = cs;
-        phases->sin[j] = sn;
+        pc[j] = cs;
+        ps[j] = sn;
       }
       const Real re = cr[j] * cs + ci[j] * sn, im = ci[j] * cs - cr[j] * sn;
       const Real how = h[j] * w[j];
@@ -123,9 +158,9 @@ ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c
       s2 -= how * re;
       s3 -= how * w[j] * im;
     }
-    parts[b] = {s0, s1, s2, s3};
-  }
-  return ModeSums<Real>{pairwise_sum(parts.data(), parts.size())};
+    return std::array<Real, 4>{s0, s1, s2, s3};
+  };
+  return ModeSums<Real>{block_sum<std::array<Real, 4>>(begin, end, body)};
 }
 
 // The fast pass (search steps): for double, vectorised libmvec sin/cos (mode_sums_simd.cpp).
@@ -153,17 +188,23 @@ template <class Real>
 KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
                                const Phases<Real>& phases, Real delta, Real speed,
                                std::size_t begin, std::size_t end) {
-  const Real* __restrict w = modes.omega.data();
-  const Real* __restrict h = modes.h.data();
-  const Real* __restrict hw = modes.h_omega.data();
-  const Real* __restrict kick = modes.kick.data();
-  const Real* __restrict pc = phases.cos.data();
-  const Real* __restrict ps = phases.sin.data();
-  Real* __restrict cr = c.re.data();
-  Real* __restrict ci = c.im.data();
-  std::vector<std::array<Real, 9>> parts(mode_blocks(begin, end));
-  for (std::size_t b = 0; b < parts.size(); ++b) {
-    const std::size_t first = begin + b * mode_block, last = std::min(end, first + mode_block);
+  const Real* const w_ = modes.omega.data();
+  const Real* const h_ = modes.h.data();
+  const Real* const hw_ = modes.h_omega.data();
+  const Real* const kick_ = modes.kick.data();
+  const Real* const pc_ = phases.cos.data();
+  const Real* const ps_ = phases.sin.data();
+  Real* const cr_ = c.re.data();
+  Real* const ci_ = c.im.data();
+  const auto body = [=](std::size_t first, std::size_t last) {
+    const Real* __restrict w = w_;
+    const Real* __restrict h = h_;
+    const Real* __restrict hw = hw_;
+    const Real* __restrict kick = kick_;
+    const Real* __restrict pc = pc_;
+    const Real* __restrict ps = ps_;
+    Real* __restrict cr = cr_;
+    Real* __restrict ci = ci_;
     Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0, e = 0;
 #pragma omp simd reduction(+ : s0, s1, s2, s3, b0, b1, b2, b3, e)
     for (std::size_t j = first; j < last; ++j) {
@@ -188,9 +229,9 @@ KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& 
       b3 += how * w[j] * mag;
       e += mag2 / 2;
     }
-    parts[b] = {s0, s1, s2, s3, b0, b1, b2, b3, e};
-  }
-  const std::array<Real, 9> total = pairwise_sum(parts.data(), parts.size());
+    return std::array<Real, 9>{s0, s1, s2, s3, b0, b1, b2, b3, e};
+  };
+  const std::array<Real, 9> total = block_sum<std::array<Real, 9>>(begin, end, body);
   KickSums<Real> out;
   for (int k = 0; k < 4; ++k) {
     out.derivative[k] = total[k];
@@ -200,13 +241,216 @@ KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   return out;
 }
 
-// The double fast pass and kick are instantiated in mode_sums_simd.cpp, with vector sin/cos.
+// ---- the fast path ----
+
+inline constexpr int model_order = 8;  // Taylor models of degree K = 8
+// Largest |omega_max delta| for kick_and_model's series for e^{-i omega delta}: degree 9,
+// truncation below x^10/10! = 2.7e-20.
+inline constexpr double anchor_series_limit = 0.05;
+
+template <class Real>
+struct Anchor {  // phases at tau_A = tau_B / 2 and at tau_B
+  std::vector<Real> a_cos, a_sin, b_cos, b_sin;
+  // The B phases to twice working precision (b + b_lo): one anchor serves many impacts, so its
+  // rounding would otherwise add up coherently, impact after impact (measured: eta off by
+  // ~1e-13 at n = 10^4).
+  std::vector<Real> b_cos_lo, b_sin_lo;
+  Real tau_b = 0;
+};
+
+template <class Real>
+struct KickModel {
+  std::array<Real, 4> derivative{};  // internal parts of y, y', y'', y''' at tau = 0 (new state)
+  std::array<Real, 4> bound{};       // B_0..B_3 as in KickSums
+  Real top_bound = 0;                // B_{K+1} = sum_j h_j |C_j| omega_j^K >= |y^(K+1)|
+  std::array<Real, model_order + 1> at_a{}, at_b{};  // internal y^(k)(tau_A), y^(k)(tau_B)
+  Real energy = 0;
+};
+
+// (Multiplications by reciprocal constants: a division by a constant is a real division.)
+template <class Real>
+inline void series_angle(Real x, Real& cs, Real& sn) {  // e^{-i x}, |x| <= anchor_series_limit
+  const Real x2 = x * x;
+  cs = 1 - x2 * Real(1.0L / 2) *
+               (1 - x2 * Real(1.0L / 12) * (1 - x2 * Real(1.0L / 30) * (1 - x2 * Real(1.0L / 56))));
+  sn = x * (1 - x2 * Real(1.0L / 6) *
+                    (1 - x2 * Real(1.0L / 20) *
+                             (1 - x2 * Real(1.0L / 42) * (1 - x2 * Real(1.0L / 72)))));
+}
+
+// Phases at tau_b / 2 and tau_b over [begin, end), scalar sin/cos in long double (instantiated
+// in ordinary translation units, like mode_sums_accurate); the B phases split into hi + lo.
+template <class Real>
+void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b, std::size_t begin,
+                 std::size_t end) {
+  using Low = Real;
+  const std::size_t n = modes.size();
+  anchor.a_cos.resize(n);
+  anchor.a_sin.resize(n);
+  anchor.b_cos.resize(n);
+  anchor.b_sin.resize(n);
+  anchor.b_cos_lo.resize(n);
+  anchor.b_sin_lo.resize(n);
+  anchor.tau_b = tau_b;
+  const Real* w = modes.omega.data();
+  Low* ac = anchor.a_cos.data();
+  Low* as = anchor.a_sin.data();
+  Real* bc = anchor.b_cos.data();
+  Real* bs = anchor.b_sin.data();
+  Low* bcl = anchor.b_cos_lo.data();
+  Low* bsl = anchor.b_sin_lo.data();
+  const long double tb = tau_b, ta = tb / 2;
+  block_sum<std::array<Real, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
+    for (std::size_t j = first; j < last; ++j) {
+      const long double wj = w[j];
+      ac[j] = static_cast<Low>(std::cos(wj * ta));
+      as[j] = static_cast<Low>(std::sin(wj * ta));
+      const long double c = std::cos(wj * tb), s = std::sin(wj * tb);
+      bc[j] = static_cast<Real>(c);
+      bs[j] = static_cast<Real>(s);
+      bcl[j] = static_cast<Low>(c - static_cast<long double>(bc[j]));
+      bsl[j] = static_cast<Low>(s - static_cast<long double>(bs[j]));
+    }
+    return std::array<Real, 1>{};
+  });
+}
+
+// C_j <- C_j e^{-i omega_j (tau_B + delta)} + i speed kick_j, and the next flight's models.
+// `kick_per_h` = 2 m_1 speed: kick_j = 2 sqrt(m_1) g_j = 2 m_1 h_j, so no kick array is read.
+// With u = (h/omega) C e^{-i omega tau_c} = a + i b, the k-th derivative at tau_c is
+// Re[u (-i omega)^k] = s_k omega^k (a for even k, b for odd k), s_k = +, +, -, -, +, +, ...
+template <class Real>
+KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
+                               const Anchor<Real>& anchor, Real delta, Real kick_per_h,
+                               std::size_t begin, std::size_t end) {
+  using Low = Real;
+  constexpr int K = model_order;
+  constexpr int N = 4 + 4 + 1 + 2 * (K + 1) + 1;  // sums at 0, B_0..B_3, B_{K+1}, models, energy
+  const Real* const w_ = modes.omega.data();
+  const Real* const h_ = modes.h.data();
+  const Real* const hw_ = modes.h_omega.data();
+  const Low* const ac_ = anchor.a_cos.data();
+  const Low* const as_ = anchor.a_sin.data();
+  const Real* const bc_ = anchor.b_cos.data();
+  const Real* const bs_ = anchor.b_sin.data();
+  const Low* const bcl_ = anchor.b_cos_lo.data();
+  const Low* const bsl_ = anchor.b_sin_lo.data();
+  Real* const cr_ = c.re.data();
+  Real* const ci_ = c.im.data();
+  const auto body = [=](std::size_t first, std::size_t last) {
+    const Real* __restrict w = w_;
+    const Real* __restrict h = h_;
+    const Real* __restrict hw = hw_;
+    const Low* __restrict ac = ac_;
+    const Low* __restrict as = as_;
+    const Real* __restrict bc = bc_;
+    const Real* __restrict bs = bs_;
+    const Low* __restrict bcl = bcl_;
+    const Low* __restrict bsl = bsl_;
+    Real* __restrict cr = cr_;
+    Real* __restrict ci = ci_;
+    // Two loops over the block (it stays in L1): the impulse with its sums and bounds, then the
+    // models. One loop would carry 28 accumulators and spill registers.
+    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0, top = 0, e = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3, b0, b1, b2, b3, top, e)
+    for (std::size_t j = first; j < last; ++j) {
+      Real dc, ds;
+      series_angle(w[j] * delta, dc, ds);
+      // e^{-i omega (tau_B + delta)} = (b + b_lo) e^{-i omega delta}, the lo part added last.
+      const Real cl = bcl[j], sl = bsl[j];
+      const Real cs = (bc[j] * dc - bs[j] * ds) + (cl * dc - sl * ds);
+      const Real sn = (bs[j] * dc + bc[j] * ds) + (sl * dc + cl * ds);
+      const Real re = cr[j] * cs + ci[j] * sn;
+      const Real im = ci[j] * cs - cr[j] * sn + kick_per_h * h[j];
+      cr[j] = re;
+      ci[j] = im;
+      const Real wj = w[j];
+      const Real how = h[j] * wj;
+      const Real mag2 = re * re + im * im;
+      // The bounds need only an upper bound of |C_j|: hypot(a, b) <= max + (sqrt 2 - 1) min,
+      // within 8%, where a vector square root would cost a fifth of the whole pass.
+      const Real ar = std::abs(re), ai = std::abs(im);
+      const Real mag = std::max(ar, ai) + Real(0.41421356237309515) * std::min(ar, ai);
+      s0 += hw[j] * re;
+      s1 += h[j] * im;
+      s2 -= how * re;
+      s3 -= how * wj * im;
+      b0 += hw[j] * mag;
+      b1 += h[j] * mag;
+      b2 += how * mag;
+      b3 += how * wj * mag;
+      const Real w2 = wj * wj, w4 = w2 * w2;
+      top += how * w4 * w2 * w2 * mag;  // h omega^8 |C|
+      e += mag2 * Real(0.5);
+    }
+    // The new amplitudes rotated to tau_A and tau_B; p runs through h omega^(k-1).
+    Real ma0 = 0, ma1 = 0, ma2 = 0, ma3 = 0, ma4 = 0, ma5 = 0, ma6 = 0, ma7 = 0, ma8 = 0;
+    Real mb0 = 0, mb1 = 0, mb2 = 0, mb3 = 0, mb4 = 0, mb5 = 0, mb6 = 0, mb7 = 0, mb8 = 0;
+#pragma omp simd reduction(+ : ma0, ma1, ma2, ma3, ma4, ma5, ma6, ma7, ma8, mb0, mb1, mb2, mb3, \
+                               mb4, mb5, mb6, mb7, mb8)
+    for (std::size_t j = first; j < last; ++j) {
+      const Real re = cr[j], im = ci[j], wj = w[j];
+      const Real ca = ac[j], sa = as[j], cl = bcl[j], sl = bsl[j];
+      const Real ra = re * ca + im * sa, ia = im * ca - re * sa;
+      const Real rb = (re * bc[j] + im * bs[j]) + (re * cl + im * sl);
+      const Real ib = (im * bc[j] - re * bs[j]) + (im * cl - re * sl);
+      Real p = hw[j];
+      ma0 += p * ra;
+      mb0 += p * rb;
+      p *= wj;
+      ma1 += p * ia;
+      mb1 += p * ib;
+      p *= wj;
+      ma2 += p * ra;
+      mb2 += p * rb;
+      p *= wj;
+      ma3 += p * ia;
+      mb3 += p * ib;
+      p *= wj;
+      ma4 += p * ra;
+      mb4 += p * rb;
+      p *= wj;
+      ma5 += p * ia;
+      mb5 += p * ib;
+      p *= wj;
+      ma6 += p * ra;
+      mb6 += p * rb;
+      p *= wj;
+      ma7 += p * ia;
+      mb7 += p * ib;
+      p *= wj;
+      ma8 += p * ra;
+      mb8 += p * rb;
+    }
+    return std::array<Real, N>{s0,  s1,  s2,  s3,  b0,  b1,  b2,  b3,  top, ma0, ma1, ma2, ma3, ma4,
+                               ma5, ma6, ma7, ma8, mb0, mb1, mb2, mb3, mb4, mb5, mb6, mb7, mb8, e};
+  };
+  const std::array<Real, N> t = block_sum<std::array<Real, N>>(begin, end, body);
+  KickModel<Real> out;
+  for (int k = 0; k < 4; ++k) {
+    out.derivative[k] = t[k];
+    out.bound[k] = t[4 + k];
+  }
+  out.top_bound = t[8];
+  for (int k = 0; k <= K; ++k) {
+    const Real sign = (k % 4 == 0 || k % 4 == 1) ? Real(1) : Real(-1);
+    out.at_a[k] = sign * t[9 + k];
+    out.at_b[k] = sign * t[9 + K + 1 + k];
+  }
+  out.energy = t[N - 1];
+  return out;
+}
+
+// The double fast pass, kick and fused kick are instantiated in mode_sums_simd.cpp.
 #ifndef RESTITUTION_GENERIC_SUMS  // (defined only by experiments comparing the two paths)
 extern template ModeSums<double> jet_sums<false, double>(const ModeArrays<double>&,
                                                          const Amplitudes<double>&, double,
                                                          Phases<double>*, std::size_t, std::size_t);
 extern template KickSums<double> rotate_and_kick<double>(const ModeArrays<double>&,
                                                          Amplitudes<double>&, const Phases<double>&,
+                                                         double, double, std::size_t, std::size_t);
+extern template KickModel<double> kick_and_model<double>(const ModeArrays<double>&,
+                                                         Amplitudes<double>&, const Anchor<double>&,
                                                          double, double, std::size_t, std::size_t);
 #endif
 
