@@ -76,6 +76,7 @@ add_executable(restitution
   src/cli/hard_command.cpp
   src/cli/md_command.cpp
   src/cli/soft_command.cpp
+  src/cli/spectrum_command.cpp
 )
 target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_ARCH_FLAGS})
 target_link_libraries(restitution PRIVATE restitution::core CLI11::CLI11 fmt::fmt

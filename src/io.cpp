@@ -109,6 +109,7 @@ nlohmann::json to_json(const HardWallResult& r) {
           {"kappa", r.kappa},
           {"grazes", r.grazes},
           {"passes", r.passes},
+          {"evaluations", r.evaluations},
           {"stop_reason", to_string(r.stop_reason)}};
 }
 

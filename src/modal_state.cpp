@@ -54,6 +54,8 @@ ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, doubl
     : omega_(spectrum.omega), fast_(fast_path) {
   const std::size_t internal = spectrum.size() - 1;
   // In long double everything already is wide: no separate head.
+  if (extended_modes == automatic_extended_modes)
+    extended_modes = default_extended_modes(spectrum.size());
   head_ = std::is_same_v<Real, Wide> ? 0 : std::min(extended_modes, internal);
   init_modes(modes_, spectrum, internal, chain.masses.front());
   init_at_rest(amp_, phases_, internal);
@@ -113,7 +115,7 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out) const 
   out.err1 = static_cast<Real>(top_bound_ * rk * r / factorial(K));
   out.err0 = static_cast<Real>(top_bound_ * rk * r * r / factorial(K + 1));
   // Rounding: the coefficients carry eps * B_k; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
-  const Wide growth = std::exp(static_cast<Wide>(modes_.omega_max) * r);
+  const Wide growth = std::exp(static_cast<double>(modes_.omega_max * r));
   out.scale0 =
       static_cast<Real>(std::abs(cm_position_) + std::abs(cm_velocity_ * t) + bound_[0] * growth);
   out.scale1 = static_cast<Real>(std::abs(cm_velocity_) + bound_[1] * growth);
@@ -151,10 +153,20 @@ Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
 
 template <class Real>
 void ModalState<Real>::take_anchor(Real tau_b) {
-  anchor_pass(modes_, anchor_, tau_b, head_, modes_.size());
-  anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
+  // A nearby old anchor is rotated into place by a series; otherwise fresh sin/cos.
+  const Real shift = tau_b - anchor_.tau_b;
+  if (anchored_ && std::abs(modes_.omega_max * shift) <= static_cast<Real>(anchor_shift_limit)) {
+    shift_anchor(modes_, anchor_, shift, head_, modes_.size());
+    shift_anchor(head_modes_, head_anchor_, static_cast<Wide>(shift), 0, head_);
+    anchor_.tau_b = tau_b;  // (exactly; the shifts above summed it)
+    head_anchor_.tau_b = static_cast<Wide>(tau_b);
+    ++passes_;
+  } else {
+    anchor_pass(modes_, anchor_, tau_b, head_, modes_.size());
+    anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
+    passes_ += 2;  // two sin/cos per mode
+  }
   anchored_ = true;
-  passes_ += 2;  // two sin/cos per mode
 }
 
 template <class Real>
@@ -242,8 +254,13 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
     Wide reach = static_cast<Wide>(anchor_series_limit) / static_cast<Wide>(modes_.omega_max);
     if (top_bound_ > 0) {
       reach = std::min(
-          reach, std::pow(factorial(K + 1) * eps * tail_bound_[0] / top_bound_, 1.0L / (K + 1)));
-      reach = std::min(reach, std::pow(factorial(K) * eps * tail_bound_[1] / top_bound_, 1.0L / K));
+          reach, static_cast<Wide>(std::pow(
+                     static_cast<double>(factorial(K + 1) * eps * tail_bound_[0] / top_bound_),
+                     1.0 / (K + 1))));  // (double pow suffices for a reach)
+      reach = std::min(
+          reach,
+          static_cast<Wide>(std::pow(
+              static_cast<double>(factorial(K) * eps * tail_bound_[1] / top_bound_), 1.0 / K)));
     }
     model_b_reach_ = reach;
   }

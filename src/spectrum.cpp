@@ -63,17 +63,32 @@ void renormalise(Spectrum& s, std::size_t exact = 1) {
 // A tridiagonal T = L D L^T (L unit lower bidiagonal) in the form LAPACK's dlar1v takes.
 struct Factored {
   std::vector<double> d, l, ld, lld;  // D_i, L_i, L_i D_i, L_i^2 D_i
-  std::vector<double> z, work;
-  explicit Factored(std::size_t n) : d(n), l(n, 0.0), ld(n, 0.0), lld(n, 0.0), z(n), work(4 * n) {}
+  double pivmin = DBL_MIN;            // smallest pivot dlar1v may use (as LAPACK's dlarre sets it)
+  explicit Factored(std::size_t n) : d(n), l(n, 0.0), ld(n, 0.0), lld(n, 0.0) {}
+
+  // |z_index| / |z| for every lambda_j, j in [first, n): independent solves, so they run on
+  // OpenMP threads (each with its own workspace); the results do not depend on the threads.
+  void components(const std::vector<double>& omega, std::size_t first, std::size_t index,
+                  std::vector<double>& out) {
+    const std::size_t n = omega.size();
+    double max_off = 0.0;
+    for (double x : ld) max_off = std::max(max_off, std::abs(x));
+    pivmin = DBL_MIN * std::max(1.0, max_off * max_off);
+#pragma omp parallel
+    {
+      std::vector<double> z(d.size()), work(4 * d.size());
+#pragma omp for schedule(dynamic, 64)
+      for (std::size_t j = first; j < n; ++j)
+        out[j] = component(omega[j] * omega[j], index, z, work);
+    }
+  }
 
   // |z_index| / |z| for the eigenvector of T at eigenvalue lambda: dlar1v solves
   // (T - lambda) z = gamma_r e_r with the twist r where the vector is large, propagating outward
   // with relatively accurate differential transforms, so small entries keep their digits.
-  double component(double lambda, std::size_t index) {
+  double component(double lambda, std::size_t index, std::vector<double>& z,
+                   std::vector<double>& work) const {
     const int n = static_cast<int>(d.size()), one = 1, wantnc = 0;
-    double max_off = 0.0;
-    for (double x : ld) max_off = std::max(max_off, std::abs(x));
-    const double pivmin = DBL_MIN * std::max(1.0, max_off * max_off);
     const double gaptol = 0.0;  // keep every entry: we want z at `index` even where it is tiny
     int negcnt = 0, twist = 0, isuppz[2];
     double ztz = 0, mingma = 0, nrminv = 0, resid = 0, rqcorr = 0;
@@ -142,7 +157,7 @@ Spectrum general_spectrum(const Chain& chain) {
   f.d[n - 1] = 0.0;  // the zero pad: L^T L is singular (the c.m. mode)
   s.g.assign(n, 0.0);
   s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
-  for (std::size_t j = 1; j < n; ++j) s.g[j] = f.component(s.omega[j] * s.omega[j], 0);
+  f.components(s.omega, 1, 0, s.g);
   renormalise(s);
   return s;
 }
@@ -176,7 +191,7 @@ Spectrum wall_spectrum(const Chain& chain, double zeta) {
     }
   }
   s.g.resize(n);
-  for (std::size_t j = 0; j < n; ++j) s.g[j] = f.component(s.omega[j] * s.omega[j], n - 1);
+  f.components(s.omega, 0, n - 1, s.g);
   renormalise(s, 0);
   return s;
 }

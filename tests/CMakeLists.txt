@@ -13,6 +13,7 @@ add_executable(restitution_tests
   test_md_crosscheck.cpp
   test_md.cpp
   test_soft_wall.cpp
+  test_fast_path.cpp
   test_observers.cpp
 )
 target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS})

@@ -60,7 +60,8 @@ struct ReturnBounds {
 inline constexpr double rounding_band = 512.0;
 
 // First positive root of c0 + c1 d + c2 d^2/2 - c3 d^3/6 with c0 > 0, c3 >= 0 (the certified
-// lower bound above); +infinity if it has none. Returns a point where the cubic is still > 0.
+// lower bound above); +infinity if it has none. Returns a point where the cubic is still > 0,
+// within 1e-12 (relative) of the root.
 template <class Real>
 Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
   const Real inf = std::numeric_limits<Real>::infinity();
@@ -92,7 +93,10 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
       // Last piece is monotone to +infinity: find an end where f <= 0, or there is no root.
       const bool falls = c3 > 0 || (c3 == 0 && (c2 < 0 || (c2 == 0 && c1 < 0)));
       if (!falls) return inf;
-      Real step = std::max(lo, Real(1e-300));
+      // Start from the cubic's own scale (where its c3 term alone would cancel c0), not from 0.
+      const Real scale =
+          c3 > 0 ? std::cbrt(6 * c0 / c3) : c0 / std::max(std::abs(c1), Real(1e-300));
+      Real step = std::max({lo, scale, Real(1e-300)});
       hi = lo + step;
       while (f(hi) > 0) {
         step *= 2;
@@ -100,11 +104,41 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
         if (!std::isfinite(hi)) return inf;
       }
     }
-    // Bisection on a monotone piece with f(lo) > 0 >= f(hi): keep the positive side.
-    for (int it = 0; it < 200 && hi - lo > std::numeric_limits<Real>::epsilon() * hi; ++it) {
-      const Real mid = lo + (hi - lo) / 2;
-      if (mid <= lo || mid >= hi) break;
-      (f(mid) > 0 ? lo : hi) = mid;
+    // Safeguarded Newton on a monotone piece with f(lo) > 0 >= f(hi), keeping the positive side
+    // (any lo is a safe step): Newton from the better end, bisection when it leaves the bracket
+    // or creeps; done when the bracket, or a Newton step from lo (which lands at the root to
+    // second order), is below 1e-12 of the step.
+    auto df = [&](Real d) { return c1 + d * (c2 - c3 * d / 2); };
+    Real flo = f(lo), fhi = f(hi);
+    for (int it = 0; it < 100 && hi - lo > Real(1e-12) * hi; ++it) {
+      const Real before = hi - lo;
+      const bool from_lo = flo < -fhi;
+      Real next = from_lo ? lo - flo / df(lo) : hi - fhi / df(hi);
+      const bool newton = next > lo && next < hi;
+      if (!newton) next = lo + before / 2;
+      if (next <= lo || next >= hi) break;
+      const Real fnext = f(next);
+      const bool converged = newton && from_lo && next - lo < Real(1e-12) * hi && fnext > 0;
+      if (fnext > 0) {
+        lo = next;
+        flo = fnext;
+      } else {
+        hi = next;
+        fhi = fnext;
+      }
+      if (converged) break;
+      if (hi - lo > before / 2) {  // Newton creeping from one side: bisect to shrink
+        const Real mid = lo + (hi - lo) / 2;
+        if (mid <= lo || mid >= hi) break;
+        const Real fmid = f(mid);
+        if (fmid > 0) {
+          lo = mid;
+          flo = fmid;
+        } else {
+          hi = mid;
+          fhi = fmid;
+        }
+      }
     }
     return lo;
   }

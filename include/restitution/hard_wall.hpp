@@ -29,7 +29,7 @@ struct HardWallOptions {
   std::size_t max_impacts = 0;  // stop after this many impacts; 0: automatic, 100 n + 1000.
   std::size_t max_passes = 0;   // per return search; 0: automatic, 10^6 evaluations.
   // The lowest internal modes carried in long double with the c.m. (modal_state.hpp).
-  std::size_t extended_modes = ModalState<double>::default_extended_modes;
+  std::size_t extended_modes = ModalState<double>::automatic_extended_modes;
   // Anchored phases and Taylor models: one pass per plateau impact (modal_state.hpp); false: the
   // reference search, ~6 passes per impact. Both give the same eta to ~1e-14.
   bool fast_path = true;
@@ -56,8 +56,9 @@ struct HardWallResult {
   double plateau_speed = 0;     // median of v_p, p = 1..f (a/t0)
   double lambda = 0;  // plateau_interval / sqrt(m_1 / k_1) (paper's lambda for homogeneous chains)
   double kappa = 0;   // plateau_speed / v_c (paper's kappa)
-  std::size_t grazes = 0;  // touches within rounding of the wall with no impulse
-  std::size_t passes = 0;  // passes over all modes (search evaluations + one per impact)
+  std::size_t grazes = 0;       // touches within rounding of the wall with no impulse
+  std::size_t passes = 0;       // passes over all modes (search evaluations + one per impact)
+  std::size_t evaluations = 0;  // search jets, passes and Taylor-model evaluations alike
   StopReason stop_reason = StopReason::receded;
   std::vector<double> impact_times;   // t_p, p = 1..f (t0); t_1 = 0
   std::vector<double> impact_speeds;  // v_p = -xdot_1(t_p^-), p = 1..f (a/t0); v_1 = v_c
@@ -120,6 +121,7 @@ HardWallResult run_hard_wall(const Chain& chain, const Spectrum& spectrum,
         first_return<Real>([&](Real t, bool accurate) { return state.jet(t, accurate); },
                            flight.start, flight.bounds, opt.max_passes);
     result.grazes += next.grazes;
+    result.evaluations += next.passes;
     const bool hit = next.outcome == ReturnOutcome::impact;
     observer.on_flight(
         state, event.time,

@@ -19,6 +19,7 @@
 // impact costs one pass over the modes. Where a model does not reach (first and last impacts,
 // irregular chains), jets fall back to real passes, and a new anchor is taken at the new
 // interval. Models serve an "accurate" jet only where their remainder is below rounding.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -43,7 +44,7 @@ class ModalState {
   // 1 at x = 0 (so the first impact is at t = 0 with speed `velocity`). The c.m. and the lowest
   // `extended_modes` internal modes are carried in long double (see below).
   ModalState(const Chain& chain, const Spectrum& spectrum, double velocity,
-             std::size_t extended_modes = default_extended_modes, bool fast_path = true);
+             std::size_t extended_modes = automatic_extended_modes, bool fast_path = true);
 
   // y_1 and derivatives tau after the reference time: a Taylor model where one reaches (fast
   // path), else one pass. `accurate`: as good as scalar sin/cos, with phases kept for the next
@@ -71,7 +72,12 @@ class ModalState {
   // terms in y_1 are O(n) (the chain is compressed by ~n/2 a) while y_1 itself is ~0 at an
   // impact, so their rounding (eps n per impact) is what limits eta. Carrying them in long
   // double (and the rest in double) removes that term; the tail modes' terms decay like 1/j^2.
-  static constexpr std::size_t default_extended_modes = 64;
+  // The head grows with n, as the cancellation it removes does: min(64, max(16, n / 64)) modes
+  // (measured eta errors without it: 4e-13 at n = 1000, 6e-12 at 10^4; with it ~1e-15, 3e-14).
+  static constexpr std::size_t automatic_extended_modes = static_cast<std::size_t>(-1);
+  static std::size_t default_extended_modes(std::size_t n) {
+    return std::min<std::size_t>(64, std::max<std::size_t>(16, n / 64));
+  }
 
  private:
   using Wide = long double;

@@ -99,10 +99,15 @@ inline std::size_t mode_blocks(std::size_t begin, std::size_t end) {
 template <class Part, class Body>
 Part block_sum(std::size_t begin, std::size_t end, const Body& body) {
   const std::size_t blocks = mode_blocks(begin, end);
-  std::vector<Part> parts(blocks);
-  const auto run = [&](std::size_t b) {
+  // Reused across passes (no allocation per pass); bound by reference here, because inside the
+  // parallel region the name would denote each worker thread's own, empty buffer.
+  thread_local std::vector<Part> buffer;
+  std::vector<Part>& parts = buffer;
+  parts.resize(blocks);
+  Part* const slot = parts.data();
+  const auto run = [&, slot](std::size_t b) {
     const std::size_t first = begin + b * mode_block;
-    parts[b] = body(first, std::min(end, first + mode_block));
+    slot[b] = body(first, std::min(end, first + mode_block));
   };
   if (blocks >= parallel_blocks) {  // (an OpenMP `if` clause would still cost a fork per pass)
 #pragma omp parallel for schedule(static)
@@ -303,13 +308,61 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
   block_sum<std::array<Real, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
     for (std::size_t j = first; j < last; ++j) {
       const long double wj = w[j];
-      ac[j] = static_cast<Low>(std::cos(wj * ta));
-      as[j] = static_cast<Low>(std::sin(wj * ta));
+      ac[j] =
+          static_cast<Low>(std::cos(w[j] * static_cast<Real>(ta)));  // A serves search steps only
+      as[j] = static_cast<Low>(std::sin(w[j] * static_cast<Real>(ta)));
       const long double c = std::cos(wj * tb), s = std::sin(wj * tb);
       bc[j] = static_cast<Real>(c);
       bs[j] = static_cast<Real>(s);
       bcl[j] = static_cast<Low>(c - static_cast<long double>(bc[j]));
       bsl[j] = static_cast<Low>(s - static_cast<long double>(bs[j]));
+    }
+    return std::array<Real, 1>{};
+  });
+}
+
+// e^{-i x} for |x| <= anchor_shift_limit in long double: degree 17, truncation below
+// x^18/18! = 5e-26.
+inline constexpr double anchor_shift_limit = 0.25;
+inline void series_angle_long(long double x, long double& cs, long double& sn) {
+  const long double x2 = x * x;
+  long double c = 1, s = 1;
+  for (int k = 16; k >= 2; k -= 2) c = 1 - x2 / (k * (k - 1)) * c;  // cos: 1 - x^2/2! + ...
+  for (int k = 17; k >= 3; k -= 2) s = 1 - x2 / (k * (k - 1)) * s;  // sin/x
+  cs = c;
+  sn = x * s;
+}
+
+// Moves an anchor from tau_B to tau_B + shift without trigonometry, for |omega_max shift| <=
+// anchor_shift_limit: both phase pairs rotate by a long-double series (the B phases keep their
+// hi + lo split), so consecutive anchors on a slowly drifting plateau cost a few multiplications.
+template <class Real>
+void shift_anchor(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real shift,
+                  std::size_t begin, std::size_t end) {
+  const Real* w = modes.omega.data();
+  Real* ac = anchor.a_cos.data();
+  Real* as = anchor.a_sin.data();
+  Real* bc = anchor.b_cos.data();
+  Real* bs = anchor.b_sin.data();
+  Real* bcl = anchor.b_cos_lo.data();
+  Real* bsl = anchor.b_sin_lo.data();
+  const long double d = shift;
+  anchor.tau_b += shift;
+  block_sum<std::array<Real, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
+    for (std::size_t j = first; j < last; ++j) {
+      long double dc, ds, hc, hs;
+      series_angle_long(static_cast<long double>(w[j]) * d, dc, ds);
+      series_angle_long(static_cast<long double>(w[j]) * d / 2, hc, hs);
+      const long double a_c = ac[j], a_s = as[j];
+      ac[j] = static_cast<Real>(a_c * hc - a_s * hs);
+      as[j] = static_cast<Real>(a_s * hc + a_c * hs);
+      const long double b_c = static_cast<long double>(bc[j]) + bcl[j];
+      const long double b_s = static_cast<long double>(bs[j]) + bsl[j];
+      const long double c = b_c * dc - b_s * ds, s = b_s * dc + b_c * ds;
+      bc[j] = static_cast<Real>(c);
+      bs[j] = static_cast<Real>(s);
+      bcl[j] = static_cast<Real>(c - static_cast<long double>(bc[j]));
+      bsl[j] = static_cast<Real>(s - static_cast<long double>(bs[j]));
     }
     return std::array<Real, 1>{};
   });

@@ -16,5 +16,6 @@ class Command {
 std::unique_ptr<Command> make_hard_command(CLI::App& parent);
 std::unique_ptr<Command> make_md_command(CLI::App& parent);
 std::unique_ptr<Command> make_soft_command(CLI::App& parent);
+std::unique_ptr<Command> make_spectrum_command(CLI::App& parent);
 
 }  // namespace restitution::cli

@@ -1,5 +1,6 @@
 // `restitution hard`: a chain hitting a hard wall, exact normal-mode dynamics (hard_wall.hpp).
 #include <fmt/core.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -95,6 +96,10 @@ class HardCommand : public Command {
                      "double (default), or extended: the whole mapping in long double (64-bit "
                      "mantissa), ~40x slower; a check of the double result's digits")
         ->check(CLI::IsMember({"double", "extended"}));
+    app_->add_flag(
+        "--reference", reference_,
+        "Use the reference search (about 6 passes over the modes per impact) instead of the "
+        "fast path (anchored phases and Taylor models, about 1); same eta to ~1e-13");
     app_->add_option(
             "--max-impacts", max_impacts_,
             "Stop after this many impacts (default 100 n + 1000); the result is then not final")
@@ -140,6 +145,7 @@ class HardCommand : public Command {
     HardWallOptions options;
     options.velocity = velocity_;
     options.max_impacts = max_impacts_;
+    options.fast_path = !reference_;
     if (precision_ == "extended" && (want_modes || want_traj)) {
       throw InputError("--precision",
                        "extended runs record impacts only (not modes or trajectory)");
@@ -175,6 +181,8 @@ class HardCommand : public Command {
       doc["velocity"] = velocity_;
       doc["spectrum_solver"] = spectrum.solver;
       doc["precision"] = precision_;
+      doc["search"] = reference_ ? "reference" : "fast";
+      doc["threads"] = omp_get_max_threads();
       doc["timing"] = {{"spectrum_s", spectrum_s},
                        {"dynamics_s", dynamics_s},
                        {"ns_per_impact_mode", per_impact_mode},
@@ -208,6 +216,7 @@ class HardCommand : public Command {
   double record_dt_ = 0.0;
   std::size_t max_impacts_ = 0;
   std::string precision_ = "double";
+  bool reference_ = false;
   CLI::Option *record_opt_ = nullptr, *out_opt_ = nullptr, *modes_opt_ = nullptr,
               *dt_opt_ = nullptr;
 

@@ -1,5 +1,7 @@
 // build/restitution: the command-line front end. Bad input gives one line on stderr,
 // "error: <field>: <message>", and exit code 2.
+#include <omp.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -20,11 +22,18 @@ int main(int argc, char** argv) {
       "Run `restitution <command> --help` for a command's options.",
       "restitution"};
   app.set_version_flag("--version", std::string("restitution ") + version);
+  int threads = 0;
+  app.add_option(
+         "--threads", threads,
+         "Threads for the passes over modes (default: all cores, or OMP_NUM_THREADS); results "
+         "are bit-identical for any count")
+      ->check(CLI::Range(1, 1024));
   app.require_subcommand(1);
   std::vector<std::unique_ptr<cli::Command>> commands;
   commands.push_back(cli::make_hard_command(app));
   commands.push_back(cli::make_md_command(app));
   commands.push_back(cli::make_soft_command(app));
+  commands.push_back(cli::make_spectrum_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,6 +45,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return 2;
   }
+  if (threads > 0) omp_set_num_threads(threads);
   try {
     for (auto& command : commands) {
       if (command->app()->parsed()) return command->run();

@@ -1,0 +1,68 @@
+// The fast path (modal_state.hpp: anchored phases, Taylor models) against the reference search,
+// and the thread-count determinism of the block-parallel passes.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "restitution/hard_wall.hpp"
+#include "restitution/io.hpp"
+#include "support.hpp"
+
+using namespace restitution;
+using restitution::testing::near_absolute;
+
+namespace {
+HardWallResult run(const Chain& c, bool fast) {
+  HardWallOptions o;
+  o.fast_path = fast;
+  return run_hard_wall(c, spectrum(c), o);
+}
+}  // namespace
+
+// Same eta to 1e-12 on chains whose dynamics is not chaotic (on chaotic ones, e.g. long random
+// chains, any two valid double computations part ways; README.md).
+TEST(FastPath, GivesTheReferenceEta) {
+  const Chain diatomic = chain_from_json(R"({"springs": [1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1],
+                                            "masses": [1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3]})");
+  for (const Chain& c : {homogeneous(9, 8.0), homogeneous(100), homogeneous(1000),
+                         homogeneous(4000), cushioned(33, 0.2), cushioned(101, 0.2),
+                         cushioned(333, 0.2), diatomic, random_chain(20, 1, 0.5, 0.3)}) {
+    const HardWallResult ref = run(c, false), fast = run(c, true);
+    EXPECT_EQ(fast.collisions, ref.collisions) << c.name;
+    EXPECT_TRUE(near_absolute(fast.eta, ref.eta, 1e-12)) << c.name;
+    EXPECT_LT(fast.energy_error, 1e-12) << c.name;
+  }
+}
+
+// On the homogeneous plateau the fast path is what runs: about one pass per impact.
+TEST(FastPath, EngagesOnThePlateau) {
+  const HardWallResult r = run(homogeneous(2000), true);
+  const double per_impact = static_cast<double>(r.passes) / static_cast<double>(r.collisions);
+  EXPECT_LT(per_impact, 1.2) << per_impact;
+  EXPECT_GT(
+      static_cast<double>(run(homogeneous(2000), false).passes) / static_cast<double>(r.collisions),
+      5.0);
+}
+
+// Blocks run on threads for n >= 8192, combined in a fixed order: bit-identical eta.
+TEST(FastPath, BitIdenticalForAnyThreadCount) {
+  const Chain c = homogeneous(12000);
+  const Spectrum s = spectrum(c);
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const HardWallResult one = run_hard_wall(c, s);
+  omp_set_num_threads(2);
+  const HardWallResult two = run_hard_wall(c, s);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(one.eta, two.eta);
+  EXPECT_EQ(one.impact_times, two.impact_times);
+  EXPECT_EQ(one.impact_speeds, two.impact_speeds);
+  // The general spectrum's parallel dlar1v solves too.
+  const Chain r = random_chain(3000, 3, 0.5, 0.5);
+  omp_set_num_threads(1);
+  const Spectrum a = general_spectrum(r);
+  omp_set_num_threads(2);
+  const Spectrum b = general_spectrum(r);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(a.g, b.g);
+  EXPECT_EQ(a.omega, b.omega);
+}
