@@ -166,6 +166,17 @@ void ModalState<Real>::take_anchor(Real tau_b) {
     anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
     passes_ += 2;  // two sin/cos per mode
   }
+  // The head's double anchor (read by model_moments) is the long-double one rounded.
+  for (std::size_t j = 0; j < head_; ++j) {
+    anchor_.a_cos[j] = static_cast<Real>(head_anchor_.a_cos[j]);
+    anchor_.a_sin[j] = static_cast<Real>(head_anchor_.a_sin[j]);
+    const Wide c = head_anchor_.b_cos[j] + head_anchor_.b_cos_lo[j];
+    const Wide s = head_anchor_.b_sin[j] + head_anchor_.b_sin_lo[j];
+    anchor_.b_cos[j] = static_cast<Real>(c);
+    anchor_.b_sin[j] = static_cast<Real>(s);
+    anchor_.b_cos_lo[j] = static_cast<Real>(c - static_cast<Wide>(anchor_.b_cos[j]));
+    anchor_.b_sin_lo[j] = static_cast<Real>(s - static_cast<Wide>(anchor_.b_sin[j]));
+  }
   anchored_ = true;
 }
 
@@ -184,9 +195,14 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     const Real delta = tau - anchor_.tau_b;
     const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
     const KickModel<Real> tail = kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n);
+    // The head in long double computes only what needs it, model B's y and y' (the impact
+    // time and speed); its higher Taylor coefficients and model A come from the rounded
+    // amplitudes in double, where they err no more than the tail's own terms.
     const KickModel<Wide> head =
         kick_and_model(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
-                       2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
+                       2 * first_mass_ * static_cast<Wide>(speed), 0, head_, false);
+    mirror_head();
+    const std::array<Real, 2 * (model_order + 1)> hm = model_moments(modes_, amp_, anchor_, 0, head_);
     ++passes_;
     for (int k = 0; k < 4; ++k) {
       sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];
@@ -195,8 +211,9 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     top_bound_ = static_cast<Wide>(tail.top_bound) + head.top_bound;
     tail_bound_ = {static_cast<Wide>(tail.bound[0]), static_cast<Wide>(tail.bound[1])};
     for (int k = 0; k <= model_order; ++k) {
-      model_a_.coeff[k] = static_cast<Wide>(tail.at_a[k]) + head.at_a[k];
-      model_b_.coeff[k] = static_cast<Wide>(tail.at_b[k]) + head.at_b[k];
+      model_a_.coeff[k] = static_cast<Wide>(tail.at_a[k]) + static_cast<Wide>(hm[k]);
+      model_b_.coeff[k] = static_cast<Wide>(tail.at_b[k]) +
+                          (k < 2 ? head.at_b[k] : static_cast<Wide>(hm[model_order + 1 + k]));
     }
     models_ = true;
   } else {
@@ -223,14 +240,17 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
 }
 
 template <class Real>
-Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
-                                             const std::array<Wide, 4>& sums) {
-  const std::size_t n = modes_.size();
-  for (std::size_t j = 0; j < head_; ++j) {  // the fast passes read the head from amp_
+void ModalState<Real>::mirror_head() {  // the fast passes read the head from amp_
+  for (std::size_t j = 0; j < head_; ++j) {
     amp_.re[j] = static_cast<Real>(head_amp_.re[j]);
     amp_.im[j] = static_cast<Real>(head_amp_.im[j]);
   }
-  (void)n;
+}
+
+template <class Real>
+Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
+                                             const std::array<Wide, 4>& sums) {
+  mirror_head();
   phases_.tau = std::numeric_limits<Real>::quiet_NaN();  // the reference time moved
   head_phases_.tau = std::numeric_limits<Wide>::quiet_NaN();
   cm_position_ += cm_velocity_ * static_cast<Wide>(tau);

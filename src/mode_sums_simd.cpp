@@ -27,6 +27,6 @@ template KickSums<double> rotate_and_kick<double>(const ModeArrays<double>&, Amp
                                                   std::size_t, std::size_t);
 template KickModel<double> kick_and_model<double>(const ModeArrays<double>&, Amplitudes<double>&,
                                                   const Anchor<double>&, double, double,
-                                                  std::size_t, std::size_t);
+                                                  std::size_t, std::size_t, bool);
 
 }  // namespace restitution

@@ -100,32 +100,36 @@ TEST(HardWall, ImpulseBalance) {
   }
 }
 
-// The same mapping carried entirely in long double (64-bit mantissa): the double engine's eta
-// must agree to 13 digits (measured: 1e-15 .. 2.4e-14 at n = 1000 depending on the build's
-// rounding, 2.7e-14 at n = 10^4).
+// The same mapping carried entirely in long double (64-bit mantissa, reference search): the
+// double engine's eta must agree to 13 digits (measured: 1e-15 .. 4e-14 up to n = 1000).
 TEST(HardWall, AgreesWithExtendedPrecisionRun) {
   for (const Chain& c :
        {homogeneous(9, 8.0), homogeneous(1000, 1.0), cushioned(33, 0.2), cushioned(201, 0.2)}) {
     const Spectrum s = spectrum(c);
-    const HardWallResult d = run_hard_wall<double>(c, s), ld = run_hard_wall<long double>(c, s);
+    HardWallOptions reference;
+    reference.fast_path = false;
+    const HardWallResult d = run_hard_wall<double>(c, s), ld = run_hard_wall<long double>(c, s, reference);
     EXPECT_EQ(d.collisions, ld.collisions) << c.name;
     EXPECT_TRUE(near_absolute(d.eta, ld.eta, 1e-13)) << c.name;
     EXPECT_TRUE(near_relative(d.contact_time, ld.contact_time, 1e-13)) << c.name;
   }
 }
 
-// Without the long-double head the eta error grows like eps n^1.4 (measured 4.4e-13 at n = 1000):
-// the reason the head exists. This guards against it silently switching off.
+// Without the long-double head the eta error grows like eps n^1.4 (measured 4.4e-13 at n = 1000,
+// 6e-12 at 10^4): the reason the head exists. This guards against it silently doing nothing.
 TEST(HardWall, ExtendedHeadMattersAtLargeN) {
   const Chain c = homogeneous(1000, 1.0);
   const Spectrum s = spectrum(c);
-  const double reference = run_hard_wall<long double>(c, s).eta;
-  HardWallOptions no_head;
+  HardWallOptions reference;
+  reference.fast_path = false;
+  const double truth = run_hard_wall<long double>(c, s, reference).eta;
+  HardWallOptions no_head = reference, head = reference;
   no_head.extended_modes = 0;
+  head.extended_modes = 16;
   const double plain = run_hard_wall<double>(c, s, no_head).eta;
-  const double headed = run_hard_wall<double>(c, s).eta;
-  EXPECT_LT(std::abs(headed - reference), 0.2 * std::abs(plain - reference))
-      << "headed " << headed << " plain " << plain << " reference " << reference;
+  const double headed = run_hard_wall<double>(c, s, head).eta;
+  EXPECT_LT(std::abs(headed - truth), 0.2 * std::abs(plain - truth))
+      << "headed " << headed << " plain " << plain << " reference " << truth;
 }
 
 TEST(HardWall, GeneralSpectrumGivesTheSameEta) {

@@ -72,11 +72,13 @@ class ModalState {
   // terms in y_1 are O(n) (the chain is compressed by ~n/2 a) while y_1 itself is ~0 at an
   // impact, so their rounding (eps n per impact) is what limits eta. Carrying them in long
   // double (and the rest in double) removes that term; the tail modes' terms decay like 1/j^2.
-  // The head grows with n, as the cancellation it removes does: min(64, max(16, n / 64)) modes
-  // (measured eta errors without it: 4e-13 at n = 1000, 6e-12 at 10^4; with it ~1e-15, 3e-14).
+  // The head grows with n, as the cancellation it removes does: none below n = 256, then
+  // clamp(n / 128, 8, 64) modes. Measured fast-path eta errors against the long-double
+  // reference: n = 300, no head 3.8e-13, 8 modes 3e-15; n = 1000, none 1.9e-12, 8 modes 4e-14;
+  // n = 10^4, 64 modes ~1e-13 (plain double there: 6e-12).
   static constexpr std::size_t automatic_extended_modes = static_cast<std::size_t>(-1);
   static std::size_t default_extended_modes(std::size_t n) {
-    return std::min<std::size_t>(64, std::max<std::size_t>(16, n / 64));
+    return n < 256 ? 0 : std::min<std::size_t>(64, std::max<std::size_t>(8, n / 128));
   }
 
  private:
@@ -115,6 +117,7 @@ class ModalState {
   bool model_jet(Real tau, bool accurate, Jet<Real>& out) const;
   void take_anchor(Real tau_b);
   Flight<Real> finish_impact(Real tau, Real speed, const std::array<Wide, 4>& sums);
+  void mirror_head();
 };
 
 extern template class ModalState<double>;

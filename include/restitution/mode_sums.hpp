@@ -368,6 +368,76 @@ void shift_anchor(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real shif
   });
 }
 
+// The Taylor coefficients y^(k) (k = 0..model_order, before the signs s_k) at tau_A and tau_B of
+// the amplitudes (re, im) over one block: u = (h/omega) C e^{-i omega tau_c}, p = h omega^(k-1).
+template <class Real>
+inline std::array<Real, 2 * (model_order + 1)> model_block(
+    std::size_t first, std::size_t last, const Real* __restrict w, const Real* __restrict hw,
+    const Real* __restrict cr, const Real* __restrict ci, const Real* __restrict ac,
+    const Real* __restrict as, const Real* __restrict bc, const Real* __restrict bs,
+    const Real* __restrict bcl, const Real* __restrict bsl) {
+    Real ma0 = 0, ma1 = 0, ma2 = 0, ma3 = 0, ma4 = 0, ma5 = 0, ma6 = 0, ma7 = 0, ma8 = 0;
+    Real mb0 = 0, mb1 = 0, mb2 = 0, mb3 = 0, mb4 = 0, mb5 = 0, mb6 = 0, mb7 = 0, mb8 = 0;
+#pragma omp simd reduction(+ : ma0, ma1, ma2, ma3, ma4, ma5, ma6, ma7, ma8, mb0, mb1, mb2, mb3, \
+                               mb4, mb5, mb6, mb7, mb8)
+    for (std::size_t j = first; j < last; ++j) {
+      const Real re = cr[j], im = ci[j], wj = w[j];
+      const Real ca = ac[j], sa = as[j], cl = bcl[j], sl = bsl[j];
+      const Real ra = re * ca + im * sa, ia = im * ca - re * sa;
+      const Real rb = (re * bc[j] + im * bs[j]) + (re * cl + im * sl);
+      const Real ib = (im * bc[j] - re * bs[j]) + (im * cl - re * sl);
+      Real p = hw[j];
+      ma0 += p * ra;
+      mb0 += p * rb;
+      p *= wj;
+      ma1 += p * ia;
+      mb1 += p * ib;
+      p *= wj;
+      ma2 += p * ra;
+      mb2 += p * rb;
+      p *= wj;
+      ma3 += p * ia;
+      mb3 += p * ib;
+      p *= wj;
+      ma4 += p * ra;
+      mb4 += p * rb;
+      p *= wj;
+      ma5 += p * ia;
+      mb5 += p * ib;
+      p *= wj;
+      ma6 += p * ra;
+      mb6 += p * rb;
+      p *= wj;
+      ma7 += p * ia;
+      mb7 += p * ib;
+      p *= wj;
+      ma8 += p * ra;
+      mb8 += p * rb;
+    }
+  return {ma0, ma1, ma2, ma3, ma4, ma5, ma6, ma7, ma8, mb0, mb1, mb2, mb3, mb4, mb5, mb6, mb7, mb8};
+}
+
+// The same coefficients for amplitudes already kicked, left unchanged: the head modes, whose
+// long-double kick computed only model B's y and y'.
+template <class Real>
+std::array<Real, 2 * (model_order + 1)> model_moments(const ModeArrays<Real>& modes, const Amplitudes<Real>& c,
+                                                       const Anchor<Real>& anchor, std::size_t begin,
+                                                       std::size_t end) {
+  const Real *w = modes.omega.data(), *hw = modes.h_omega.data(), *cr = c.re.data(), *ci = c.im.data();
+  const Real *ac = anchor.a_cos.data(), *as = anchor.a_sin.data(), *bc = anchor.b_cos.data();
+  const Real *bs = anchor.b_sin.data(), *bcl = anchor.b_cos_lo.data(), *bsl = anchor.b_sin_lo.data();
+  std::array<Real, 2 * (model_order + 1)> t = block_sum<std::array<Real, 2 * (model_order + 1)>>(
+      begin, end, [=](std::size_t first, std::size_t last) {
+        return model_block(first, last, w, hw, cr, ci, ac, as, bc, bs, bcl, bsl);
+      });
+  for (int k = 0; k <= model_order; ++k) {
+    const Real sign = (k % 4 == 0 || k % 4 == 1) ? Real(1) : Real(-1);
+    t[k] *= sign;
+    t[model_order + 1 + k] *= sign;
+  }
+  return t;
+}
+
 // C_j <- C_j e^{-i omega_j (tau_B + delta)} + i speed kick_j, and the next flight's models.
 // `kick_per_h` = 2 m_1 speed: kick_j = 2 sqrt(m_1) g_j = 2 m_1 h_j, so no kick array is read.
 // With u = (h/omega) C e^{-i omega tau_c} = a + i b, the k-th derivative at tau_c is
@@ -375,7 +445,7 @@ void shift_anchor(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real shif
 template <class Real>
 KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
                                const Anchor<Real>& anchor, Real delta, Real kick_per_h,
-                               std::size_t begin, std::size_t end) {
+                               std::size_t begin, std::size_t end, bool full_models = true) {
   using Low = Real;
   constexpr int K = model_order;
   constexpr int N = 4 + 4 + 1 + 2 * (K + 1) + 1;  // sums at 0, B_0..B_3, B_{K+1}, models, energy
@@ -436,47 +506,21 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
       top += how * w4 * w2 * w2 * mag;  // h omega^8 |C|
       e += mag2 * Real(0.5);
     }
-    // The new amplitudes rotated to tau_A and tau_B; p runs through h omega^(k-1).
-    Real ma0 = 0, ma1 = 0, ma2 = 0, ma3 = 0, ma4 = 0, ma5 = 0, ma6 = 0, ma7 = 0, ma8 = 0;
-    Real mb0 = 0, mb1 = 0, mb2 = 0, mb3 = 0, mb4 = 0, mb5 = 0, mb6 = 0, mb7 = 0, mb8 = 0;
-#pragma omp simd reduction(+ : ma0, ma1, ma2, ma3, ma4, ma5, ma6, ma7, ma8, mb0, mb1, mb2, mb3, \
-                               mb4, mb5, mb6, mb7, mb8)
-    for (std::size_t j = first; j < last; ++j) {
-      const Real re = cr[j], im = ci[j], wj = w[j];
-      const Real ca = ac[j], sa = as[j], cl = bcl[j], sl = bsl[j];
-      const Real ra = re * ca + im * sa, ia = im * ca - re * sa;
-      const Real rb = (re * bc[j] + im * bs[j]) + (re * cl + im * sl);
-      const Real ib = (im * bc[j] - re * bs[j]) + (im * cl - re * sl);
-      Real p = hw[j];
-      ma0 += p * ra;
-      mb0 += p * rb;
-      p *= wj;
-      ma1 += p * ia;
-      mb1 += p * ib;
-      p *= wj;
-      ma2 += p * ra;
-      mb2 += p * rb;
-      p *= wj;
-      ma3 += p * ia;
-      mb3 += p * ib;
-      p *= wj;
-      ma4 += p * ra;
-      mb4 += p * rb;
-      p *= wj;
-      ma5 += p * ia;
-      mb5 += p * ib;
-      p *= wj;
-      ma6 += p * ra;
-      mb6 += p * rb;
-      p *= wj;
-      ma7 += p * ia;
-      mb7 += p * ib;
-      p *= wj;
-      ma8 += p * ra;
-      mb8 += p * rb;
+    if (!full_models) {  // model B's y and y' only (the long-double head: see modal_state.cpp)
+      Real mb0 = 0, mb1 = 0;
+      for (std::size_t j = first; j < last; ++j) {
+        const Real re = cr[j], im = ci[j], cl = bcl[j], sl = bsl[j];
+        mb0 += hw[j] * ((re * bc[j] + im * bs[j]) + (re * cl + im * sl));
+        mb1 += h[j] * ((im * bc[j] - re * bs[j]) + (im * cl - re * sl));
+      }
+      return std::array<Real, N>{s0, s1, s2, s3, b0, b1, b2, b3, top, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                 mb0, mb1, 0, 0, 0, 0, 0, 0, 0, e};
     }
-    return std::array<Real, N>{s0,  s1,  s2,  s3,  b0,  b1,  b2,  b3,  top, ma0, ma1, ma2, ma3, ma4,
-                               ma5, ma6, ma7, ma8, mb0, mb1, mb2, mb3, mb4, mb5, mb6, mb7, mb8, e};
+    const auto m = model_block<Real>(first, last, w, hw, cr, ci, ac, as, bc, bs, bcl, bsl);
+    std::array<Real, N> out{s0, s1, s2, s3, b0, b1, b2, b3, top};
+    for (std::size_t k = 0; k < m.size(); ++k) out[9 + k] = m[k];
+    out[N - 1] = e;
+    return out;
   };
   const std::array<Real, N> t = block_sum<std::array<Real, N>>(begin, end, body);
   KickModel<Real> out;
@@ -504,7 +548,8 @@ extern template KickSums<double> rotate_and_kick<double>(const ModeArrays<double
                                                          double, double, std::size_t, std::size_t);
 extern template KickModel<double> kick_and_model<double>(const ModeArrays<double>&,
                                                          Amplitudes<double>&, const Anchor<double>&,
-                                                         double, double, std::size_t, std::size_t);
+                                                         double, double, std::size_t, std::size_t,
+                                                         bool);
 #endif
 
 }  // namespace restitution

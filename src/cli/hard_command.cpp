@@ -145,7 +145,7 @@ class HardCommand : public Command {
     HardWallOptions options;
     options.velocity = velocity_;
     options.max_impacts = max_impacts_;
-    options.fast_path = !reference_;
+    options.fast_path = !reference_ && precision_ != "extended";  // extended: the reference search
     if (precision_ == "extended" && (want_modes || want_traj)) {
       throw InputError("--precision",
                        "extended runs record impacts only (not modes or trajectory)");
