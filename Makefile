@@ -1,7 +1,8 @@
 # Front door: every target installs what it needs (Debian packages), configures and builds.
 #   make run    the main job (a demo of the paper's chains)
 #   make test   every test (C++ unit/physics tests, CLI tests, README snippets)
-#   make bench  benchmarks (speed, memory); never part of `make test`
+#   make bench  benchmarks (speed, memory, peers); never part of `make test`
+#   make bench-large  the opt-in large cases: n = 10^6 hard wall, n = 10^5 general spectrum
 #   make build  configure and build only
 PYTHON ?= /usr/bin/python3
 PRESET ?= release
@@ -11,7 +12,7 @@ BUILD_DIR := build
 DEPS := cmake ninja-build g++ liblapack-dev liblapacke-dev libcli11-dev libfmt-dev \
         nlohmann-json3-dev libgtest-dev libgmock-dev python3 python3-pytest
 
-.PHONY: all deps build test run bench clean
+.PHONY: all deps build test run bench bench-large clean
 
 all: build
 
@@ -31,8 +32,16 @@ run: build
 	$(BUILD_DIR)/restitution hard --preset homogeneous --n 9 --k 8
 	$(BUILD_DIR)/restitution hard --preset cushioned --n 33 --ratio 0.2
 
+# The scipy peer needs numpy and scipy; LAMMPS (package lammps) is used when installed.
+BENCH_DEPS := python3-numpy python3-scipy
+
 bench: build
+	@scripts/install-deps.sh $(BENCH_DEPS)
 	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution
+
+bench-large: build
+	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution --sizes 1000000 --repeat 1 \
+	  --peers-n 0 --spectrum-n 100000
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -4,11 +4,14 @@
 Runs build/restitution as a child process per case and reports, for the homogeneous chain:
 wall time (best of --repeat runs, whole process: spectrum + dynamics + start-up), the engine's own
 dynamics time, ns per (impact x mode), passes over the modes per impact, and peak resident memory
-of the child (getrusage ru_maxrss via os.wait4). Standard library only.
+of the child (getrusage ru_maxrss via os.wait4); then the peers (bench/peer_scipy.py,
+bench/peer_lammps.py, our own Euler-Cromer) on the same chain, and the general spectrum solver
+against the closed form. Run with Debian's /usr/bin/python3 (the scipy peer needs numpy, scipy).
 """
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -27,6 +30,109 @@ def run_case(exe, args):
     doc["wall_s"] = wall
     doc["peak_mb"] = usage.ru_maxrss / 1024.0  # KiB on Linux
     return doc
+
+
+def ratio(a, b):
+    return a / b if b > 0 else float("inf")
+
+
+def scaling(exe, sizes, repeat):
+    print(f"restitution hard, homogeneous chain (k = 1), {os.cpu_count()} CPU(s) visible")
+    print("ns per (impact x mode) per core = dynamics time x threads used / (impacts x n); the passes")
+    print("run on all cores from 32 blocks of 256 modes on")
+    print(f"{'n':>8} {'impacts':>7} {'wall s':>8} {'dynamics s':>10} {'ns/(imp*mode*core)':>18} "
+          f"{'passes/impact':>13} {'peak MB':>8}  eta")
+    for n in sizes:
+        runs = [run_case(exe, ["hard", "--preset", "homogeneous", "--n", str(n)])
+                for _ in range(repeat if n <= 100000 else 1)]
+        best = min(runs, key=lambda d: d["wall_s"])
+        t = best["timing"]
+        print(f"{n:>8} {best['collisions']:>7} {best['wall_s']:>8.3f} {t['dynamics_s']:>10.3f} "
+              f"{t['ns_per_impact_mode'] * best['threads_used']:>18.2f} {t['passes_per_impact']:>13.2f} "
+              f"{max(d['peak_mb'] for d in runs):>8.1f}  {best['eta']:.15f}", flush=True)
+
+
+def threads_identical(exe, n):
+    chain = ["hard", "--preset", "homogeneous", "--n", str(n)]
+    one = run_case(exe, ["--threads", "1", *chain])
+    two = run_case(exe, ["--threads", "2", *chain])
+    same = one["eta"] == two["eta"] and one["collisions"] == two["collisions"]
+    print(f"\nthreads: n = {n}, eta with 1 thread {one['eta']!r}, with 2 {two['eta']!r}: "
+          f"{'bit-identical' if same else 'DIFFERENT'}; dynamics {one['timing']['dynamics_s']:.3f} s "
+          f"vs {two['timing']['dynamics_s']:.3f} s")
+
+
+def peer(script, args):
+    out = subprocess.run([sys.executable, script, *args], capture_output=True, text=True)
+    if out.returncode != 0:
+        return None, out.stderr.strip().splitlines()[-1] if out.stderr.strip() else "failed"
+    return json.loads(out.stdout), None
+
+
+def peers(exe, n, lammps_n):
+    """Normal modes against the peers a physicist would otherwise use, same chain, this run."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    print(f"\nPeers, homogeneous chain n = {n}: compute time as each reports it (start-up "
+          "excluded); eta error against the long-double reference (--precision extended)")
+    chain = ["--preset", "homogeneous", "--n", str(n)]
+    ext = run_case(exe, ["hard", *chain, "--precision", "extended"])
+    truth = ext["eta"]
+    rows = []
+    for threads in ("1", str(os.cpu_count() or 1)):
+        nm = min((run_case(exe, ["--threads", threads, "hard", *chain]) for _ in range(7)),
+                 key=lambda d: d["timing"]["dynamics_s"])
+        rows.append((f"normal modes, {threads} thread(s)",
+                     nm["timing"]["spectrum_s"] + nm["timing"]["dynamics_s"], nm["eta"]))
+    nm_s = rows[0][1]
+    ec = run_case(exe, ["--threads", "1", "md", *chain, "--integrator", "euler-cromer"])
+    rows.append(("Euler-Cromer dt = 0.001 (ours)", ec["timing"]["md_s"], ec["eta"]))
+    t_end = f"{ext['contact_time'] + 10:.6f}"
+    sp, why = peer(os.path.join(here, "peer_scipy.py"), ["--n", str(n), "--t-end", t_end])
+    if sp:
+        rows.append(("scipy solve_ivp DOP853 rtol 1e-10", sp["seconds"], sp["eta"]))
+    else:
+        print(f"  (scipy peer skipped: {why})")
+    print(f"  {'method':<36} {'seconds':>10} {'x normal modes':>15} {'eta':>19} {'eta error':>10}")
+    for name, sec, eta in rows:
+        print(f"  {name:<36} {sec:>10.4f} {ratio(sec, nm_s):>15.0f} {eta:>19.15f} "
+              f"{abs(eta - truth):>10.1e}")
+    print("  (x normal modes: against the single-thread normal-mode time; targets >= 300 for "
+          "Euler-Cromer, >= 1000 for scipy)")
+
+    if not shutil.which("lmp"):
+        print("\n(LAMMPS peer skipped: no `lmp` on PATH; Debian package lammps)")
+        return
+    chain = ["--preset", "homogeneous", "--n", str(lammps_n)]
+    ext = run_case(exe, ["hard", *chain, "--precision", "extended"])
+    nm = min((run_case(exe, ["--threads", "1", "hard", *chain]) for _ in range(7)),
+             key=lambda d: d["timing"]["dynamics_s"])
+    ec = run_case(exe, ["--threads", "1", "md", *chain, "--integrator", "euler-cromer"])
+    vv = run_case(exe, ["--threads", "1", "md", *chain, "--integrator", "velocity-verlet"])
+    lm, why = peer(os.path.join(here, "peer_lammps.py"),
+                   ["--n", str(lammps_n), "--t-end", f"{ext['contact_time'] + 10:.6f}"])
+    print(f"\nLAMMPS (fix nve + wall/reflect, dt = 0.001, v_c = 0.01), n = {lammps_n}:")
+    nm_s = nm["timing"]["spectrum_s"] + nm["timing"]["dynamics_s"]
+    rows = [("normal modes, 1 thread", nm_s, nm["eta"]),
+            ("Euler-Cromer dt = 0.001 (ours)", ec["timing"]["md_s"], ec["eta"]),
+            ("velocity Verlet dt = 0.001 (ours)", vv["timing"]["md_s"], vv["eta"])]
+    if lm:
+        rows.append(("LAMMPS 1 process", lm["seconds"], lm["eta"]))
+    else:
+        print(f"  (LAMMPS run failed: {why})")
+    for name, sec, eta in rows:
+        print(f"  {name:<36} {sec:>10.4f} {ratio(sec, nm_s):>15.0f} {eta:>19.15f} "
+              f"{abs(eta - ext['eta']):>10.1e}")
+
+
+def general_spectrum(exe, n):
+    closed = run_case(exe, ["spectrum", "--n", str(n), "--solver", "closed-form", "--json"])
+    gen = run_case(exe, ["spectrum", "--n", str(n), "--solver", "general", "--json"])
+    dw = max(abs(a - b) / b for a, b in zip(gen["omega"][1:], closed["omega"][1:]))
+    dg = [abs(a - b) / abs(b) for a, b in zip(gen["g"], closed["g"])]
+    half = len(dg) // 2
+    print(f"\ngeneral spectrum solver on the homogeneous chain, n = {n}: {gen['timing']['spectrum_s']:.2f} s, "
+          f"peak {gen['peak_mb']:.0f} MB; max relative error omega {dw:.1e}, g lower half "
+          f"{max(dg[:half]):.1e}, g upper half {max(dg[half:]):.1e} (targets 1e-12, 1e-10)")
 
 
 def md_versus_modes(exe, sizes):
@@ -52,23 +158,22 @@ def md_versus_modes(exe, sizes):
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--exe", default="build/restitution")
-    parser.add_argument("--sizes", default="1000,10000", help="comma-separated n (homogeneous chain)")
+    parser.add_argument("--sizes", default="1000,10000,100000",
+                        help="comma-separated n (homogeneous chain)")
     parser.add_argument("--repeat", type=int, default=3, help="runs per case; the best is reported")
-    parser.add_argument("--md-sizes", default="100,1000", help="n for the MD comparison ('' to skip)")
+    parser.add_argument("--peers-n", type=int, default=1000, help="n for the peer comparison (0: skip)")
+    parser.add_argument("--lammps-n", type=int, default=100, help="n for the LAMMPS comparison")
+    parser.add_argument("--spectrum-n", type=int, default=10000,
+                        help="n for the general spectrum solver check (0: skip)")
+    parser.add_argument("--md-sizes", default="", help="n for the paper's MD comparison ('' to skip)")
     opts = parser.parse_args()
 
-    print(f"restitution hard, homogeneous chain (k = 1), {os.cpu_count()} CPU(s) visible")
-    header = (f"{'n':>8} {'f':>7} {'wall s':>8} {'dynamics s':>10} {'ns/(impact*mode)':>17} "
-              f"{'passes/impact':>13} {'peak MB':>8}  eta")
-    print(header)
-    for n in [int(s) for s in opts.sizes.split(",")]:
-        runs = [run_case(opts.exe, ["hard", "--preset", "homogeneous", "--n", str(n)])
-                for _ in range(opts.repeat)]
-        best = min(runs, key=lambda d: d["wall_s"])
-        t = best["timing"]
-        print(f"{n:>8} {best['collisions']:>7} {best['wall_s']:>8.3f} {t['dynamics_s']:>10.3f} "
-              f"{t['ns_per_impact_mode']:>17.2f} {t['passes_per_impact']:>13.2f} "
-              f"{max(d['peak_mb'] for d in runs):>8.1f}  {best['eta']:.15f}")
+    scaling(opts.exe, [int(s) for s in opts.sizes.split(",") if s], opts.repeat)
+    threads_identical(opts.exe, 10000)
+    if opts.peers_n:
+        peers(opts.exe, opts.peers_n, opts.lammps_n)
+    if opts.spectrum_n:
+        general_spectrum(opts.exe, opts.spectrum_n)
     if opts.md_sizes:
         md_versus_modes(opts.exe, [int(s) for s in opts.md_sizes.split(",")])
 

@@ -181,8 +181,10 @@ class HardCommand : public Command {
       doc["velocity"] = velocity_;
       doc["spectrum_solver"] = spectrum.solver;
       doc["precision"] = precision_;
-      doc["search"] = reference_ ? "reference" : "fast";
+      doc["search"] = options.fast_path ? "fast" : "reference";
       doc["threads"] = omp_get_max_threads();
+      // The passes fork only above parallel_blocks blocks of modes (mode_sums.hpp).
+      doc["threads_used"] = mode_blocks(0, chain.size()) >= parallel_blocks ? omp_get_max_threads() : 1;
       doc["timing"] = {{"spectrum_s", spectrum_s},
                        {"dynamics_s", dynamics_s},
                        {"ns_per_impact_mode", per_impact_mode},
