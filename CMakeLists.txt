@@ -28,6 +28,11 @@ if(RESTITUTION_SANITIZE)
 endif()
 
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/restitution/version.hpp @ONLY)
+include(GNUInstallDirs)
+# Debian's Python with numpy and matplotlib (CMakePresets.json sets /usr/bin/python3): the
+# figures of `restitution reproduce`, the Python module and the CLI tests all use it.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+configure_file(cmake/paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/paths.hpp @ONLY)
 
 # ---- the library: physics, numerics, io ----
 add_library(restitution_core
@@ -77,8 +82,11 @@ add_executable(restitution
   src/cli/md_command.cpp
   src/cli/soft_command.cpp
   src/cli/spectrum_command.cpp
+  src/cli/reproduce.cpp
+  src/cli/reproduce_command.cpp
 )
 target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_ARCH_FLAGS})
+target_include_directories(restitution PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
 target_link_libraries(restitution PRIVATE restitution::core CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
 set_target_properties(restitution PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -89,11 +97,11 @@ target_link_libraries(eta_vs_n PRIVATE restitution::core)
 set_target_properties(eta_vs_n PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
 
 # ---- install + export: find_package(restitution) gives restitution::core ----
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS restitution_core EXPORT restitutionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS restitution RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES scripts/plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/restitution)
 install(DIRECTORY include/restitution DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/restitution/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/restitution)

@@ -1,5 +1,5 @@
 # Front door: every target installs what it needs (Debian packages), configures and builds.
-#   make run    the main job (a demo of the paper's chains)
+#   make run    the main job: reproduce the paper (claims table and figures) into out/
 #   make test   every test (C++ unit/physics tests, CLI tests, README snippets)
 #   make bench  benchmarks (speed, memory, peers); never part of `make test`
 #   make bench-large  the opt-in large cases: n = 10^6 hard wall, n = 10^5 general spectrum
@@ -10,7 +10,8 @@ BUILD_DIR := build
 
 # Debian packages the build, the tests and the benchmarks need.
 DEPS := cmake ninja-build g++ liblapack-dev liblapacke-dev libcli11-dev libfmt-dev \
-        nlohmann-json3-dev libgtest-dev libgmock-dev python3 python3-pytest
+        nlohmann-json3-dev libgtest-dev libgmock-dev python3 python3-pytest \
+        python3-dev pybind11-dev python3-numpy python3-matplotlib
 
 .PHONY: all deps build test run bench bench-large clean
 
@@ -29,8 +30,7 @@ test: build
 	ctest --preset $(PRESET)
 
 run: build
-	$(BUILD_DIR)/restitution hard --preset homogeneous --n 9 --k 8
-	$(BUILD_DIR)/restitution hard --preset cushioned --n 33 --ratio 0.2
+	$(BUILD_DIR)/restitution reproduce --out out
 
 # The scipy peer needs numpy and scipy; LAMMPS (package lammps) is used when installed.
 BENCH_DEPS := python3-numpy python3-scipy

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::make_md_command(app));
   commands.push_back(cli::make_soft_command(app));
   commands.push_back(cli::make_spectrum_command(app));
+  commands.push_back(cli::make_reproduce_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,204 @@
+#!/usr/bin/python3
+"""Draw the paper's figures from `restitution reproduce` data.
+
+Usage: plot_figures.py DIR
+
+Reads DIR/data/figNN.json and DIR/data/soft_wall_crossover.json (written by
+`build/restitution reproduce`) and writes DIR/figNN.png and .svg, one per paper figure, with the
+paper's axes and quantities. Units are the paper's reduced units: m = a = v_c = 1, so times are
+in a/v_c, energies in m v_c^2, spring and wall stiffnesses in m v_c^2/a^2.
+"""
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+T_UNIT = r"$a/v_c$"
+E_UNIT = r"$m v_c^2$"
+W_UNIT = r"$v_c/a$"
+
+
+def load(data, name):
+    with open(data / f"{name}.json") as f:
+        return json.load(f)
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    fig.savefig(out / f"{name}.png", dpi=120)
+    fig.savefig(out / f"{name}.svg")
+    plt.close(fig)
+
+
+def fig01(d, out):
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    n = np.array(d["n"])
+    a.loglog(n, d["one_minus_eta"], "o", ms=4, label="normal modes (exact)")
+    fit, paper = d["fit"], d["paper_fit"]
+    a.loglog(n, fit["A"] * n ** -fit["beta"], "-",
+             label=f"fit {fit['A']:.3f} $n^{{-{fit['beta']:.3f}}}$")
+    a.loglog(n, paper["A"] * n ** -paper["beta"], "--",
+             label=f"paper {paper['A']} $n^{{-{paper['beta']}}}$")
+    a.set_xlabel("chain size $n$")
+    a.set_ylabel(r"$1-\eta$")
+    a.set_title("homogeneous chain, $n$ = 3..50")
+    a.legend(fontsize=8)
+    c = d["continuation"]
+    nc = np.array(c["n"])
+    b.loglog(n, d["one_minus_eta"], "o", ms=3, color="C0")
+    b.loglog(nc, c["one_minus_eta"], "s", ms=4, color="C0", label="normal modes (exact)")
+    big = d["largest"]
+    b.loglog([big["n"]], [big["one_minus_eta"]], "D", color="C3", label=f"$n$ = {big['n']}")
+    grid = np.geomspace(3, max(big["n"], nc.max()), 100)
+    b.loglog(grid, d["eq16"]["A"] * grid ** (-2 / 3), ":", color="k",
+             label=f"Eq. 16: {d['eq16']['A']:.4f} $n^{{-2/3}}$")
+    b.loglog(grid, paper["A"] * grid ** -paper["beta"], "--", color="C2", label="paper's fit")
+    b.set_xlabel("chain size $n$")
+    b.set_ylabel(r"$1-\eta$")
+    b.set_title("continuation towards the thermodynamic limit")
+    b.legend(fontsize=8)
+    save(fig, out, "fig01")
+
+
+def trajectory(d, out, name, title):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    t = np.array(d["trajectory"]["t"])
+    x = np.array(d["trajectory"]["x"])
+    ax.plot(t, x, lw=0.8, color="C0")
+    for tp in d["impact_times"]:
+        ax.axvline(tp, color="0.85", lw=0.5, zorder=0)
+    ax.axhline(0, color="k", lw=1)
+    ax.set_xlabel(f"time $t$ [{T_UNIT}]")
+    ax.set_ylabel("particle position $x_i$ [$a$]")
+    ax.set_title(title)
+    save(fig, out, name)
+
+
+def fig03(d, out):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    dt, v = d["dt_star"], d["v_star"]
+    ax.plot(range(1, len(dt) + 1), dt, "o-", label=r"$\Delta t_p^* = \Delta t_p/\sqrt{m/k}$")
+    ax.plot(range(1, len(v) + 1), v, "s-", label=r"$v_p^* = v_p/v_c$")
+    ax.axhline(d["lambda"], ls="--", color="C0", label=rf"$\lambda$ = {d['lambda']:.4f}")
+    ax.axhline(d["kappa"], ls=":", color="C1", label=rf"$\kappa$ = {d['kappa']:.4f}")
+    ax.set_xlabel("collision number $p$")
+    ax.set_ylabel("reduced interval and speed (dimensionless)")
+    ax.set_title(d["chain"])
+    ax.legend(fontsize=8)
+    save(fig, out, "fig03")
+
+
+def mode_energies(d, out, name, rest):
+    E = np.array(d["energies"])
+    p = np.arange(E.shape[0])
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    a.plot(p, E[:, 0], "o-", label="$E_1$ (c.m.)")
+    a.plot(p, E[:, 1], "s-", label="$E_2$")
+    a.axhline(d["total_energy"], ls="--", color="k", lw=0.8, label="total energy")
+    a.set_xlabel("collision number $p$")
+    a.set_ylabel(f"mode energy $E_j^{{(p)}}$ [{E_UNIT}]")
+    a.set_title(f"(a) {d['chain']}")
+    a.legend(fontsize=8)
+    b.plot(p, E[:, 2], "o-", label="$E_3$")
+    b.plot(p, E[:, 3], "s-", label="$E_4$")
+    if rest and E.shape[1] > 4:
+        b.plot(p, E[:, 4:].sum(axis=1), "^-", label=f"$E_5 + \\dots + E_{{{E.shape[1]}}}$")
+    b.set_xlabel("collision number $p$")
+    b.set_ylabel(f"mode energy $E_j^{{(p)}}$ [{E_UNIT}]")
+    b.set_title("(b)")
+    b.legend(fontsize=8)
+    save(fig, out, name)
+
+
+def trapped(d, out, name, threshold=None):
+    w, E = np.array(d["omega"]), np.array(d["energy"])
+    if threshold is not None:
+        keep = E > threshold
+        w, E = w[keep], E[keep]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.semilogy(w, E, "o", ms=3)
+    if "scale" in d:
+        ax.axvline(d["scale"], ls=":", color="C1", label=r"$n^{-1/3}\sqrt{k/m}$")
+        ax.legend(fontsize=8)
+    ax.set_xlabel(rf"mode frequency $\omega_j$ [{W_UNIT}]")
+    ax.set_ylabel(f"trapped energy $E_j^{{(f)}}$ [{E_UNIT}]")
+    title = d["chain"] + (f", modes with E > {threshold}" if threshold else "")
+    ax.set_title(title, fontsize=9)
+    save(fig, out, name)
+
+
+def fig06(d, out):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(d["ratio"], d["eta"], "o-", ms=2, lw=0.6)
+    ax.set_xlabel("cushion ratio $k_w/k_s$ (dimensionless)")
+    ax.set_ylabel(r"$\eta$")
+    ax.set_title(f"cushioned chain, $n$ = {d['n']}")
+    save(fig, out, "fig06")
+
+
+def fig07(d, out):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.semilogx(d["n"], d["eta"], "o", ms=2)
+    ax.set_xlabel("chain size $n$")
+    ax.set_ylabel(r"$\eta$")
+    ax.set_title(f"cushioned chain, $k_w/k_s$ = {d['ratio']}")
+    save(fig, out, "fig07")
+
+
+def fig09(d, out):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(range(1, len(d["dt"]) + 1), d["dt"], "o-", label=rf"$\Delta t_p$ [{T_UNIT}]")
+    ax.plot(range(1, len(d["v"]) + 1), d["v"], "s-", label=r"$v_p$ [$v_c$]")
+    if d["break_p"]:
+        ax.axvline(d["break_p"] - 0.5, ls="--", color="k", lw=0.8,
+                   label=f"phase break, p = {d['break_p']}")
+    ax.set_xlabel("collision number $p$")
+    ax.set_ylabel("interval and speed")
+    ax.set_title(d["chain"])
+    ax.legend(fontsize=8)
+    save(fig, out, "fig09")
+
+
+def crossover(d, out):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    z = np.array(d["zeta"])
+    ax.semilogx(z, d["one_sided"], "-", label="exact one-sided soft wall")
+    ax.semilogx(z, d["well"], "-", lw=0.8, label="exact harmonic well (half period)")
+    ax.semilogx(z, np.clip(d["eq20"], 0, 1), "--", label="Eq. 20 (perturbation theory)")
+    ax.semilogx(z, np.clip(d["eq21"], 0, 1), ":", label="Eq. 21 (asymptotic)")
+    ax.axhline(d["hard"], color="k", lw=0.8, label=r"hard wall $\eta$")
+    ax.axvline(d["k_over_n"], color="0.6", lw=0.8, ls="-.", label="$\\zeta = k/n$")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_xlabel(r"wall stiffness $\zeta$ [$m v_c^2/a^2$]")
+    ax.set_ylabel(r"$\eta$")
+    ax.set_title(d["chain"])
+    ax.legend(fontsize=8)
+    save(fig, out, "soft_wall_crossover")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    out = Path(sys.argv[1])
+    data = out / "data"
+    fig01(load(data, "fig01"), out)
+    trajectory(load(data, "fig02"), out, "fig02", "homogeneous chain, n = 9, k = 8")
+    fig03(load(data, "fig03"), out)
+    mode_energies(load(data, "fig04"), out, "fig04", rest=True)
+    trapped(load(data, "fig05"), out, "fig05")
+    fig06(load(data, "fig06"), out)
+    fig07(load(data, "fig07"), out)
+    trajectory(load(data, "fig08"), out, "fig08", "cushioned chain, n = 33, k_w/k_s = 0.2")
+    fig09(load(data, "fig09"), out)
+    mode_energies(load(data, "fig10"), out, "fig10", rest=False)
+    trapped(load(data, "fig11"), out, "fig11", threshold=load(data, "fig11")["threshold"])
+    crossover(load(data, "soft_wall_crossover"), out)
+
+
+if __name__ == "__main__":
+    main()

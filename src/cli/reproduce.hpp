@@ -1,0 +1,32 @@
+#pragma once
+// `restitution reproduce`: every quantitative claim of the paper measured again, and the data of
+// its eleven figures (plus the soft-wall crossover), computed with the library.
+//
+// A claim row: id, section, the claim in words, the paper's value, the measured value, a status
+// ("agrees", "disagrees" or "not checkable"), the rule the status came from, the command that
+// measures it and a note (why, where we disagree). The rules are fixed before the numbers are
+// seen (below, next to each claim); nothing is tuned to match.
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace restitution::cli {
+
+struct ReproduceSettings {
+  bool quick = false;  // smaller sweeps and largest n (the test suite's run)
+  // Called before each stage: its name, stages done, stages in all.
+  std::function<void(const std::string&, int, int)> progress;
+};
+
+struct Reproduction {
+  nlohmann::json claims = nlohmann::json::array();
+  std::map<std::string, nlohmann::json> figures;  // "fig01" .. "fig11", "soft_wall_crossover"
+};
+
+Reproduction reproduce(const ReproduceSettings& settings);
+
+// claims.md from the rows.
+std::string claims_markdown(const nlohmann::json& claims, bool quick);
+
+}  // namespace restitution::cli

@@ -1,0 +1,129 @@
+// `restitution reproduce`: the paper's claims table and figures (reproduce.hpp), written into
+// --out, the figures drawn by scripts/plot_figures.py with the Python that CMake found.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "commands.hpp"
+#include "output.hpp"
+#include "paths.hpp"
+#include "reproduce.hpp"
+#include "restitution/errors.hpp"
+
+namespace restitution::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw InputError("--out", "cannot write " + path.string());
+}
+
+// The first that exists: $RESTITUTION_PLOT_SCRIPT, the source tree's, the installed one.
+std::string plot_script() {
+  if (const char* env = std::getenv("RESTITUTION_PLOT_SCRIPT")) return env;
+  if (fs::exists(plot_script_source)) return plot_script_source;
+  return plot_script_installed;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class ReproduceCommand : public Command {
+ public:
+  explicit ReproduceCommand(CLI::App& parent) {
+    app_ = parent.add_subcommand(
+        "reproduce",
+        "Reproduce the paper: measure every quantitative claim again and draw its eleven figures\n"
+        "(plus eta against wall stiffness for the soft wall). Writes into --out: claims.md and\n"
+        "claims.json (paper value, measured value, agrees/disagrees, the command that measures\n"
+        "it), data/figNN.json, figNN.png and figNN.svg.");
+    app_->footer(
+        "Examples:\n"
+        "  restitution reproduce                    the full run (a few minutes), into out/\n"
+        "  restitution reproduce --quick --out q    smaller sweeps and largest n (under 2 min)\n"
+        "The figures need Python with numpy and matplotlib (" +
+        std::string(python_executable) +
+        "; override with RESTITUTION_PYTHON).\n"
+        "Exit codes: 0 done, 2 bad input, 1 the figures could not be drawn (claims and data are\n"
+        "still written).");
+    app_->add_option("--out", out_, "Directory for the results (default out/)");
+    app_->add_flag("--quick", quick_,
+                   "Smaller sweeps and largest sizes (n = 10^4 instead of 10^5): under 2 minutes");
+    app_->add_flag("--no-figures", no_figures_, "Write claims and data only, do not run Python");
+  }
+
+  CLI::App* app() const override { return app_; }
+
+  int run() override {
+    const fs::path dir = record_directory(out_);
+    fs::create_directories(dir / "data");
+    const bool tty = isatty(STDERR_FILENO) == 1;
+    const auto start = std::chrono::steady_clock::now();
+    ReproduceSettings settings;
+    settings.quick = quick_;
+    settings.progress = [&](const std::string& stage, int done, int total) {
+      if (!tty) return;
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\r\033[K[%d/%d] %s, %.0f s elapsed", done, total, stage.c_str(), s);
+      if (done == total) std::fputs("\n", stderr);
+      std::fflush(stderr);
+    };
+    const Reproduction result = reproduce(settings);
+    for (const auto& [name, data] : result.figures)
+      write_file(dir / "data" / (name + ".json"), data.dump() + "\n");
+    write_file(dir / "claims.json", result.claims.dump(2) + "\n");
+    write_file(dir / "claims.md", claims_markdown(result.claims, quick_));
+    int agree = 0, disagree = 0;
+    for (const auto& row : result.claims) {
+      agree += row["status"] == "agrees";
+      disagree += row["status"] == "disagrees";
+    }
+    std::printf("%zu claims: %d agree, %d disagree, %zu not checkable; wrote %s\n",
+                result.claims.size(), agree, disagree,
+                result.claims.size() - static_cast<std::size_t>(agree + disagree),
+                (dir / "claims.md").c_str());
+    if (no_figures_) return 0;
+    const char* env = std::getenv("RESTITUTION_PYTHON");
+    const std::string python = env ? env : python_executable;
+    const std::string command =
+        shell_quote(python) + " " + shell_quote(plot_script()) + " " + shell_quote(dir.string());
+    const int status = std::system(command.c_str());
+    if (status != 0) {
+      std::fprintf(stderr, "error: figures: `%s` failed (exit %d); claims and data are in %s\n",
+                   command.c_str(), WIFEXITED(status) ? WEXITSTATUS(status) : status,
+                   dir.c_str());
+      return 1;
+    }
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("figures: %s/fig01.png .. fig11.png, soft_wall_crossover.png (%.0f s in all)\n",
+                dir.c_str(), s);
+    return 0;
+  }
+
+ private:
+  CLI::App* app_ = nullptr;
+  std::string out_ = "out";
+  bool quick_ = false, no_figures_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> make_reproduce_command(CLI::App& parent) {
+  return std::make_unique<ReproduceCommand>(parent);
+}
+
+}  // namespace restitution::cli
