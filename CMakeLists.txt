@@ -91,6 +91,20 @@ target_link_libraries(restitution PRIVATE restitution::core CLI11::CLI11 fmt::fm
                       nlohmann_json::nlohmann_json)
 set_target_properties(restitution PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# ---- the Python module `restitution` (pybind11), in build/python ----
+# pybind11 uses the Python3 found above (Debian's /usr/bin/python3 with numpy).
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(restitution_python python/restitution_module.cpp)
+set_target_properties(restitution_python PROPERTIES OUTPUT_NAME restitution
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+target_link_libraries(restitution_python PRIVATE restitution::core)
+# The same instruction set as the CLI, so that the same chain gives the same bits in both.
+target_compile_options(restitution_python PRIVATE ${RESTITUTION_ARCH_FLAGS})
+set(RESTITUTION_PYTHON_INSTALL_DIR
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the Python module, relative to the prefix")
+install(TARGETS restitution_python LIBRARY DESTINATION ${RESTITUTION_PYTHON_INSTALL_DIR})
+
 # ---- examples: library use, run by the tests ----
 add_executable(eta_vs_n examples/eta_vs_n.cpp)
 target_link_libraries(eta_vs_n PRIVATE restitution::core)

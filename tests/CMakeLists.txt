@@ -40,3 +40,10 @@ add_test(NAME install_and_find_package
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
 set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "eta = 0.9087639327"
                      TIMEOUT 300)
+
+# The Python module, from the build tree (and once installed into a scratch prefix).
+add_test(NAME python_module
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_module PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RESTITUTION_EXE=$<TARGET_FILE:restitution>;RESTITUTION_BUILD_DIR=${PROJECT_BINARY_DIR}")

@@ -1,0 +1,132 @@
+"""The Python module `restitution`: its docstring examples run, records come back as numpy
+arrays that obey the physics, results match the CLI's JSON, bad input raises ValueError naming
+the field, and `cmake --install` gives an importable module."""
+import doctest
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import restitution as rs
+
+ROOT = Path(__file__).resolve().parents[2]
+EXE = os.environ.get("RESTITUTION_EXE", str(ROOT / "build" / "restitution"))
+BUILD = Path(os.environ.get("RESTITUTION_BUILD_DIR", ROOT / "build"))
+
+
+def cli_json(*args):
+    r = subprocess.run([EXE, *args, "--json"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def test_docstring_examples_run():
+    result = doctest.testmod(rs, extraglobs={"restitution": rs})
+    assert result.attempted >= 15 and result.failed == 0
+
+
+def test_every_public_function_has_an_example():
+    for name in ("homogeneous", "cushioned", "random_chain", "chain_from_json", "spectrum",
+                 "wall_spectrum", "hard_wall", "soft_wall", "harmonic_well",
+                 "perturbative_inelasticity", "asymptotic_inelasticity", "md"):
+        assert ">>>" in getattr(rs, name).__doc__, name
+
+
+@pytest.mark.parametrize("preset,args", [
+    ("homogeneous", ["--n", "9", "--k", "8"]),
+    ("cushioned", ["--n", "33", "--ratio", "0.2"]),
+    ("random", ["--n", "40", "--seed", "3"]),
+])
+def test_hard_wall_matches_the_cli(preset, args):
+    doc = cli_json("hard", "--preset", preset, *args)
+    n = int(args[1])
+    chain = {"homogeneous": lambda: rs.homogeneous(n, 8.0),
+             "cushioned": lambda: rs.cushioned(n, 0.2),
+             "random": lambda: rs.random_chain(n, 3)}[preset]()
+    r = rs.hard_wall(chain)
+    assert r.eta == doc["eta"]  # the same library, the same arithmetic
+    assert r.collisions == doc["collisions"]
+    assert r.contact_time == doc["contact_time"]
+    d = r.to_dict()
+    assert d["eta"] == doc["eta"] and d["lambda"] == doc["lambda"]
+
+
+def test_soft_and_md_match_the_cli():
+    doc = cli_json("soft", "--preset", "cushioned", "--n", "33", "--zeta", "50")
+    r = rs.soft_wall(rs.cushioned(33, 0.2), 50.0)
+    assert r.eta == doc["eta"] and r.contacts == doc["contacts"]
+    assert rs.perturbative_inelasticity(rs.cushioned(33, 0.2), 50.0) == pytest.approx(
+        1 - doc["eta_perturbative"], rel=1e-12)
+    doc = cli_json("md", "--n", "20", "--integrator", "euler-cromer")
+    m = rs.md(rs.homogeneous(20), integrator="euler-cromer")
+    assert m.eta == doc["eta"] and m.steps == doc["steps"]
+
+
+def test_records_are_numpy_and_conserve_energy():
+    c = rs.homogeneous(9, 8.0)
+    r = rs.hard_wall(c, modes="all", final_modes=True, trajectory_dt=0.01)
+    E = r.mode_energies
+    assert isinstance(E, np.ndarray) and E.dtype == np.float64
+    assert E.shape == (r.collisions + 1, 9) and r.modes == list(range(1, 10))
+    # Every impact is elastic: the mode energies sum to E_0 = n m v_c^2 / 2 after each one.
+    assert np.max(np.abs(E.sum(axis=1) / 4.5 - 1)) < 1e-12
+    assert r.final_energies[1:].sum() / 4.5 == pytest.approx(r.inelasticity, rel=1e-10)
+    assert r.omega.shape == (9,) and r.omega[0] == 0
+    x = r.trajectory
+    assert x.shape == (r.trajectory_times.size, 9)
+    assert np.all(x[:, 0] >= -1e-9)  # particle 1 never passes the wall
+    assert np.all(np.diff(r.impact_times) > 0) and r.impact_speeds[0] == 1.0
+
+
+def test_n2_closed_form_and_spectrum():
+    r = rs.hard_wall(rs.homogeneous(2, 1.0))
+    assert r.impact_times[1] == pytest.approx(math.pi / math.sqrt(2), rel=1e-13)
+    c = rs.homogeneous(50)
+    closed, general = rs.spectrum(c), rs.spectrum(c, solver="general")
+    assert closed.solver == "closed-form" and general.solver == "general"
+    assert np.max(np.abs(general.omega[1:] / closed.omega[1:] - 1)) < 1e-12
+    assert np.max(np.abs(general.g / closed.g - 1)) < 1e-10
+
+
+def test_extended_precision_agrees():
+    c = rs.cushioned(101, 0.2)
+    assert rs.hard_wall(c, precision="extended").eta == pytest.approx(rs.hard_wall(c).eta,
+                                                                      abs=1e-13)
+
+
+@pytest.mark.parametrize("call,field", [
+    (lambda: rs.homogeneous(1), "n"),
+    (lambda: rs.cushioned(33, 0.0), "ratio"),
+    (lambda: rs.Chain(springs=[1.0, -1.0]), "springs"),
+    (lambda: rs.Chain(springs=[1.0], masses=[1.0, 1.0, 1.0]), "springs|masses"),
+    (lambda: rs.hard_wall(rs.homogeneous(5), modes=[6]), "modes"),
+    (lambda: rs.hard_wall(rs.homogeneous(5), solver="fast"), "solver"),
+    (lambda: rs.soft_wall(rs.homogeneous(5), zeta=0.0), "zeta"),
+    (lambda: rs.md(rs.homogeneous(5), integrator="rk4"), "integrator"),
+    (lambda: rs.chain_from_json("{"), "json"),
+])
+def test_bad_input_raises_value_error_naming_the_field(call, field):
+    with pytest.raises(ValueError, match=field):
+        call()
+
+
+def test_cmake_install_gives_an_importable_module(tmp_path):
+    prefix = tmp_path / "prefix"
+    r = subprocess.run(["cmake", "--install", str(BUILD), "--prefix", str(prefix)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    found = list(prefix.rglob("restitution*.so"))
+    assert len(found) == 1, found
+    env = {**os.environ, "PYTHONPATH": str(found[0].parent)}
+    r = subprocess.run([sys.executable, "-c",
+                        "import restitution as rs; print(rs.__file__); "
+                        "print(rs.hard_wall(rs.homogeneous(9, 8.0)).collisions)"],
+                       capture_output=True, text=True, env=env, cwd=tmp_path, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert str(prefix) in r.stdout and r.stdout.strip().endswith("8")
+    assert (prefix / "share" / "restitution" / "plot_figures.py").exists()
