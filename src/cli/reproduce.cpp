@@ -255,13 +255,20 @@ void homogeneous_stage(Context& ctx) {
                              g6(16 * big.kappa * big.kappa / (pi * big.lambda * big.lambda) *
                                 integral)));
   const double A_measured = big.inelasticity * std::pow(nn, 2.0 / 3.0);
-  const double A_1e3 = hard(homogeneous(1000)).inelasticity * std::pow(1000.0, 2.0 / 3.0);
+  // The approach to the limit: (1 - eta) n^(2/3) on the way to the largest n.
+  std::string trend;
+  for (std::size_t n : {1000u, 10000u, 30000u}) {
+    if (n >= n_big) break;
+    const double x = hard(homogeneous(n)).inelasticity * std::pow(static_cast<double>(n), 2.0 / 3.0);
+    trend += fmt::format("{} at n = {}, ", g6(x), n);
+  }
   ctx.claims.add("eq16_measured", "III, Eq. 16",
                  fmt::format("A = (1 - eta) n^(2/3) at the largest n ({})", n_big), 0.6522,
                  A_measured, verdict(std::abs(A_measured / 0.6522 - 1) <= 0.05),
                  "agrees within 5% (Eq. 16 is the n -> infinity limit)", big_cmd,
-                 fmt::format("(1 - eta) n^(2/3) = {} at n = 1000: approaching Eq. 16 from below",
-                             g6(A_1e3)));
+                 fmt::format("(1 - eta) n^(2/3) = {}{} at n = {}: still falling at the largest n, "
+                             "through Eq. 16's 0.6522 near n = 5000 (README: Reproducing the paper)",
+                             trend, g6(A_measured), n_big));
   ctx.claims.add("lambda", "III", "plateau interval dt_p -> lambda sqrt(m/k) as n -> infinity",
                  2.2995, big.lambda, verdict(std::abs(big.lambda - 2.2995) <= 5e-4),
                  fmt::format("median dt_p / sqrt(m/k) at n = {}; agrees within 5e-4", n_big),
