@@ -1,6 +1,7 @@
 #include "restitution/chain.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -10,11 +11,10 @@
 namespace restitution {
 namespace {
 
-std::string format_number(double x) {
-  std::ostringstream out;
-  out.precision(17);
-  out << x;
-  return out.str();
+std::string format_number(double x) {  // the shortest text that reads back as x
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+  return std::string(buffer, end);
 }
 
 void require_size(std::size_t n) {

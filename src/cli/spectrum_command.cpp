@@ -1,6 +1,7 @@
 // `restitution spectrum`: the normal modes that the solvers use (spectrum.hpp, wall_modes.hpp).
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -56,6 +57,9 @@ class SpectrumCommand : public Command {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (out_opt_->count() > 0) {
+      const std::filesystem::path parent = std::filesystem::path(out_).parent_path();
+      std::error_code ec;
+      if (!parent.empty()) std::filesystem::create_directories(parent, ec);
       std::ofstream out(out_);
       if (!out) throw InputError("--out", "cannot write " + out_);
       out.precision(17);
