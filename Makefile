@@ -41,7 +41,7 @@ bench: build
 
 bench-large: build
 	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution --sizes 1000000 --repeat 1 \
-	  --peers-n 0 --spectrum-n 100000
+	  --peers-n 0 --spectrum-n 100000 --md-sizes ""
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -165,7 +165,8 @@ def main():
     parser.add_argument("--lammps-n", type=int, default=100, help="n for the LAMMPS comparison")
     parser.add_argument("--spectrum-n", type=int, default=10000,
                         help="n for the general spectrum solver check (0: skip)")
-    parser.add_argument("--md-sizes", default="", help="n for the paper's MD comparison ('' to skip)")
+    parser.add_argument("--md-sizes", default="100,1000",
+                        help="n for the paper's MD comparison ('' to skip)")
     opts = parser.parse_args()
 
     scaling(opts.exe, [int(s) for s in opts.sizes.split(",") if s], opts.repeat)
