@@ -725,7 +725,7 @@ void md_stage(Context& ctx) {
 
 }  // namespace
 
-Reproduction reproduce(const ReproduceSettings& settings) {
+Reproduction reproduce(const ReproduceSettings& settings, const ReproduceCheckpoint& checkpoint) {
   Reproduction out;
   Context ctx{settings, out, Claims(out.claims)};
   const std::vector<std::pair<std::string, void (*)(Context&)>> stages = {
@@ -741,12 +741,13 @@ Reproduction reproduce(const ReproduceSettings& settings) {
   for (int i = 0; i < total; ++i) {
     if (settings.progress) settings.progress(stages[i].first, i, total);
     stages[i].second(ctx);
+    if (checkpoint) checkpoint(out, i + 1, total);
   }
   if (settings.progress) settings.progress("done", total, total);
   return out;
 }
 
-std::string claims_markdown(const nlohmann::json& claims, bool quick) {
+std::string claims_markdown(const nlohmann::json& claims, bool quick, const std::string& partial) {
   auto cell = [](const json& v) {
     std::string s;
     if (v.is_number_float()) {
@@ -776,6 +777,7 @@ std::string claims_markdown(const nlohmann::json& claims, bool quick) {
     agree += row["status"] == "agrees";
     disagree += row["status"] == "disagrees";
   }
+  if (!partial.empty()) md += "**Partial: " + partial + " stages done; the run was stopped or is still going.**\n\n";
   md += fmt::format("{} rows: {} agree, {} disagree.\n\n", claims.size(), agree, disagree);
   md += "| id | section | claim | paper | measured | status | rule | command | note |\n";
   md += "|---|---|---|---|---|---|---|---|---|\n";

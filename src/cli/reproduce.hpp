@@ -19,14 +19,20 @@ struct ReproduceSettings {
   std::function<void(const std::string&, int, int)> progress;
 };
 
+struct Reproduction;
+// Called after each stage with what is done so far, so that a run that is stopped keeps it.
+using ReproduceCheckpoint = std::function<void(const Reproduction&, int done, int total)>;
+
 struct Reproduction {
   nlohmann::json claims = nlohmann::json::array();
   std::map<std::string, nlohmann::json> figures;  // "fig01" .. "fig11", "soft_wall_crossover"
 };
 
-Reproduction reproduce(const ReproduceSettings& settings);
+Reproduction reproduce(const ReproduceSettings& settings,
+                       const ReproduceCheckpoint& checkpoint = {});
 
 // claims.md from the rows.
-std::string claims_markdown(const nlohmann::json& claims, bool quick);
+// claims.md from the rows; `stages` "k of N" when the run is not complete yet.
+std::string claims_markdown(const nlohmann::json& claims, bool quick, const std::string& partial = "");
 
 }  // namespace restitution::cli

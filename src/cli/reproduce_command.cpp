@@ -81,11 +81,18 @@ class ReproduceCommand : public Command {
       if (done == total) std::fputs("\n", stderr);
       std::fflush(stderr);
     };
-    const Reproduction result = reproduce(settings);
-    for (const auto& [name, data] : result.figures)
-      write_file(dir / "data" / (name + ".json"), data.dump() + "\n");
-    write_file(dir / "claims.json", result.claims.dump(2) + "\n");
-    write_file(dir / "claims.md", claims_markdown(result.claims, quick_));
+    // Everything is written after each stage (and again at the end), so a stopped run keeps
+    // the stages it finished; claims.md says when it is partial.
+    const auto write_all = [&](const Reproduction& r, int done, int total) {
+      for (const auto& [name, data] : r.figures)
+        write_file(dir / "data" / (name + ".json"), data.dump() + "\n");
+      write_file(dir / "claims.json", r.claims.dump(2) + "\n");
+      write_file(dir / "claims.md",
+                 claims_markdown(r.claims, quick_,
+                                 done < total ? std::to_string(done) + " of " + std::to_string(total)
+                                              : std::string()));
+    };
+    const Reproduction result = reproduce(settings, write_all);
     int agree = 0, disagree = 0;
     for (const auto& row : result.claims) {
       agree += row["status"] == "agrees";
