@@ -225,7 +225,12 @@ same chain on every platform.
 )");
 
   // ---- spectra ----
-  py::class_<Spectrum>(m, "Spectrum", "Normal modes: omega (ascending, omega[0] = 0) and g.")
+  py::class_<Spectrum>(m, "Spectrum", R"(Normal modes: omega (ascending, omega[0] = 0) and g.
+
+>>> s = restitution.spectrum(restitution.homogeneous(9))
+>>> s.size(), s.omega[0], round(float((s.g ** 2).sum()), 12)
+(9, 0.0, 1.0)
+)")
       .def_property_readonly("omega", [](const Spectrum& s) { return array(s.omega); })
       .def_property_readonly("g", [](const Spectrum& s) { return array(s.g); })
       .def_readonly("solver", &Spectrum::solver)
@@ -253,8 +258,12 @@ True
 )");
 
   // ---- hard wall ----
-  py::class_<HardWallRun>(m, "HardWallResult",
-                          "The outcome of a hard-wall collision (field names as in C++).")
+  py::class_<HardWallRun>(m, "HardWallResult", R"(The outcome of a hard-wall collision (field names as in C++).
+
+>>> r = restitution.hard_wall(restitution.homogeneous(2))
+>>> r.collisions, round(r.eta, 12), r.stop_reason
+(2, 1.0, 'receded')
+)")
       .def_readonly("n", &HardWallResult::n)
       .def_readonly("eta", &HardWallResult::eta, "K_a / K_b")
       .def_readonly("velocity_ratio", &HardWallResult::velocity_ratio, "V_after / v_c")
@@ -317,7 +326,12 @@ precision: "double" or "extended" (long double, a check of the digits).
 )");
 
   // ---- soft walls ----
-  py::class_<SoftWallResult>(m, "SoftWallResult", "The exact one-sided soft wall's outcome.")
+  py::class_<SoftWallResult>(m, "SoftWallResult", R"(The exact one-sided soft wall's outcome.
+
+>>> r = restitution.soft_wall(restitution.homogeneous(5), zeta=1.0)
+>>> r.contacts >= 1 and r.energy_error < 1e-12
+True
+)")
       .def_readonly("n", &SoftWallResult::n)
       .def_readonly("eta", &SoftWallResult::eta)
       .def_readonly("velocity_ratio", &SoftWallResult::velocity_ratio)
@@ -334,7 +348,12 @@ precision: "double" or "extended" (long double, a check of the digits).
       .def_property_readonly("contact_ends", [](const SoftWallResult& r) { return array(r.contact_ends); })
       .def_property_readonly("entry_speeds", [](const SoftWallResult& r) { return array(r.entry_speeds); })
       .def("__repr__", [](const SoftWallResult& r) { return repr("SoftWallResult", r); });
-  py::class_<WellResult>(m, "WellResult", "The harmonic well after half a period of its lowest mode.")
+  py::class_<WellResult>(m, "WellResult", R"(The harmonic well after half a period of its lowest mode.
+
+>>> w = restitution.harmonic_well(restitution.homogeneous(4), 1e-3)
+>>> round(w.half_period * w.lowest_frequency, 12)
+3.14159265359
+)")
       .def_readonly("eta", &WellResult::eta)
       .def_readonly("velocity_ratio", &WellResult::velocity_ratio)
       .def_readonly("inelasticity", &WellResult::inelasticity)
@@ -391,7 +410,12 @@ True
 )");
 
   // ---- molecular dynamics ----
-  py::class_<MdResult>(m, "MdResult", "A molecular-dynamics run's outcome.")
+  py::class_<MdResult>(m, "MdResult", R"(A molecular-dynamics run's outcome.
+
+>>> r = restitution.md(restitution.homogeneous(2), integrator="velocity-verlet")
+>>> r.collisions, r.stop_reason
+(2, 'receded')
+)")
       .def_readonly("n", &MdResult::n)
       .def_readonly("eta", &MdResult::eta)
       .def_readonly("velocity_ratio", &MdResult::velocity_ratio)

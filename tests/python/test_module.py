@@ -33,7 +33,8 @@ def test_docstring_examples_run():
 def test_every_public_function_has_an_example():
     for name in ("homogeneous", "cushioned", "random_chain", "chain_from_json", "spectrum",
                  "wall_spectrum", "hard_wall", "soft_wall", "harmonic_well",
-                 "perturbative_inelasticity", "asymptotic_inelasticity", "md"):
+                 "perturbative_inelasticity", "asymptotic_inelasticity", "md", "Chain",
+                 "Spectrum", "HardWallResult", "SoftWallResult", "WellResult", "MdResult"):
         assert ">>>" in getattr(rs, name).__doc__, name
 
 
