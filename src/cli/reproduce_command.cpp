@@ -51,8 +51,8 @@ class ReproduceCommand : public Command {
         "it), data/figNN.json, figNN.png and figNN.svg.");
     app_->footer(
         "Examples:\n"
-        "  restitution reproduce                    the full run (a few minutes), into out/\n"
-        "  restitution reproduce --quick --out q    smaller sweeps and largest n (under 2 min)\n"
+        "  restitution reproduce                    the full run (1-2 minutes here), into out/\n"
+        "  restitution reproduce --quick --out q    smaller sweeps and largest n (about 6 s here)\n"
         "The figures need Python with numpy and matplotlib (" +
         std::string(python_executable) +
         "; override with RESTITUTION_PYTHON).\n"
@@ -60,7 +60,7 @@ class ReproduceCommand : public Command {
         "still written).");
     app_->add_option("--out", out_, "Directory for the results (default out/)");
     app_->add_flag("--quick", quick_,
-                   "Smaller sweeps and largest sizes (n = 10^4 instead of 10^5): under 2 minutes");
+                   "Smaller sweeps and largest sizes (n = 10^4 instead of 10^5): seconds, not minutes");
     app_->add_flag("--no-figures", no_figures_, "Write claims and data only, do not run Python");
   }
 
