@@ -48,6 +48,7 @@ add_library(restitution_core
   src/perturbation.cpp
   src/observers.cpp
   src/io.cpp
+  src/stats.cpp
 )
 add_library(restitution::core ALIAS restitution_core)
 set_target_properties(restitution_core PROPERTIES EXPORT_NAME core OUTPUT_NAME restitution

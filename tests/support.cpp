@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "restitution/stats.hpp"
+
 namespace restitution::testing {
 namespace {
 std::string g17(double x) {
@@ -31,16 +33,7 @@ std::string g17(double x) {
 }
 
 double fitted_power(const std::vector<double>& x, const std::vector<double>& y) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = static_cast<double>(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double lx = std::log(x[i]), ly = std::log(y[i]);
-    sx += lx;
-    sy += ly;
-    sxx += lx * lx;
-    sxy += lx * ly;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return -restitution::fit_power_law(x, y).beta;
 }
 
 Reference jacobi_reference(const restitution::Chain& c, double zeta) {

@@ -17,6 +17,7 @@
 #include "restitution/perturbation.hpp"
 #include "restitution/soft_wall.hpp"
 #include "restitution/spectrum.hpp"
+#include "restitution/stats.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -24,32 +25,7 @@ namespace {
 using json = nlohmann::json;
 constexpr double pi = std::numbers::pi;
 
-// ---- small statistics ----
-
-struct PowerLaw {
-  double A = 0, beta = 0;  // y = A x^-beta, least squares in log-log
-};
-
-PowerLaw fit_power_law(const std::vector<double>& x, const std::vector<double>& y) {
-  const double m = static_cast<double>(x.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double lx = std::log(x[i]), ly = std::log(y[i]);
-    sx += lx;
-    sy += ly;
-    sxx += lx * lx;
-    sxy += lx * ly;
-  }
-  const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
-  return {std::exp((sy - slope * sx) / m), -slope};
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
+// ---- small statistics (median and the power-law fit: restitution/stats.hpp) ----
 
 std::vector<double> ranks(const std::vector<double>& v) {
   std::vector<std::size_t> order(v.size());
