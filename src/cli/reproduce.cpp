@@ -113,10 +113,17 @@ double one_sided_inelasticity(const Chain& c, const Spectrum& free, double zeta)
   return run_soft_wall(c, free, o).inelasticity;
 }
 
-json mode_energy_table(const ModeEnergyRecorder& rec) {
-  json rows = json::array();
-  for (const auto& row : rec.energies()) rows.push_back(row);
-  return rows;
+std::vector<std::size_t> all_modes(const Chain& c) {  // 0-based, c.m. mode first
+  std::vector<std::size_t> modes(c.size());
+  std::iota(modes.begin(), modes.end(), std::size_t{0});
+  return modes;
+}
+
+// E_j^(p), p = 0..f, of recorded mode column j.
+std::vector<double> mode_column(const ModeEnergyRecorder& rec, std::size_t j) {
+  std::vector<double> v;
+  for (const auto& row : rec.energies()) v.push_back(row[j]);
+  return v;
 }
 
 json trajectory_json(const Trajectory& t) {
@@ -291,9 +298,7 @@ void homogeneous_stage(Context& ctx) {
 void nine_stage(Context& ctx) {
   const Chain c = homogeneous(9, 8.0);
   RecorderSet rec;
-  std::vector<std::size_t> all(c.size());
-  std::iota(all.begin(), all.end(), std::size_t{0});
-  rec.mode_energies.emplace(all);
+  rec.mode_energies.emplace(all_modes(c));
   rec.trajectory.emplace(c, 0.01, 0.25);
   const HardWallResult r = run_hard_wall<double>(c, spectrum(c), {}, rec);
   const std::string cmd = "build/restitution hard --n 9 --k 8 --record modes,impacts,trajectory";
@@ -303,20 +308,15 @@ void nine_stage(Context& ctx) {
                               {"trajectory", trajectory_json(rec.trajectory->trajectory())},
                               {"impact_times", r.impact_times},
                               {"sound_speed", std::sqrt(8.0)}};
-  std::vector<double> dt_star, v_star;
+  std::vector<double> dt_star;
   for (double dt : intervals(r)) dt_star.push_back(dt / unit);
-  for (double v : r.impact_speeds) v_star.push_back(v);
-  ctx.out.figures["fig03"] = {{"chain", c.name}, {"dt_star", dt_star}, {"v_star", v_star},
+  // v_p* = v_p / v_c with v_c = 1
+  ctx.out.figures["fig03"] = {{"chain", c.name}, {"dt_star", dt_star}, {"v_star", r.impact_speeds},
                               {"lambda", ctx.lambda}, {"kappa", ctx.kappa},
                               {"paper", {{"lambda", 2.2995}, {"kappa", 1.1498}}}};
-  const auto& rows = rec.mode_energies->energies();
-  ctx.out.figures["fig04"] = {{"chain", c.name}, {"energies", mode_energy_table(*rec.mode_energies)},
+  ctx.out.figures["fig04"] = {{"chain", c.name}, {"energies", rec.mode_energies->energies()},
                               {"total_energy", 0.5 * 9.0}};
-  auto column = [&](std::size_t j) {
-    std::vector<double> v;
-    for (const auto& row : rows) v.push_back(row[j]);
-    return v;
-  };
+  auto column = [&](std::size_t j) { return mode_column(*rec.mode_energies, j); };
   const std::vector<double> e2 = column(1);
   const auto peak = static_cast<std::size_t>(std::max_element(e2.begin(), e2.end()) - e2.begin());
   ctx.claims.add("fig4_exchange", "III, Fig. 4a",
@@ -440,9 +440,7 @@ void cushion_sweeps_stage(Context& ctx) {
 void cushion33_stage(Context& ctx) {
   const Chain c = cushioned(33, 0.2);
   RecorderSet rec;
-  std::vector<std::size_t> all(c.size());
-  std::iota(all.begin(), all.end(), std::size_t{0});
-  rec.mode_energies.emplace(all);
+  rec.mode_energies.emplace(all_modes(c));
   rec.final_modes.emplace();
   rec.trajectory.emplace(c, 0.02, 0.25);
   const HardWallResult r = run_hard_wall<double>(c, spectrum(c), {}, rec);
@@ -470,20 +468,14 @@ void cushion33_stage(Context& ctx) {
                               {"trajectory", trajectory_json(rec.trajectory->trajectory())},
                               {"impact_times", r.impact_times},
                               {"interface", (33 - 1) / 2}};
-  std::vector<double> dt_star, v_star;
+  std::vector<double> dt_star;
   for (double d : dt) dt_star.push_back(d / std::sqrt(1.0 / k_w));
-  for (double v : r.impact_speeds) v_star.push_back(v);
   ctx.out.figures["fig09"] = {{"chain", c.name}, {"dt", dt}, {"v", r.impact_speeds},
                               {"dt_star", dt_star}, {"T_w", T_w}, {"break_p", brk}};
-  ctx.out.figures["fig10"] = {{"chain", c.name}, {"energies", mode_energy_table(*rec.mode_energies)},
+  ctx.out.figures["fig10"] = {{"chain", c.name}, {"energies", rec.mode_energies->energies()},
                               {"total_energy", 0.5 * 33.0}};
 
-  const auto& rows = rec.mode_energies->energies();
-  auto column = [&](std::size_t j) {
-    std::vector<double> v;
-    for (const auto& row : rows) v.push_back(row[j]);
-    return v;
-  };
+  auto column = [&](std::size_t j) { return mode_column(*rec.mode_energies, j); };
   const std::vector<double> e2 = column(1);
   const double e2_peak = *std::max_element(e2.begin(), e2.end());
   ctx.claims.add("fig10_E2", "IV, Fig. 10",

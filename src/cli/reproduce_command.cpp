@@ -68,7 +68,7 @@ class ReproduceCommand : public Command {
 
   int run() override {
     const fs::path dir = record_directory(out_);
-    fs::create_directories(dir / "data");
+    record_directory((dir / "data").string());
     const bool tty = isatty(STDERR_FILENO) == 1;
     const auto start = std::chrono::steady_clock::now();
     ReproduceSettings settings;

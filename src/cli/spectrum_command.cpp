@@ -58,8 +58,7 @@ class SpectrumCommand : public Command {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (out_opt_->count() > 0) {
       const std::filesystem::path parent = std::filesystem::path(out_).parent_path();
-      std::error_code ec;
-      if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+      if (!parent.empty()) record_directory(parent.string());
       std::ofstream out(out_);
       if (!out) throw InputError("--out", "cannot write " + out_);
       out.precision(17);
