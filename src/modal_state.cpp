@@ -85,8 +85,8 @@ Jet<Real> ModalState<Real>::make_jet(const std::array<Wide, 4>& sums, Wide tau) 
 template <class Real>
 bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out) const {
   const Wide t = tau;
-  const Wide db = t - model_b_.center, da = t - model_a_.center;
-  const Wide radius = model_a_.center;  // tau_B / 2: model A covers [0, tau_B]
+  const Wide db = t - model_b_.center, da = t - model_0_.center;
+  const Wide radius = model_b_.center / 2;  // model 0 covers [0, tau_B / 2], B the rest
   const Model* m = nullptr;
   Wide d = 0;
   if (std::abs(db) <= model_b_reach_ ||
@@ -94,7 +94,7 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out) const 
     m = &model_b_;
     d = db;
   } else if (!accurate && std::abs(da) <= radius) {
-    m = &model_a_;
+    m = &model_0_;
     d = da;
   } else {
     return false;
@@ -168,14 +168,12 @@ void ModalState<Real>::take_anchor(Real tau_b) {
   }
   // The head's double anchor (read by model_moments) is the long-double one rounded.
   for (std::size_t j = 0; j < head_; ++j) {
-    anchor_.a_cos[j] = static_cast<Real>(head_anchor_.a_cos[j]);
-    anchor_.a_sin[j] = static_cast<Real>(head_anchor_.a_sin[j]);
     const Wide c = head_anchor_.b_cos[j] + head_anchor_.b_cos_lo[j];
     const Wide s = head_anchor_.b_sin[j] + head_anchor_.b_sin_lo[j];
     anchor_.b_cos[j] = static_cast<Real>(c);
     anchor_.b_sin[j] = static_cast<Real>(s);
-    anchor_.b_cos_lo[j] = static_cast<Real>(c - static_cast<Wide>(anchor_.b_cos[j]));
-    anchor_.b_sin_lo[j] = static_cast<Real>(s - static_cast<Wide>(anchor_.b_sin[j]));
+    anchor_.b_cos_lo[j] = static_cast<AnchorLow<Real>>(c - static_cast<Wide>(anchor_.b_cos[j]));
+    anchor_.b_sin_lo[j] = static_cast<AnchorLow<Real>>(s - static_cast<Wide>(anchor_.b_sin[j]));
   }
   anchored_ = true;
 }
@@ -195,14 +193,14 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     const Real delta = tau - anchor_.tau_b;
     const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
     const KickModel<Real> tail = kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n);
-    // The head in long double computes only what needs it, model B's y and y' (the impact
-    // time and speed); its higher Taylor coefficients and model A come from the rounded
+    // The head in long double computes model 0 and, of model B, only what needs it: y and y'
+    // (the impact time and speed); B's higher Taylor coefficients come from the rounded
     // amplitudes in double, where they err no more than the tail's own terms.
     const KickModel<Wide> head =
         kick_and_model(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
                        2 * first_mass_ * static_cast<Wide>(speed), 0, head_, false);
     mirror_head();
-    const std::array<Real, 2 * (model_order + 1)> hm = model_moments(modes_, amp_, anchor_, 0, head_);
+    const std::array<Real, model_order + 1> hm = model_moments(modes_, amp_, anchor_, 0, head_);
     ++passes_;
     for (int k = 0; k < 4; ++k) {
       sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];
@@ -211,9 +209,9 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     top_bound_ = static_cast<Wide>(tail.top_bound) + head.top_bound;
     tail_bound_ = {static_cast<Wide>(tail.bound[0]), static_cast<Wide>(tail.bound[1])};
     for (int k = 0; k <= model_order; ++k) {
-      model_a_.coeff[k] = static_cast<Wide>(tail.at_a[k]) + static_cast<Wide>(hm[k]);
-      model_b_.coeff[k] = static_cast<Wide>(tail.at_b[k]) +
-                          (k < 2 ? head.at_b[k] : static_cast<Wide>(hm[model_order + 1 + k]));
+      model_0_.coeff[k] = static_cast<Wide>(tail.at_0[k]) + head.at_0[k];
+      model_b_.coeff[k] =
+          static_cast<Wide>(tail.at_b[k]) + (k < 2 ? head.at_b[k] : static_cast<Wide>(hm[k]));
     }
     models_ = true;
   } else {
@@ -255,11 +253,10 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
   head_phases_.tau = std::numeric_limits<Wide>::quiet_NaN();
   cm_position_ += cm_velocity_ * static_cast<Wide>(tau);
   cm_velocity_ += 2 * first_mass_ * static_cast<Wide>(speed) / total_mass_;
-  if (models_) {  // centres tau_B / 2 and tau_B of the new flight; the c.m. terms added here
-    const Wide tau_b = static_cast<Wide>(anchor_.tau_b);
-    model_a_.center = tau_b / 2;
-    model_b_.center = tau_b;
-    for (Model* m : {&model_a_, &model_b_}) {
+  if (models_) {  // centres 0 and tau_B of the new flight; the c.m. terms added here
+    model_0_.center = 0;
+    model_b_.center = static_cast<Wide>(anchor_.tau_b);
+    for (Model* m : {&model_0_, &model_b_}) {
       m->coeff[0] += cm_position_ + cm_velocity_ * m->center;
       m->coeff[1] += cm_velocity_;
     }

@@ -23,7 +23,10 @@ HardWallResult run(const Chain& c, bool fast) {
 TEST(FastPath, GivesTheReferenceEta) {
   const Chain diatomic = chain_from_json(R"({"springs": [1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1],
                                             "masses": [1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3]})");
+  // homogeneous(600, 0.05): every omega_j < 1, where a bound B_9 with omega^9 for omega^8 (a bug
+  // once) would fall short of |y^(9)|.
   for (const Chain& c : {homogeneous(9, 8.0), homogeneous(100), homogeneous(1000),
+                         homogeneous(600, 0.05),
                          homogeneous(4000), cushioned(33, 0.2), cushioned(101, 0.2),
                          cushioned(333, 0.2), diatomic, random_chain(20, 1, 0.5, 0.3)}) {
     const HardWallResult ref = run(c, false), fast = run(c, true);

@@ -12,9 +12,10 @@
 //
 // The fast path (on by default). Between impacts of a plateau (paper Sec. III: dt_p ~ lambda) the
 // next return is near the last interval tau_B. The state keeps "anchor" phases e^{-i omega_j
-// tau_B} and e^{-i omega_j tau_B / 2}; the impulse at tau_B + delta then needs no sin/cos, and
-// the same pass yields Taylor models of y_1 of degree K = 8 about tau_B / 2 and tau_B, with the
-// remainder bound B_{K+1} r^{K+1} / (K+1)!, B_{K+1} = sum_j h_j |C_j| omega_j^K. The search
+// tau_B}; the impulse at tau_B + delta then needs no sin/cos, and the same pass yields Taylor
+// models of y_1 of degree K = 8 about the impact (tau = 0: no phases needed, it serves [0, tau_B /
+// 2]) and about tau_B (the rest), with the remainder bound B_{K+1} r^{K+1} / (K+1)!, B_{K+1} =
+// sum_j h_j |C_j| omega_j^K. The search
 // (first_return.hpp) runs on the models, their remainders in the jets' err_k, so a plateau
 // impact costs one pass over the modes. Where a model does not reach (first and last impacts,
 // irregular chains), jets fall back to real passes, and a new anchor is taken at the new
@@ -107,7 +108,7 @@ class ModalState {
   Anchor<Real> anchor_;       // tail
   Anchor<Wide> head_anchor_;  // head
   bool models_ = false;       // the models describe the current flight
-  Model model_a_, model_b_;
+  Model model_0_, model_b_;
   Wide top_bound_ = 0;                // B_{K+1} of the current amplitudes
   std::array<Wide, 2> tail_bound_{};  // B_0, B_1 of the double tail alone (its rounding scale)
   Wide model_b_reach_ = 0;            // |d| within which model B is as accurate as a pass

@@ -16,11 +16,12 @@
 //   mode_sums_accurate  the jet at an impact; scalar sin/cos (<= 1 ulp), phases kept
 //   rotate_and_kick     the impulse; rotates by the kept phases times e^{-i omega_j delta} for
 //                       the small remaining delta, summed as a Taylor series: no transcendental
-//   anchor_pass         phases at tau_A = tau_B / 2 and tau_B, a predicted return (scalar sin/cos)
+//   anchor_pass         phases at tau_B, a predicted return (scalar sin/cos)
 //   kick_and_model      the fast path's one pass per impact: the impulse at tau_B + delta from
 //                       the anchor phases and, in the same loop, the Taylor coefficients y^(k)
-//                       of the next flight at tau_A and tau_B (k = 0..model_order) with the bound
-//                       B_{K+1} >= |y^(K+1)| that makes them certified models (first_return.hpp)
+//                       of the next flight at tau = 0 and tau_B (k = 0..model_order) with the
+//                       bound B_{K+1} >= |y^(K+1)| that makes them certified models
+//                       (first_return.hpp)
 // Only accurate phases enter the dynamics, so the 4-ulp search never degrades eta: measured at
 // n = 1000, eta from libmvec rotations was off by 1.4e-11, from accurate ones by 4e-13.
 //
@@ -34,6 +35,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <type_traits>
 #include <vector>
 
 namespace restitution {
@@ -253,13 +256,18 @@ inline constexpr int model_order = 8;  // Taylor models of degree K = 8
 // truncation below x^10/10! = 2.7e-20.
 inline constexpr double anchor_series_limit = 0.05;
 
+// The low halves of the anchor phases: float for double. A low half is below half an ulp of its
+// high half, so float keeps it to ~1e-23 absolute, and the pass reads 8 bytes less per mode.
 template <class Real>
-struct Anchor {  // phases at tau_A = tau_B / 2 and at tau_B
-  std::vector<Real> a_cos, a_sin, b_cos, b_sin;
-  // The B phases to twice working precision (b + b_lo): one anchor serves many impacts, so its
-  // rounding would otherwise add up coherently, impact after impact (measured: eta off by
+using AnchorLow = std::conditional_t<std::is_same_v<Real, double>, float, Real>;
+
+template <class Real>
+struct Anchor {  // phases e^{-i omega_j tau_B} at a predicted return tau_B
+  std::vector<Real> b_cos, b_sin;
+  // The phases to about twice working precision (b + b_lo): one anchor serves many impacts, so
+  // its rounding would otherwise add up coherently, impact after impact (measured: eta off by
   // ~1e-13 at n = 10^4).
-  std::vector<Real> b_cos_lo, b_sin_lo;
+  std::vector<AnchorLow<Real>> b_cos_lo, b_sin_lo;
   Real tau_b = 0;
 };
 
@@ -268,7 +276,9 @@ struct KickModel {
   std::array<Real, 4> derivative{};  // internal parts of y, y', y'', y''' at tau = 0 (new state)
   std::array<Real, 4> bound{};       // B_0..B_3 as in KickSums
   Real top_bound = 0;                // B_{K+1} = sum_j h_j |C_j| omega_j^K >= |y^(K+1)|
-  std::array<Real, model_order + 1> at_a{}, at_b{};  // internal y^(k)(tau_A), y^(k)(tau_B)
+  // Internal y^(k) (k = 0..K) at tau = 0, model 0 (its k < 4 are `derivative`), and at tau_B,
+  // model B.
+  std::array<Real, model_order + 1> at_0{}, at_b{};
   Real energy = 0;
 };
 
@@ -283,34 +293,31 @@ inline void series_angle(Real x, Real& cs, Real& sn) {  // e^{-i x}, |x| <= anch
                              (1 - x2 * Real(1.0L / 42) * (1 - x2 * Real(1.0L / 72)))));
 }
 
-// Phases at tau_b / 2 and tau_b over [begin, end), scalar sin/cos in long double (instantiated
-// in ordinary translation units, like mode_sums_accurate); the B phases split into hi + lo.
 template <class Real>
-void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b, std::size_t begin,
-                 std::size_t end) {
-  using Low = Real;
-  const std::size_t n = modes.size();
-  anchor.a_cos.resize(n);
-  anchor.a_sin.resize(n);
+void resize_anchor(Anchor<Real>& anchor, std::size_t n) {
   anchor.b_cos.resize(n);
   anchor.b_sin.resize(n);
   anchor.b_cos_lo.resize(n);
   anchor.b_sin_lo.resize(n);
+}
+
+// Phases at tau_b over [begin, end), scalar sin/cos in long double (instantiated in ordinary
+// translation units, like mode_sums_accurate), split into hi + lo.
+template <class Real>
+void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b, std::size_t begin,
+                 std::size_t end) {
+  using Low = AnchorLow<Real>;
+  resize_anchor(anchor, modes.size());
   anchor.tau_b = tau_b;
   const Real* w = modes.omega.data();
-  Low* ac = anchor.a_cos.data();
-  Low* as = anchor.a_sin.data();
   Real* bc = anchor.b_cos.data();
   Real* bs = anchor.b_sin.data();
   Low* bcl = anchor.b_cos_lo.data();
   Low* bsl = anchor.b_sin_lo.data();
-  const long double tb = tau_b, ta = tb / 2;
+  const long double tb = tau_b;
   block_sum<std::array<Real, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
     for (std::size_t j = first; j < last; ++j) {
       const long double wj = w[j];
-      ac[j] =
-          static_cast<Low>(std::cos(w[j] * static_cast<Real>(ta)));  // A serves search steps only
-      as[j] = static_cast<Low>(std::sin(w[j] * static_cast<Real>(ta)));
       const long double c = std::cos(wj * tb), s = std::sin(wj * tb);
       bc[j] = static_cast<Real>(c);
       bs[j] = static_cast<Real>(s);
@@ -334,111 +341,195 @@ inline void series_angle_long(long double x, long double& cs, long double& sn) {
 }
 
 // Moves an anchor from tau_B to tau_B + shift without trigonometry, for |omega_max shift| <=
-// anchor_shift_limit: both phase pairs rotate by a long-double series (the B phases keep their
-// hi + lo split), so consecutive anchors on a slowly drifting plateau cost a few multiplications.
+// anchor_shift_limit: the phases rotate by a long-double series and keep their hi + lo split,
+// so consecutive anchors on a slowly drifting plateau cost a few multiplications.
 template <class Real>
 void shift_anchor(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real shift,
                   std::size_t begin, std::size_t end) {
+  using Low = AnchorLow<Real>;
   const Real* w = modes.omega.data();
-  Real* ac = anchor.a_cos.data();
-  Real* as = anchor.a_sin.data();
   Real* bc = anchor.b_cos.data();
   Real* bs = anchor.b_sin.data();
-  Real* bcl = anchor.b_cos_lo.data();
-  Real* bsl = anchor.b_sin_lo.data();
+  Low* bcl = anchor.b_cos_lo.data();
+  Low* bsl = anchor.b_sin_lo.data();
   const long double d = shift;
   anchor.tau_b += shift;
   block_sum<std::array<Real, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
     for (std::size_t j = first; j < last; ++j) {
-      long double dc, ds, hc, hs;
+      long double dc, ds;
       series_angle_long(static_cast<long double>(w[j]) * d, dc, ds);
-      series_angle_long(static_cast<long double>(w[j]) * d / 2, hc, hs);
-      const long double a_c = ac[j], a_s = as[j];
-      ac[j] = static_cast<Real>(a_c * hc - a_s * hs);
-      as[j] = static_cast<Real>(a_s * hc + a_c * hs);
       const long double b_c = static_cast<long double>(bc[j]) + bcl[j];
       const long double b_s = static_cast<long double>(bs[j]) + bsl[j];
       const long double c = b_c * dc - b_s * ds, s = b_s * dc + b_c * ds;
       bc[j] = static_cast<Real>(c);
       bs[j] = static_cast<Real>(s);
-      bcl[j] = static_cast<Real>(c - static_cast<long double>(bc[j]));
-      bsl[j] = static_cast<Real>(s - static_cast<long double>(bs[j]));
+      bcl[j] = static_cast<Low>(c - static_cast<long double>(bc[j]));
+      bsl[j] = static_cast<Low>(s - static_cast<long double>(bs[j]));
     }
     return std::array<Real, 1>{};
   });
 }
 
-// The Taylor coefficients y^(k) (k = 0..model_order, before the signs s_k) at tau_A and tau_B of
-// the amplitudes (re, im) over one block: u = (h/omega) C e^{-i omega tau_c}, p = h omega^(k-1).
-template <class Real>
-inline std::array<Real, 2 * (model_order + 1)> model_block(
-    std::size_t first, std::size_t last, const Real* __restrict w, const Real* __restrict hw,
-    const Real* __restrict cr, const Real* __restrict ci, const Real* __restrict ac,
-    const Real* __restrict as, const Real* __restrict bc, const Real* __restrict bs,
-    const Real* __restrict bcl, const Real* __restrict bsl) {
-    Real ma0 = 0, ma1 = 0, ma2 = 0, ma3 = 0, ma4 = 0, ma5 = 0, ma6 = 0, ma7 = 0, ma8 = 0;
-    Real mb0 = 0, mb1 = 0, mb2 = 0, mb3 = 0, mb4 = 0, mb5 = 0, mb6 = 0, mb7 = 0, mb8 = 0;
-#pragma omp simd reduction(+ : ma0, ma1, ma2, ma3, ma4, ma5, ma6, ma7, ma8, mb0, mb1, mb2, mb3, \
-                               mb4, mb5, mb6, mb7, mb8)
-    for (std::size_t j = first; j < last; ++j) {
-      const Real re = cr[j], im = ci[j], wj = w[j];
-      const Real ca = ac[j], sa = as[j], cl = bcl[j], sl = bsl[j];
-      const Real ra = re * ca + im * sa, ia = im * ca - re * sa;
-      const Real rb = (re * bc[j] + im * bs[j]) + (re * cl + im * sl);
-      const Real ib = (im * bc[j] - re * bs[j]) + (im * cl - re * sl);
-      Real p = hw[j];
-      ma0 += p * ra;
-      mb0 += p * rb;
-      p *= wj;
-      ma1 += p * ia;
-      mb1 += p * ib;
-      p *= wj;
-      ma2 += p * ra;
-      mb2 += p * rb;
-      p *= wj;
-      ma3 += p * ia;
-      mb3 += p * ib;
-      p *= wj;
-      ma4 += p * ra;
-      mb4 += p * rb;
-      p *= wj;
-      ma5 += p * ia;
-      mb5 += p * ib;
-      p *= wj;
-      ma6 += p * ra;
-      mb6 += p * rb;
-      p *= wj;
-      ma7 += p * ia;
-      mb7 += p * ib;
-      p *= wj;
-      ma8 += p * ra;
-      mb8 += p * rb;
-    }
-  return {ma0, ma1, ma2, ma3, ma4, ma5, ma6, ma7, ma8, mb0, mb1, mb2, mb3, mb4, mb5, mb6, mb7, mb8};
+// ---- explicit SIMD for the fused pass ----
+// gcc keeps `omp simd` reduction variables in stack arrays when a loop has many of them (the
+// kick loop has 15: ~90 stack accesses per iteration in its code), so the double kick loop is
+// written with GCC vector types instead: 8 lanes (one AVX-512 register, two AVX2 ones), each
+// lane a fixed subsequence of the block, the lanes summed pairwise in a fixed order at the end.
+// The arithmetic per mode is the scalar path's (`kick_step` serves both).
+using Vec8 = double __attribute__((vector_size(64)));
+using Vec8f = float __attribute__((vector_size(32)));
+inline constexpr std::size_t vec_lanes = 8;
+
+inline Vec8 load8(const double* p) {
+  Vec8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline Vec8 load8(const float* p) {
+  Vec8f v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, Vec8);
+}
+inline void store8(double* p, Vec8 v) { std::memcpy(p, &v, sizeof v); }
+inline double lane_sum(Vec8 v) {  // pairwise, fixed order
+  return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
+}
+inline Vec8 abs_of(Vec8 x) { return x < 0 ? -x : x; }
+inline Vec8 max_of(Vec8 a, Vec8 b) { return a > b ? a : b; }
+inline Vec8 min_of(Vec8 a, Vec8 b) { return a < b ? a : b; }
+template <class T>
+inline T abs_of(T x) {
+  return std::abs(x);
+}
+template <class T>
+inline T max_of(T a, T b) {
+  return std::max(a, b);
+}
+template <class T>
+inline T min_of(T a, T b) {
+  return std::min(a, b);
 }
 
-// The same coefficients for amplitudes already kicked, left unchanged: the head modes, whose
+template <class T>
+struct KickTerms {                 // the fused pass's sums over modes, one accumulator each
+  T s0{}, s1{}, s2{}, s3{};        // y and its first 3 derivatives at tau = 0 (signed)
+  T b0{}, b1{}, b2{}, b3{};        // B_0..B_3
+  T top{};                         // B_{K+1}
+  T a4{}, a5{}, a6{}, a7{}, a8{};  // model 0's k = 4..8, before the signs s_k
+  T e{};                           // energy
+};
+
+// One mode (or 8 lanes of modes) of the impulse, C <- C e^{-i omega (tau_B + delta)} + i
+// kick_per_h h, and its terms in the sums; S is the scalar type.
+template <class S, class T>
+inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta, S kick_per_h,
+                      KickTerms<T>& a) {
+  // e^{-i x} for |x| <= anchor_series_limit, as series_angle.
+  const T x = w * delta, x2 = x * x;
+  const T dc = 1 - x2 * static_cast<S>(1.0L / 2) *
+                       (1 - x2 * static_cast<S>(1.0L / 12) *
+                                (1 - x2 * static_cast<S>(1.0L / 30) *
+                                         (1 - x2 * static_cast<S>(1.0L / 56))));
+  const T ds = x * (1 - x2 * static_cast<S>(1.0L / 6) *
+                            (1 - x2 * static_cast<S>(1.0L / 20) *
+                                     (1 - x2 * static_cast<S>(1.0L / 42) *
+                                              (1 - x2 * static_cast<S>(1.0L / 72)))));
+  // e^{-i omega (tau_B + delta)} = (b + b_lo) e^{-i omega delta}, the lo part added last.
+  const T cs = (bc * dc - bs * ds) + (cl * dc - sl * ds);
+  const T sn = (bs * dc + bc * ds) + (sl * dc + cl * ds);
+  const T re = cr * cs + ci * sn;
+  const T im = ci * cs - cr * sn + kick_per_h * h;
+  cr = re;
+  ci = im;
+  const T w2 = w * w;
+  // p_k = h omega^(k-1), the weight of the k-th derivative.
+  const T p2 = h * w, p3 = p2 * w, p4 = p2 * w2, p5 = p3 * w2, p6 = p4 * w2, p7 = p5 * w2,
+          p8 = p6 * w2;
+  // The bounds need only an upper bound of |C_j|: hypot(a, b) <= max + (sqrt 2 - 1) min,
+  // within 8%, where a vector square root would cost a fifth of the whole pass.
+  const T ar = abs_of(re), ai = abs_of(im);
+  const T mag = max_of(ar, ai) + static_cast<S>(0.41421356237309515) * min_of(ar, ai);
+  a.s0 += hw * re;
+  a.s1 += h * im;
+  a.s2 -= p2 * re;
+  a.s3 -= p3 * im;
+  a.a4 += p4 * re;
+  a.a5 += p5 * im;
+  a.a6 += p6 * re;
+  a.a7 += p7 * im;
+  a.a8 += p8 * re;
+  a.b0 += hw * mag;
+  a.b1 += h * mag;
+  a.b2 += p2 * mag;
+  a.b3 += p3 * mag;
+  a.top += p8 * w * mag;  // h omega^8 |C|
+  a.e += (re * re + im * im) * static_cast<S>(0.5);
+}
+
+// Model B's Taylor coefficients y^(k) (k = 0..model_order, before the signs s_k) at tau_B of the
+// amplitudes (re, im) over one block: u = (h/omega) C e^{-i omega tau_B}, p = h omega^(k-1).
+template <class Real>
+inline std::array<Real, model_order + 1> model_block(
+    std::size_t first, std::size_t last, const Real* __restrict w, const Real* __restrict hw,
+    const Real* __restrict cr, const Real* __restrict ci, const Real* __restrict bc,
+    const Real* __restrict bs, const AnchorLow<Real>* __restrict bcl,
+    const AnchorLow<Real>* __restrict bsl) {
+  Real m0 = 0, m1 = 0, m2 = 0, m3 = 0, m4 = 0, m5 = 0, m6 = 0, m7 = 0, m8 = 0;
+#pragma omp simd reduction(+ : m0, m1, m2, m3, m4, m5, m6, m7, m8)
+  for (std::size_t j = first; j < last; ++j) {
+    const Real re = cr[j], im = ci[j], wj = w[j];
+    const Real cl = bcl[j], sl = bsl[j];
+    const Real rb = (re * bc[j] + im * bs[j]) + (re * cl + im * sl);
+    const Real ib = (im * bc[j] - re * bs[j]) + (im * cl - re * sl);
+    Real p = hw[j];
+    m0 += p * rb;
+    p *= wj;
+    m1 += p * ib;
+    p *= wj;
+    m2 += p * rb;
+    p *= wj;
+    m3 += p * ib;
+    p *= wj;
+    m4 += p * rb;
+    p *= wj;
+    m5 += p * ib;
+    p *= wj;
+    m6 += p * rb;
+    p *= wj;
+    m7 += p * ib;
+    p *= wj;
+    m8 += p * rb;
+  }
+  return {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+}
+
+// The sign s_k of the k-th derivative of Re[u e^{-i omega tau}] in terms of omega^k (a, b):
+// +, +, -, -, +, +, ... (see kick_and_model).
+template <class Real>
+constexpr Real derivative_sign(int k) {
+  return (k % 4 == 0 || k % 4 == 1) ? Real(1) : Real(-1);
+}
+
+// Model B's coefficients for amplitudes already kicked, left unchanged: the head modes, whose
 // long-double kick computed only model B's y and y'.
 template <class Real>
-std::array<Real, 2 * (model_order + 1)> model_moments(const ModeArrays<Real>& modes, const Amplitudes<Real>& c,
-                                                       const Anchor<Real>& anchor, std::size_t begin,
-                                                       std::size_t end) {
-  const Real *w = modes.omega.data(), *hw = modes.h_omega.data(), *cr = c.re.data(), *ci = c.im.data();
-  const Real *ac = anchor.a_cos.data(), *as = anchor.a_sin.data(), *bc = anchor.b_cos.data();
-  const Real *bs = anchor.b_sin.data(), *bcl = anchor.b_cos_lo.data(), *bsl = anchor.b_sin_lo.data();
-  std::array<Real, 2 * (model_order + 1)> t = block_sum<std::array<Real, 2 * (model_order + 1)>>(
+std::array<Real, model_order + 1> model_moments(const ModeArrays<Real>& modes,
+                                                const Amplitudes<Real>& c,
+                                                const Anchor<Real>& anchor, std::size_t begin,
+                                                std::size_t end) {
+  const Real *w = modes.omega.data(), *hw = modes.h_omega.data(), *cr = c.re.data(),
+             *ci = c.im.data(), *bc = anchor.b_cos.data(), *bs = anchor.b_sin.data();
+  const AnchorLow<Real>*bcl = anchor.b_cos_lo.data(), *bsl = anchor.b_sin_lo.data();
+  std::array<Real, model_order + 1> t = block_sum<std::array<Real, model_order + 1>>(
       begin, end, [=](std::size_t first, std::size_t last) {
-        return model_block(first, last, w, hw, cr, ci, ac, as, bc, bs, bcl, bsl);
+        return model_block(first, last, w, hw, cr, ci, bc, bs, bcl, bsl);
       });
-  for (int k = 0; k <= model_order; ++k) {
-    const Real sign = (k % 4 == 0 || k % 4 == 1) ? Real(1) : Real(-1);
-    t[k] *= sign;
-    t[model_order + 1 + k] *= sign;
-  }
+  for (int k = 0; k <= model_order; ++k) t[k] *= derivative_sign<Real>(k);
   return t;
 }
 
-// C_j <- C_j e^{-i omega_j (tau_B + delta)} + i speed kick_j, and the next flight's models.
+// C_j <- C_j e^{-i omega_j (tau_B + delta)} + i speed kick_j, and the next flight's models:
+// model 0 about the impact (tau = 0), which needs no phases, and model B about tau_B.
 // `kick_per_h` = 2 m_1 speed: kick_j = 2 sqrt(m_1) g_j = 2 m_1 h_j, so no kick array is read.
 // With u = (h/omega) C e^{-i omega tau_c} = a + i b, the k-th derivative at tau_c is
 // Re[u (-i omega)^k] = s_k omega^k (a for even k, b for odd k), s_k = +, +, -, -, +, +, ...
@@ -446,14 +537,14 @@ template <class Real>
 KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
                                const Anchor<Real>& anchor, Real delta, Real kick_per_h,
                                std::size_t begin, std::size_t end, bool full_models = true) {
-  using Low = Real;
+  using Low = AnchorLow<Real>;
   constexpr int K = model_order;
-  constexpr int N = 4 + 4 + 1 + 2 * (K + 1) + 1;  // sums at 0, B_0..B_3, B_{K+1}, models, energy
+  // sums at 0 (model 0's k < 4), B_0..B_3, B_{K+1}, model 0's k = 4..K, model B, energy
+  constexpr int N = 4 + 4 + 1 + (K - 3) + (K + 1) + 1;
+  constexpr int at_0_rest = 9, at_b = at_0_rest + K - 3;
   const Real* const w_ = modes.omega.data();
   const Real* const h_ = modes.h.data();
   const Real* const hw_ = modes.h_omega.data();
-  const Low* const ac_ = anchor.a_cos.data();
-  const Low* const as_ = anchor.a_sin.data();
   const Real* const bc_ = anchor.b_cos.data();
   const Real* const bs_ = anchor.b_sin.data();
   const Low* const bcl_ = anchor.b_cos_lo.data();
@@ -464,48 +555,36 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
     const Real* __restrict w = w_;
     const Real* __restrict h = h_;
     const Real* __restrict hw = hw_;
-    const Low* __restrict ac = ac_;
-    const Low* __restrict as = as_;
     const Real* __restrict bc = bc_;
     const Real* __restrict bs = bs_;
     const Low* __restrict bcl = bcl_;
     const Low* __restrict bsl = bsl_;
     Real* __restrict cr = cr_;
     Real* __restrict ci = ci_;
-    // Two loops over the block (it stays in L1): the impulse with its sums and bounds, then the
-    // models. One loop would carry 28 accumulators and spill registers.
-    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0, top = 0, e = 0;
-#pragma omp simd reduction(+ : s0, s1, s2, s3, b0, b1, b2, b3, top, e)
-    for (std::size_t j = first; j < last; ++j) {
-      Real dc, ds;
-      series_angle(w[j] * delta, dc, ds);
-      // e^{-i omega (tau_B + delta)} = (b + b_lo) e^{-i omega delta}, the lo part added last.
-      const Real cl = bcl[j], sl = bsl[j];
-      const Real cs = (bc[j] * dc - bs[j] * ds) + (cl * dc - sl * ds);
-      const Real sn = (bs[j] * dc + bc[j] * ds) + (sl * dc + cl * ds);
-      const Real re = cr[j] * cs + ci[j] * sn;
-      const Real im = ci[j] * cs - cr[j] * sn + kick_per_h * h[j];
-      cr[j] = re;
-      ci[j] = im;
-      const Real wj = w[j];
-      const Real how = h[j] * wj;
-      const Real mag2 = re * re + im * im;
-      // The bounds need only an upper bound of |C_j|: hypot(a, b) <= max + (sqrt 2 - 1) min,
-      // within 8%, where a vector square root would cost a fifth of the whole pass.
-      const Real ar = std::abs(re), ai = std::abs(im);
-      const Real mag = std::max(ar, ai) + Real(0.41421356237309515) * std::min(ar, ai);
-      s0 += hw[j] * re;
-      s1 += h[j] * im;
-      s2 -= how * re;
-      s3 -= how * wj * im;
-      b0 += hw[j] * mag;
-      b1 += h[j] * mag;
-      b2 += how * mag;
-      b3 += how * wj * mag;
-      const Real w2 = wj * wj, w4 = w2 * w2;
-      top += how * w4 * w2 * w2 * mag;  // h omega^8 |C|
-      e += mag2 * Real(0.5);
+    // Two loops over the block (it stays in L1): the impulse with its sums, bounds and model 0,
+    // then model B. One loop would carry 24 accumulators and spill registers.
+    KickTerms<Real> a;
+    std::size_t j = first;
+    if constexpr (std::is_same_v<Real, double>) {
+      KickTerms<Vec8> v;
+      for (; j + vec_lanes <= last; j += vec_lanes) {
+        Vec8 re = load8(cr + j), im = load8(ci + j);
+        kick_step<double>(load8(w + j), load8(h + j), load8(hw + j), load8(bc + j), load8(bs + j),
+                          load8(bcl + j), load8(bsl + j), re, im, delta, kick_per_h, v);
+        store8(cr + j, re);
+        store8(ci + j, im);
+      }
+      a = {lane_sum(v.s0), lane_sum(v.s1), lane_sum(v.s2), lane_sum(v.s3), lane_sum(v.b0),
+           lane_sum(v.b1), lane_sum(v.b2), lane_sum(v.b3), lane_sum(v.top), lane_sum(v.a4),
+           lane_sum(v.a5), lane_sum(v.a6), lane_sum(v.a7), lane_sum(v.a8), lane_sum(v.e)};
     }
+    for (; j < last; ++j) {  // the rest of the block (all of it in long double)
+      kick_step<Real>(w[j], h[j], hw[j], bc[j], bs[j], static_cast<Real>(bcl[j]),
+                      static_cast<Real>(bsl[j]), cr[j], ci[j], delta, kick_per_h, a);
+    }
+    std::array<Real, N> out{a.s0, a.s1, a.s2, a.s3, a.b0, a.b1, a.b2, a.b3, a.top,
+                            a.a4, a.a5, a.a6, a.a7, a.a8};
+    out[N - 1] = a.e;
     if (!full_models) {  // model B's y and y' only (the long-double head: see modal_state.cpp)
       Real mb0 = 0, mb1 = 0;
       for (std::size_t j = first; j < last; ++j) {
@@ -513,13 +592,12 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
         mb0 += hw[j] * ((re * bc[j] + im * bs[j]) + (re * cl + im * sl));
         mb1 += h[j] * ((im * bc[j] - re * bs[j]) + (im * cl - re * sl));
       }
-      return std::array<Real, N>{s0, s1, s2, s3, b0, b1, b2, b3, top, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                 mb0, mb1, 0, 0, 0, 0, 0, 0, 0, e};
+      out[at_b] = mb0;
+      out[at_b + 1] = mb1;
+      return out;
     }
-    const auto m = model_block<Real>(first, last, w, hw, cr, ci, ac, as, bc, bs, bcl, bsl);
-    std::array<Real, N> out{s0, s1, s2, s3, b0, b1, b2, b3, top};
-    for (std::size_t k = 0; k < m.size(); ++k) out[9 + k] = m[k];
-    out[N - 1] = e;
+    const auto m = model_block<Real>(first, last, w, hw, cr, ci, bc, bs, bcl, bsl);
+    for (std::size_t k = 0; k < m.size(); ++k) out[at_b + k] = m[k];
     return out;
   };
   const std::array<Real, N> t = block_sum<std::array<Real, N>>(begin, end, body);
@@ -527,13 +605,11 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   for (int k = 0; k < 4; ++k) {
     out.derivative[k] = t[k];
     out.bound[k] = t[4 + k];
+    out.at_0[k] = t[k];  // (s2, s3 were summed with their signs)
   }
   out.top_bound = t[8];
-  for (int k = 0; k <= K; ++k) {
-    const Real sign = (k % 4 == 0 || k % 4 == 1) ? Real(1) : Real(-1);
-    out.at_a[k] = sign * t[9 + k];
-    out.at_b[k] = sign * t[9 + K + 1 + k];
-  }
+  for (int k = 4; k <= K; ++k) out.at_0[k] = derivative_sign<Real>(k) * t[at_0_rest + k - 4];
+  for (int k = 0; k <= K; ++k) out.at_b[k] = derivative_sign<Real>(k) * t[at_b + k];
   out.energy = t[N - 1];
   return out;
 }
