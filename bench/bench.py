@@ -170,7 +170,7 @@ def main():
     opts = parser.parse_args()
 
     scaling(opts.exe, [int(s) for s in opts.sizes.split(",") if s], opts.repeat)
-    threads_identical(opts.exe, 10000)
+    threads_identical(opts.exe, 20000)  # above the threshold where passes fork (12288 modes)
     if opts.peers_n:
         peers(opts.exe, opts.peers_n, opts.lammps_n)
     if opts.spectrum_n:

@@ -46,9 +46,10 @@ TEST(FastPath, EngagesOnThePlateau) {
       5.0);
 }
 
-// Blocks run on threads for n >= 8192, combined in a fixed order: bit-identical eta.
+// Blocks run on threads for n >= 12288, combined in a fixed order: bit-identical eta.
 TEST(FastPath, BitIdenticalForAnyThreadCount) {
-  const Chain c = homogeneous(12000);
+  const Chain c = homogeneous(16000);
+  ASSERT_GE(mode_blocks(0, c.size()), parallel_blocks);
   const Spectrum s = spectrum(c);
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);

@@ -42,8 +42,12 @@
 namespace restitution {
 
 inline constexpr std::size_t mode_block = 256;
-// Passes over at least this many blocks (8192 modes) run their blocks on OpenMP threads.
-inline constexpr std::size_t parallel_blocks = 32;
+// Passes over at least this many blocks (12288 modes) run their blocks on OpenMP threads. Below,
+// the fork costs more than the second core gives: measured on the 2-core test machine (whose two
+// cores share much of one core's throughput: two single-threaded runs side by side each slow by
+// 1.8x), 3000 impacts of the fast path at n = 8200 took 0.105 s on one thread and 0.121 s on two;
+// n = 10^4, 0.118 s both; n = 15000, 0.159 / 0.139 s; n = 60000, 0.58 / 0.38 s.
+inline constexpr std::size_t parallel_blocks = 48;
 
 template <class Real>
 struct ModeArrays {           // constants of the internal modes j >= 2 (index 0 is mode 2)
