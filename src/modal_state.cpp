@@ -40,11 +40,19 @@ void init_at_rest(Amplitudes<T>& a, Phases<T>& p, std::size_t count) {
   p.tau = 0;
 }
 
-long double factorial(int k) {
+constexpr long double factorial(int k) {
   long double f = 1;
   for (int i = 2; i <= k; ++i) f *= i;
   return f;
 }
+
+// 1 / k! for k = 0..K+1 (the models' Horner sums multiply by them; x87 divisions are slow).
+constexpr std::array<long double, model_order + 2> inverse_factorials() {
+  std::array<long double, model_order + 2> f{};
+  for (int k = 0; k <= model_order + 1; ++k) f[k] = 1.0L / factorial(k);
+  return f;
+}
+constexpr std::array<long double, model_order + 2> inverse_factorial = inverse_factorials();
 
 }  // namespace
 
@@ -100,20 +108,21 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out) const 
     return false;
   }
   constexpr int K = model_order;
-  // Horner in d for the value and the first two derivatives.
-  Wide y = 0, dy = 0, d2y = 0;
-  for (int k = K; k >= 0; --k) y = y * d / (k + 1) + m->coeff[k];
-  for (int k = K; k >= 1; --k) dy = dy * d / k + m->coeff[k];
-  for (int k = K; k >= 2; --k) d2y = d2y * d / (k - 1) + m->coeff[k];
+  // Horner in d for the value and the first two derivatives, on coefficients already divided by
+  // the factorials (finish_impact): y = sum_k coeff[k] d^k / k!, y' = sum_k coeff[k+1] d^k / k!.
+  Wide y = m->scaled[K], dy = m->scaled_d1[K - 1], d2y = m->scaled_d2[K - 2];
+  for (int k = K - 1; k >= 0; --k) y = y * d + m->scaled[k];
+  for (int k = K - 2; k >= 0; --k) dy = dy * d + m->scaled_d1[k];
+  for (int k = K - 3; k >= 0; --k) d2y = d2y * d + m->scaled_d2[k];
   const Wide r = std::abs(d);
   Wide rk = 1;
   for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
   out.y = static_cast<Real>(y);
   out.dy = static_cast<Real>(dy);
   out.d2y = static_cast<Real>(d2y);
-  out.err2 = static_cast<Real>(top_bound_ * rk / factorial(K - 1));
-  out.err1 = static_cast<Real>(top_bound_ * rk * r / factorial(K));
-  out.err0 = static_cast<Real>(top_bound_ * rk * r * r / factorial(K + 1));
+  out.err2 = static_cast<Real>(top_bound_ * rk * inverse_factorial[K - 1]);
+  out.err1 = static_cast<Real>(top_bound_ * rk * r * inverse_factorial[K]);
+  out.err0 = static_cast<Real>(top_bound_ * rk * r * r * inverse_factorial[K + 1]);
   // Rounding: the coefficients carry eps * B_k; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
   const Wide growth = std::exp(static_cast<double>(modes_.omega_max * r));
   out.scale0 =
@@ -259,6 +268,11 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
     for (Model* m : {&model_0_, &model_b_}) {
       m->coeff[0] += cm_position_ + cm_velocity_ * m->center;
       m->coeff[1] += cm_velocity_;
+      for (int k = 0; k <= model_order; ++k) {
+        m->scaled[k] = m->coeff[k] * inverse_factorial[k];
+        if (k + 1 <= model_order) m->scaled_d1[k] = m->coeff[k + 1] * inverse_factorial[k];
+        if (k + 2 <= model_order) m->scaled_d2[k] = m->coeff[k + 2] * inverse_factorial[k];
+      }
     }
     // Model B stands in for an accurate pass where the remainders of y and of y' (which gives
     // the impact speed) are below what such a pass actually errs by: one ulp of the double tail's

@@ -75,10 +75,18 @@ struct Signal {
 TEST(FirstPositiveRoot, MatchesBruteForce) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-2, 2);
-  for (int trial = 0; trial < 2000; ++trial) {
-    const double c0 = std::abs(u(rng)) + 1e-3, c1 = u(rng), c2 = u(rng), c3 = std::abs(u(rng));
+  for (int trial = 0; trial < 4000; ++trial) {
+    // Also quadratics (c3 = 0) and nearly quadratic cubics, where the closed-form first guess
+    // (cubic_root_guess) loses its accuracy and the bracketing must carry the search.
+    const double c3_scale = trial % 4 == 0 ? 0.0 : (trial % 4 == 1 ? 1e-9 : 1.0);
+    const double c0 = std::abs(u(rng)) + 1e-3, c1 = u(rng), c2 = u(rng);
+    const double c3 = c3_scale * std::abs(u(rng));
     auto f = [&](double d) { return c0 + c1 * d + c2 * d * d / 2 - c3 * d * d * d / 6; };
     const double root = first_positive_root(c0, c1, c2, c3);
+    if (c3 == 0 && c2 > 0 && !(c1 < 0 && c1 * c1 > 2 * c2 * c0)) {  // a parabola above 0
+      EXPECT_TRUE(std::isinf(root)) << trial;
+      continue;
+    }
     // No sign change before the returned point, and one right after it (at the point itself the
     // cubic is zero to rounding, whichever way it is evaluated).
     ASSERT_TRUE(std::isfinite(root)) << trial;

@@ -59,6 +59,50 @@ struct ReturnBounds {
 // (mode_block terms), the pairwise combination and the few-ulp sin/cos (mode_sums.hpp).
 inline constexpr double rounding_band = 512.0;
 
+// The smallest positive real root of c0 + c1 d + c2 d^2/2 - c3 d^3/6 in closed form (Cardano, or
+// the trigonometric form for three real roots), or NaN. Only a first guess for
+// first_positive_root, which checks it: near double roots or for tiny c3 it may be inaccurate.
+template <class Real>
+Real cubic_root_guess(Real c0, Real c1, Real c2, Real c3) {
+  const Real nan = std::numeric_limits<Real>::quiet_NaN();
+  Real best = nan;
+  const auto take = [&](Real d) {
+    if (d > 0 && std::isfinite(d) && !(d >= best)) best = d;
+  };
+  if (!(c3 > 0)) {  // at most a quadratic: c0 + c1 d + c2 d^2 / 2
+    if (c2 == 0) {
+      if (c1 < 0) take(-c0 / c1);
+      return best;
+    }
+    const Real disc = c1 * c1 - 2 * c2 * c0;
+    if (disc >= 0) {
+      const Real q = -(c1 + std::copysign(std::sqrt(disc), c1));  // no cancellation
+      if (q != 0) {
+        take(2 * c0 / q);
+        take(q / c2);
+      }
+    }
+    return best;
+  }
+  // d^3 + a d^2 + b d + c = 0, then d = t - a/3 with t^3 + p t + q = 0.
+  const Real a = -3 * c2 / c3, b = -6 * c1 / c3, c = -6 * c0 / c3;
+  const Real p = b - a * a / 3, q = 2 * a * a * a / 27 - a * b / 3 + c, shift = -a / 3;
+  const Real disc = q * q / 4 + p * p * p / 27;
+  if (disc > 0) {
+    const Real u = std::cbrt(-q / 2 - std::copysign(std::sqrt(disc), q));
+    if (u != 0) take(u - p / (3 * u) + shift);
+  } else if (p < 0) {
+    const Real r = std::sqrt(-p / 3);
+    const Real arg = std::clamp(3 * q / (2 * p) / r, Real(-1), Real(1));
+    const Real phi = std::acos(arg) / 3;
+    for (int k = 0; k < 3; ++k)
+      take(2 * r * std::cos(phi - Real(2.0943951023931954923L) * static_cast<Real>(k)) + shift);
+  } else {
+    take(shift);  // p = q = 0: a triple root
+  }
+  return best;
+}
+
 // First positive root of c0 + c1 d + c2 d^2/2 - c3 d^3/6 with c0 > 0, c3 >= 0 (the certified
 // lower bound above); +infinity if it has none. Returns a point where the cubic is still > 0,
 // within 1e-12 (relative) of the root.
@@ -79,6 +123,7 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
   } else if (c2 != 0) {
     crit[ncrit++] = -c1 / c2;
   }
+  const Real guess = cubic_root_guess(c0, c1, c2, c3);
   Real lo = 0;
   for (int k = 0; k <= ncrit; ++k) {
     Real hi;
@@ -110,6 +155,20 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
     // second order), is below 1e-12 of the step.
     auto df = [&](Real d) { return c1 + d * (c2 - c3 * d / 2); };
     Real flo = f(lo), fhi = f(hi);
+    // The closed-form root narrows the bracket: two points 2e-13 either side of it usually end
+    // the search at once. On this monotone piece any point with f > 0 is a safe step, so a poor
+    // guess costs only the two evaluations.
+    for (const Real x : {guess * (1 - Real(2e-13)), guess * (1 + Real(2e-13))}) {
+      if (!(x > lo && x < hi)) continue;
+      const Real fx = f(x);
+      if (fx > 0) {
+        lo = x;
+        flo = fx;
+      } else {
+        hi = x;
+        fhi = fx;
+      }
+    }
     for (int it = 0; it < 100 && hi - lo > Real(1e-12) * hi; ++it) {
       const Real before = hi - lo;
       const bool from_lo = flo < -fhi;

@@ -87,6 +87,8 @@ class ModalState {
   struct Model {  // y_1(center + d) = sum_k coeff[k] d^k / k! + remainder
     Wide center = 0;
     std::array<Wide, model_order + 1> coeff{};
+    // coeff[k] / k!, coeff[k + 1] / k!, coeff[k + 2] / k!: Horner sums for y, y', y''
+    std::array<Wide, model_order + 1> scaled{}, scaled_d1{}, scaled_d2{};
   };
 
   std::vector<double> omega_;
