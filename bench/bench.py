@@ -39,7 +39,7 @@ def ratio(a, b):
 def scaling(exe, sizes, repeat):
     print(f"restitution hard, homogeneous chain (k = 1), {os.cpu_count()} CPU(s) visible")
     print("ns per (impact x mode) per core = dynamics time x threads used / (impacts x n); the passes")
-    print("run on all cores from 32 blocks of 256 modes on")
+    print("run on all cores from 48 blocks of 256 modes (12288) on")
     print(f"{'n':>8} {'impacts':>7} {'wall s':>8} {'dynamics s':>10} {'ns/(imp*mode*core)':>18} "
           f"{'passes/impact':>13} {'peak MB':>8}  eta")
     for n in sizes:

@@ -70,3 +70,16 @@ TEST(FastPath, BitIdenticalForAnyThreadCount) {
   EXPECT_EQ(a.g, b.g);
   EXPECT_EQ(a.omega, b.omega);
 }
+
+// The anchor pass's own long-double cos and sin (mode_sums.hpp) against the C library's, over
+// the arguments omega tau_B it meets (0 to beyond 10^6 for long flights of stiff chains).
+TEST(FastPath, LongDoubleCosSinMatchLibm) {
+  long double worst = 0;
+  for (int i = 0; i <= 200000; ++i) {
+    const long double x = i < 100000 ? i * 1e-4L : std::pow(10.0L, (i - 100000) * 6e-5L);
+    long double c, s;
+    cos_sin_long(x, c, s);
+    worst = std::max({worst, std::abs(c - std::cos(x)), std::abs(s - std::sin(x))});
+  }
+  EXPECT_LT(worst, 4e-19L) << static_cast<double>(worst);  // measured: 1.08e-19, one ulp
+}

@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <numbers>
 #include <type_traits>
 #include <vector>
 
@@ -305,8 +306,43 @@ void resize_anchor(Anchor<Real>& anchor, std::size_t n) {
   anchor.b_sin_lo.resize(n);
 }
 
-// Phases at tau_b over [begin, end), scalar sin/cos in long double (instantiated in ordinary
-// translation units, like mode_sums_accurate), split into hi + lo.
+// 1 / (k (k - 1)) for the long-double sine and cosine series (x87 divisions are slow).
+inline constexpr std::array<long double, 26> series_reciprocals = [] {
+  std::array<long double, 26> r{};
+  for (int k = 2; k < 26; ++k) r[k] = 1.0L / (static_cast<long double>(k) * (k - 1));
+  return r;
+}();
+
+// cos x and sin x / x by Horner in x^2 to degree `cos_degree` (even) and cos_degree + 1.
+inline void cos_sinc_series(long double x2, int cos_degree, long double& c, long double& s) {
+  c = 1;
+  s = 1;
+  for (int k = cos_degree; k >= 2; k -= 2) c = 1 - x2 * series_reciprocals[k] * c;
+  for (int k = cos_degree + 1; k >= 3; k -= 2) s = 1 - x2 * series_reciprocals[k] * s;
+}
+
+// cos x, sin x in long double for 0 <= x < 2^24 pi/2: x = k pi/2 + r with pi/2 in three parts
+// (k times each of the first two is exact), then the series of degree 22/23 on |r| <= pi/4
+// (truncation below (pi/4)^24 / 24! = 5e-27). glibc's cosl and sinl send every argument beyond
+// ~pi/4 through the general Payne-Hanek reduction, several times slower, and the anchor pass
+// takes two per mode. Accurate to a few ulps of long double, as the argument x itself is.
+inline void cos_sin_long(long double x, long double& c, long double& s) {
+  constexpr long double half_pi_1 = 0xc90fdaa221p-39L, half_pi_2 = 0xd18469898dp-80L,
+                        half_pi_3 = -0xeba3f91f1976b7eep-146L;
+  const long double k = std::nearbyint(x * (2 / std::numbers::pi_v<long double>));
+  const long double r = ((x - k * half_pi_1) - k * half_pi_2) - k * half_pi_3;
+  long double cr, sr;
+  cos_sinc_series(r * r, 22, cr, sr);
+  sr *= r;
+  switch (static_cast<long long>(k) & 3) {  // e^{i k pi/2}: exact quarter turns
+    case 0: c = cr; s = sr; break;
+    case 1: c = -sr; s = cr; break;
+    case 2: c = -cr; s = -sr; break;
+    default: c = sr; s = -cr; break;
+  }
+}
+
+// Phases at tau_b over [begin, end), cos and sin in long double, split into hi + lo.
 template <class Real>
 void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b, std::size_t begin,
                  std::size_t end) {
@@ -322,7 +358,13 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
   block_sum<std::array<Real, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
     for (std::size_t j = first; j < last; ++j) {
       const long double wj = w[j];
-      const long double c = std::cos(wj * tb), s = std::sin(wj * tb);
+      long double c, s;
+      if (wj * tb < 0x1p24L) {
+        cos_sin_long(wj * tb, c, s);
+      } else {
+        c = std::cos(wj * tb);
+        s = std::sin(wj * tb);
+      }
       bc[j] = static_cast<Real>(c);
       bs[j] = static_cast<Real>(s);
       bcl[j] = static_cast<Low>(c - static_cast<long double>(bc[j]));
@@ -336,12 +378,8 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
 // x^18/18! = 5e-26.
 inline constexpr double anchor_shift_limit = 0.25;
 inline void series_angle_long(long double x, long double& cs, long double& sn) {
-  const long double x2 = x * x;
-  long double c = 1, s = 1;
-  for (int k = 16; k >= 2; k -= 2) c = 1 - x2 / (k * (k - 1)) * c;  // cos: 1 - x^2/2! + ...
-  for (int k = 17; k >= 3; k -= 2) s = 1 - x2 / (k * (k - 1)) * s;  // sin/x
-  cs = c;
-  sn = x * s;
+  cos_sinc_series(x * x, 16, cs, sn);
+  sn *= x;
 }
 
 // Moves an anchor from tau_B to tau_B + shift without trigonometry, for |omega_max shift| <=
