@@ -466,21 +466,28 @@ struct KickTerms {                 // the fused pass's sums over modes, one accu
 template <class S, class T>
 inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta, S kick_per_h,
                       KickTerms<T>& a) {
-  // e^{-i x} for |x| <= anchor_series_limit, as series_angle.
+  // e^{-i x} = 1 + (cm1 - i ds) for |x| <= anchor_series_limit (as series_angle), with
+  // cm1 = cos x - 1 kept apart from the 1.
   const T x = w * delta, x2 = x * x;
-  const T dc = 1 - x2 * static_cast<S>(1.0L / 2) *
-                       (1 - x2 * static_cast<S>(1.0L / 12) *
-                                (1 - x2 * static_cast<S>(1.0L / 30) *
-                                         (1 - x2 * static_cast<S>(1.0L / 56))));
+  const T cm1 = -x2 * static_cast<S>(1.0L / 2) *
+                (1 - x2 * static_cast<S>(1.0L / 12) *
+                         (1 - x2 * static_cast<S>(1.0L / 30) * (1 - x2 * static_cast<S>(1.0L / 56))));
   const T ds = x * (1 - x2 * static_cast<S>(1.0L / 6) *
                             (1 - x2 * static_cast<S>(1.0L / 20) *
                                      (1 - x2 * static_cast<S>(1.0L / 42) *
                                               (1 - x2 * static_cast<S>(1.0L / 72)))));
-  // e^{-i omega (tau_B + delta)} = (b + b_lo) e^{-i omega delta}, the lo part added last.
-  const T cs = (bc * dc - bs * ds) + (cl * dc - sl * ds);
-  const T sn = (bs * dc + bc * ds) + (sl * dc + cl * ds);
-  const T re = cr * cs + ci * sn;
-  const T im = ci * cs - cr * sn + kick_per_h * h;
+  // C e^{-i omega (tau_B + delta)}: first the anchor phase b + b_lo, applied to C itself, then
+  // 1 + (cm1 - i ds). Why in this order: on a plateau delta repeats, impact after impact, to ~12
+  // digits, so a rotation factor formed first (cos, sin of tau_B + delta rounded to double, or
+  // cos delta rounded next to 1) would carry the same modulus error 1 + O(eps) at every impact,
+  // and every |C_j| would drift coherently. Here each rounding depends on C, which changes at
+  // every impact, and the factor's own error is O(eps x). Measured at n = 3 10^4, eta against
+  // the long-double run: 2.4e-12 with the factor formed first, 1.8e-12 this way (the reference
+  // path: 1.2e-12; README "Accuracy").
+  const T r1 = (cr * bc + ci * bs) + (cr * cl + ci * sl);
+  const T i1 = (ci * bc - cr * bs) + (ci * cl - cr * sl);
+  const T re = r1 + (r1 * cm1 + i1 * ds);
+  const T im = i1 + (i1 * cm1 - r1 * ds) + kick_per_h * h;
   cr = re;
   ci = im;
   const T w2 = w * w;
