@@ -687,7 +687,7 @@ void md_stage(Context& ctx) {
                  "agrees within a factor 2 of 20",
                  "make bench  (Peers table)",
                  fmt::format("MD {:.4f} s, eta error {:.1e}; normal modes {:.5f} s. The ratio grows "
-                             "~n (MD steps ~ T / dt ~ n): 243x at n = 1000 (make bench)",
+                             "~n (MD steps ~ T / dt ~ n): ~300x at n = 1000 (make bench)",
                              t_md, std::abs(eta_md - eta_nm), t_nm));
 }
 
