@@ -143,11 +143,9 @@ Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
   if (fast_ && models_) {
     Jet<Real> j;
     if (model_jet(tau, accurate, j)) {
-      last_jet_model_b_ = accurate;
       return j;
     }
   }
-  last_jet_model_b_ = false;
   ++passes_;
   const std::size_t n = modes_.size();
   if (!accurate) return make_jet(widen<Wide>(mode_sums(modes_, amp_, tau, 0, n).derivative), tau);

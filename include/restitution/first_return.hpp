@@ -155,12 +155,7 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
     // second order), is below 1e-12 of the step.
     auto df = [&](Real d) { return c1 + d * (c2 - c3 * d / 2); };
     Real flo = f(lo), fhi = f(hi);
-    // The closed-form root narrows the bracket: two points 2e-13 either side of it usually end
-    // the search at once. On this monotone piece any point with f > 0 is a safe step, so a poor
-    // guess costs only the two evaluations.
-    for (const Real x : {guess * (1 - Real(2e-13)), guess * (1 + Real(2e-13))}) {
-      if (!(x > lo && x < hi)) continue;
-      const Real fx = f(x);
+    const auto narrow = [&](Real x, Real fx) {  // x inside the bracket replaces one of its ends
       if (fx > 0) {
         lo = x;
         flo = fx;
@@ -168,6 +163,12 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
         hi = x;
         fhi = fx;
       }
+    };
+    // The closed-form root narrows the bracket: two points 2e-13 either side of it usually end
+    // the search at once. On this monotone piece any point with f > 0 is a safe step, so a poor
+    // guess costs only the two evaluations.
+    for (const Real x : {guess * (1 - Real(2e-13)), guess * (1 + Real(2e-13))}) {
+      if (x > lo && x < hi) narrow(x, f(x));
     }
     for (int it = 0; it < 100 && hi - lo > Real(1e-12) * hi; ++it) {
       const Real before = hi - lo;
@@ -178,25 +179,12 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
       if (next <= lo || next >= hi) break;
       const Real fnext = f(next);
       const bool converged = newton && from_lo && next - lo < Real(1e-12) * hi && fnext > 0;
-      if (fnext > 0) {
-        lo = next;
-        flo = fnext;
-      } else {
-        hi = next;
-        fhi = fnext;
-      }
+      narrow(next, fnext);
       if (converged) break;
       if (hi - lo > before / 2) {  // Newton creeping from one side: bisect to shrink
         const Real mid = lo + (hi - lo) / 2;
         if (mid <= lo || mid >= hi) break;
-        const Real fmid = f(mid);
-        if (fmid > 0) {
-          lo = mid;
-          flo = fmid;
-        } else {
-          hi = mid;
-          fhi = fmid;
-        }
+        narrow(mid, f(mid));
       }
     }
     return lo;

@@ -114,7 +114,6 @@ class ModalState {
   Wide top_bound_ = 0;                // B_{K+1} of the current amplitudes
   std::array<Wide, 2> tail_bound_{};  // B_0, B_1 of the double tail alone (its rounding scale)
   Wide model_b_reach_ = 0;            // |d| within which model B is as accurate as a pass
-  bool last_jet_model_b_ = false;     // the last accurate jet came from model B (no fresh phases)
 
   Jet<Real> make_jet(const std::array<Wide, 4>& sums, Wide tau) const;
   bool model_jet(Real tau, bool accurate, Jet<Real>& out) const;

@@ -287,17 +287,6 @@ struct KickModel {
   Real energy = 0;
 };
 
-// (Multiplications by reciprocal constants: a division by a constant is a real division.)
-template <class Real>
-inline void series_angle(Real x, Real& cs, Real& sn) {  // e^{-i x}, |x| <= anchor_series_limit
-  const Real x2 = x * x;
-  cs = 1 - x2 * Real(1.0L / 2) *
-               (1 - x2 * Real(1.0L / 12) * (1 - x2 * Real(1.0L / 30) * (1 - x2 * Real(1.0L / 56))));
-  sn = x * (1 - x2 * Real(1.0L / 6) *
-                    (1 - x2 * Real(1.0L / 20) *
-                             (1 - x2 * Real(1.0L / 42) * (1 - x2 * Real(1.0L / 72)))));
-}
-
 template <class Real>
 void resize_anchor(Anchor<Real>& anchor, std::size_t n) {
   anchor.b_cos.resize(n);
@@ -422,34 +411,42 @@ using Vec8 = double __attribute__((vector_size(64)));
 using Vec8f = float __attribute__((vector_size(32)));
 inline constexpr std::size_t vec_lanes = 8;
 
-inline Vec8 load8(const double* p) {
-  Vec8 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+// (Templates, so that translation units built without AVX-512, which include this header but use
+// no vector code, emit none of it: a Vec8 in a function signature changes the ABI there.)
+template <class T>  // double or float
+inline Vec8 load8(const T* p) {
+  if constexpr (std::is_same_v<T, float>) {
+    Vec8f v;
+    std::memcpy(&v, p, sizeof v);
+    return __builtin_convertvector(v, Vec8);
+  } else {
+    Vec8 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
 }
-inline Vec8 load8(const float* p) {
-  Vec8f v;
-  std::memcpy(&v, p, sizeof v);
-  return __builtin_convertvector(v, Vec8);
+template <class V>
+inline void store8(double* p, V v) {
+  std::memcpy(p, &v, sizeof v);
 }
-inline void store8(double* p, Vec8 v) { std::memcpy(p, &v, sizeof v); }
-inline double lane_sum(Vec8 v) {  // pairwise, fixed order
+template <class V>
+inline double lane_sum(V v) {  // pairwise, fixed order
   return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
 }
-inline Vec8 abs_of(Vec8 x) { return x < 0 ? -x : x; }
-inline Vec8 max_of(Vec8 a, Vec8 b) { return a > b ? a : b; }
-inline Vec8 min_of(Vec8 a, Vec8 b) { return a < b ? a : b; }
 template <class T>
 inline T abs_of(T x) {
-  return std::abs(x);
+  if constexpr (std::is_same_v<T, Vec8>) return x < 0 ? -x : x;
+  else return std::abs(x);
 }
 template <class T>
 inline T max_of(T a, T b) {
-  return std::max(a, b);
+  if constexpr (std::is_same_v<T, Vec8>) return a > b ? a : b;
+  else return std::max(a, b);
 }
 template <class T>
 inline T min_of(T a, T b) {
-  return std::min(a, b);
+  if constexpr (std::is_same_v<T, Vec8>) return a < b ? a : b;
+  else return std::min(a, b);
 }
 
 template <class T>
@@ -466,8 +463,9 @@ struct KickTerms {                 // the fused pass's sums over modes, one accu
 template <class S, class T>
 inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta, S kick_per_h,
                       KickTerms<T>& a) {
-  // e^{-i x} = 1 + (cm1 - i ds) for |x| <= anchor_series_limit (as series_angle), with
-  // cm1 = cos x - 1 kept apart from the 1.
+  // e^{-i x} = 1 + (cm1 - i ds) for |x| <= anchor_series_limit, cm1 = cos x - 1 kept apart
+  // from the 1: degree-9 series (multiplications by reciprocal constants: a division by a
+  // constant is a real division).
   const T x = w * delta, x2 = x * x;
   const T cm1 = -x2 * static_cast<S>(1.0L / 2) *
                 (1 - x2 * static_cast<S>(1.0L / 12) *
@@ -637,7 +635,7 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
     out[N - 1] = a.e;
     if (!full_models) {  // model B's y and y' only (the long-double head: see modal_state.cpp)
       Real mb0 = 0, mb1 = 0;
-      for (std::size_t j = first; j < last; ++j) {
+      for (j = first; j < last; ++j) {
         const Real re = cr[j], im = ci[j], cl = bcl[j], sl = bsl[j];
         mb0 += hw[j] * ((re * bc[j] + im * bs[j]) + (re * cl + im * sl));
         mb1 += hw[j] * w[j] * ((im * bc[j] - re * bs[j]) + (im * cl - re * sl));
