@@ -177,10 +177,8 @@ void ModalState<Real>::take_anchor(Real tau_b) {
   for (std::size_t j = 0; j < head_; ++j) {
     const Wide c = head_anchor_.b_cos[j] + head_anchor_.b_cos_lo[j];
     const Wide s = head_anchor_.b_sin[j] + head_anchor_.b_sin_lo[j];
-    anchor_.b_cos[j] = static_cast<Real>(c);
-    anchor_.b_sin[j] = static_cast<Real>(s);
-    anchor_.b_cos_lo[j] = static_cast<AnchorLow<Real>>(c - static_cast<Wide>(anchor_.b_cos[j]));
-    anchor_.b_sin_lo[j] = static_cast<AnchorLow<Real>>(s - static_cast<Wide>(anchor_.b_sin[j]));
+    split_phase(c, anchor_.b_cos[j], anchor_.b_cos_lo[j]);
+    split_phase(s, anchor_.b_sin[j], anchor_.b_sin_lo[j]);
   }
   anchored_ = true;
 }

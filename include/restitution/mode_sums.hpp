@@ -287,6 +287,13 @@ struct KickModel {
   Real energy = 0;
 };
 
+// A long-double phase stored as hi + lo (the anchor's representation).
+template <class Real>
+inline void split_phase(long double x, Real& hi, AnchorLow<Real>& lo) {
+  hi = static_cast<Real>(x);
+  lo = static_cast<AnchorLow<Real>>(x - static_cast<long double>(hi));
+}
+
 template <class Real>
 void resize_anchor(Anchor<Real>& anchor, std::size_t n) {
   anchor.b_cos.resize(n);
@@ -354,10 +361,8 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
         c = std::cos(wj * tb);
         s = std::sin(wj * tb);
       }
-      bc[j] = static_cast<Real>(c);
-      bs[j] = static_cast<Real>(s);
-      bcl[j] = static_cast<Low>(c - static_cast<long double>(bc[j]));
-      bsl[j] = static_cast<Low>(s - static_cast<long double>(bs[j]));
+      split_phase(c, bc[j], bcl[j]);
+      split_phase(s, bs[j], bsl[j]);
     }
     return std::array<Real, 1>{};
   });
@@ -392,10 +397,8 @@ void shift_anchor(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real shif
       const long double b_c = static_cast<long double>(bc[j]) + bcl[j];
       const long double b_s = static_cast<long double>(bs[j]) + bsl[j];
       const long double c = b_c * dc - b_s * ds, s = b_s * dc + b_c * ds;
-      bc[j] = static_cast<Real>(c);
-      bs[j] = static_cast<Real>(s);
-      bcl[j] = static_cast<Low>(c - static_cast<long double>(bc[j]));
-      bsl[j] = static_cast<Low>(s - static_cast<long double>(bs[j]));
+      split_phase(c, bc[j], bcl[j]);
+      split_phase(s, bs[j], bsl[j]);
     }
     return std::array<Real, 1>{};
   });
