@@ -40,6 +40,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "restitution/aligned_vector.hpp"
+
 namespace restitution {
 
 inline constexpr std::size_t mode_block = 256;
@@ -52,10 +54,10 @@ inline constexpr std::size_t parallel_blocks = 48;
 
 template <class Real>
 struct ModeArrays {           // constants of the internal modes j >= 2 (index 0 is mode 2)
-  std::vector<Real> omega;    // omega_j
-  std::vector<Real> h;        // g_j / sqrt(m_1)
-  std::vector<Real> h_omega;  // h_j / omega_j
-  std::vector<Real> kick;     // 2 sqrt(m_1) g_j
+  aligned_vector<Real> omega;    // omega_j
+  aligned_vector<Real> h;        // g_j / sqrt(m_1)
+  aligned_vector<Real> h_omega;  // h_j / omega_j
+  aligned_vector<Real> kick;     // 2 sqrt(m_1) g_j
   Real omega_max = 0;
 
   std::size_t size() const noexcept { return omega.size(); }
@@ -63,12 +65,12 @@ struct ModeArrays {           // constants of the internal modes j >= 2 (index 0
 
 template <class Real>
 struct Amplitudes {  // C_j = re + i im, internal modes, at the current reference time
-  std::vector<Real> re, im;
+  aligned_vector<Real> re, im;
 };
 
 template <class Real>
 struct Phases {  // cos, sin of omega_j tau at one tau, from mode_sums_accurate
-  std::vector<Real> cos, sin;
+  aligned_vector<Real> cos, sin;
   Real tau = 0;
 };
 
@@ -268,11 +270,11 @@ using AnchorLow = std::conditional_t<std::is_same_v<Real, double>, float, Real>;
 
 template <class Real>
 struct Anchor {  // phases e^{-i omega_j tau_B} at a predicted return tau_B
-  std::vector<Real> b_cos, b_sin;
+  aligned_vector<Real> b_cos, b_sin;
   // The phases to about twice working precision (b + b_lo): one anchor serves many impacts, so
   // its rounding would otherwise add up coherently, impact after impact (measured: eta off by
   // ~1e-13 at n = 10^4).
-  std::vector<AnchorLow<Real>> b_cos_lo, b_sin_lo;
+  aligned_vector<AnchorLow<Real>> b_cos_lo, b_sin_lo;
   Real tau_b = 0;
 };
 
@@ -325,7 +327,10 @@ inline void cos_sinc_series(long double x2, int cos_degree, long double& c, long
 inline void cos_sin_long(long double x, long double& c, long double& s) {
   constexpr long double half_pi_1 = 0xc90fdaa221p-39L, half_pi_2 = 0xd18469898dp-80L,
                         half_pi_3 = -0xeba3f91f1976b7eep-146L;
-  const long double k = std::nearbyint(x * (2 / std::numbers::pi_v<long double>));
+  // k in double (rounding to the nearest integer in x87 goes through a library call that
+  // switches the control word): a k off by one near a half-way case leaves |r| a hair above
+  // pi/4, where the series is as accurate. k < 2^24 is exact in either type.
+  const long double k = std::nearbyint(static_cast<double>(x) * (2 / std::numbers::pi));
   const long double r = ((x - k * half_pi_1) - k * half_pi_2) - k * half_pi_3;
   long double cr, sr;
   cos_sinc_series(r * r, 22, cr, sr);
