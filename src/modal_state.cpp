@@ -173,7 +173,7 @@ void ModalState<Real>::take_anchor(Real tau_b) {
     anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
     passes_ += 2;  // two sin/cos per mode
   }
-  // The head's double anchor (read by model_moments) is the long-double one rounded.
+  // The head's double anchor (read by its double terms) is the long-double one rounded.
   for (std::size_t j = 0; j < head_; ++j) {
     const Wide c = head_anchor_.b_cos[j] + head_anchor_.b_cos_lo[j];
     const Wide s = head_anchor_.b_sin[j] + head_anchor_.b_sin_lo[j];
@@ -198,25 +198,27 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     const Real delta = tau - anchor_.tau_b;
     const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
     const KickModel<Real> tail = kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n);
-    // The head in long double computes model 0 and, of model B, only what needs it: y and y'
-    // (the impact time and speed); B's higher Taylor coefficients come from the rounded
-    // amplitudes in double, where they err no more than the tail's own terms.
-    const KickModel<Wide> head =
-        kick_and_model(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
-                       2 * first_mass_ * static_cast<Wide>(speed), 0, head_, false);
+    // The head: its impulse and the sums that need long double (y, y' at the impact and at
+    // tau_B) in long double, its other terms from its amplitudes rounded to double.
+    const std::array<Wide, 4> head_wide =
+        kick_head(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
+                  2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
     mirror_head();
-    const std::array<Real, model_order + 1> hm = model_moments(modes_, amp_, anchor_, 0, head_);
+    const KickModel<Real> head =
+        kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, 0, head_, false);
     ++passes_;
     for (int k = 0; k < 4; ++k) {
-      sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];
-      bound_[k] = static_cast<Wide>(tail.bound[k]) + head.bound[k];
+      sums[k] = static_cast<Wide>(tail.derivative[k]) +
+                (k < 2 ? head_wide[k] : static_cast<Wide>(head.derivative[k]));
+      bound_[k] = static_cast<Wide>(tail.bound[k]) + static_cast<Wide>(head.bound[k]);
     }
-    top_bound_ = static_cast<Wide>(tail.top_bound) + head.top_bound;
+    top_bound_ = static_cast<Wide>(tail.top_bound) + static_cast<Wide>(head.top_bound);
     tail_bound_ = {static_cast<Wide>(tail.bound[0]), static_cast<Wide>(tail.bound[1])};
     for (int k = 0; k <= model_order; ++k) {
-      model_0_.coeff[k] = static_cast<Wide>(tail.at_0[k]) + head.at_0[k];
-      model_b_.coeff[k] =
-          static_cast<Wide>(tail.at_b[k]) + (k < 2 ? head.at_b[k] : static_cast<Wide>(hm[k]));
+      model_0_.coeff[k] = static_cast<Wide>(tail.at_0[k]) +
+                          (k < 2 ? head_wide[k] : static_cast<Wide>(head.at_0[k]));
+      model_b_.coeff[k] = static_cast<Wide>(tail.at_b[k]) +
+                          (k < 2 ? head_wide[2 + k] : static_cast<Wide>(head.at_b[k]));
     }
     models_ = true;
   } else {

@@ -467,10 +467,9 @@ struct KickTerms {                 // the fused pass's sums over modes, one accu
 };
 
 // One mode (or 8 lanes of modes) of the impulse, C <- C e^{-i omega (tau_B + delta)} + i
-// kick_per_h h, and its terms in the sums; S is the scalar type.
+// kick_per_h h; S is the scalar type.
 template <class S, class T>
-inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta, S kick_per_h,
-                      KickTerms<T>& a) {
+inline void kick_rotate(T w, T h, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta, S kick_per_h) {
   // e^{-i x} = 1 + (cm1 - i ds) for |x| <= anchor_series_limit, cm1 = cos x - 1 kept apart
   // from the 1: degree-9 series (multiplications by reciprocal constants: a division by a
   // constant is a real division).
@@ -496,6 +495,15 @@ inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S de
   const T im = i1 + (i1 * cm1 - r1 * ds) + kick_per_h * h;
   cr = re;
   ci = im;
+}
+
+// The impulse of one mode (or 8 lanes) and its terms in the sums; with apply_kick false, C is
+// taken as already kicked (the long-double head, kick_head) and only the terms are summed.
+template <bool apply_kick, class S, class T>
+inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta, S kick_per_h,
+                      KickTerms<T>& a) {
+  if constexpr (apply_kick) kick_rotate(w, h, bc, bs, cl, sl, cr, ci, delta, kick_per_h);
+  const T re = cr, im = ci;
   const T w2 = w * w;
   // p_k = h omega^(k-1), the weight of the k-th derivative.
   const T p2 = h * w, p3 = p2 * w, p4 = p2 * w2, p5 = p3 * w2, p6 = p4 * w2, p7 = p5 * w2,
@@ -565,22 +573,30 @@ constexpr Real derivative_sign(int k) {
   return (k % 4 == 0 || k % 4 == 1) ? Real(1) : Real(-1);
 }
 
-// Model B's coefficients for amplitudes already kicked, left unchanged: the head modes, whose
-// long-double kick computed only model B's y and y'.
+// The long-double head's impulse (modal_state.cpp), as kick_and_model's, and of its sums only
+// those that need long double: y, y' at tau = 0 and model B's y, y' at tau_B (the impact time
+// and speed: there the head's O(n) terms cancel). The head's other terms (higher derivatives,
+// bounds, energy) come from its amplitudes rounded to double, kick_and_model with apply_kick
+// false, where they err no more than the double tail's own terms.
 template <class Real>
-std::array<Real, model_order + 1> model_moments(const ModeArrays<Real>& modes,
-                                                const Amplitudes<Real>& c,
-                                                const Anchor<Real>& anchor, std::size_t begin,
-                                                std::size_t end) {
-  const Real *w = modes.omega.data(), *hw = modes.h_omega.data(), *cr = c.re.data(),
-             *ci = c.im.data(), *bc = anchor.b_cos.data(), *bs = anchor.b_sin.data();
-  const AnchorLow<Real>*bcl = anchor.b_cos_lo.data(), *bsl = anchor.b_sin_lo.data();
-  std::array<Real, model_order + 1> t = block_sum<std::array<Real, model_order + 1>>(
-      begin, end, [=](std::size_t first, std::size_t last) {
-        return model_block(first, last, w, hw, cr, ci, bc, bs, bcl, bsl);
-      });
-  for (int k = 0; k <= model_order; ++k) t[k] *= derivative_sign<Real>(k);
-  return t;
+std::array<Real, 4> kick_head(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
+                              const Anchor<Real>& anchor, Real delta, Real kick_per_h,
+                              std::size_t begin, std::size_t end) {
+  Real s0 = 0, s1 = 0, mb0 = 0, mb1 = 0;
+  for (std::size_t j = begin; j < end; ++j) {
+    const Real w = modes.omega[j], hw = modes.h_omega[j], h = hw * w;
+    const Real bc = anchor.b_cos[j], bs = anchor.b_sin[j];
+    const Real cl = anchor.b_cos_lo[j], sl = anchor.b_sin_lo[j];
+    Real re = c.re[j], im = c.im[j];
+    kick_rotate(w, h, bc, bs, cl, sl, re, im, delta, kick_per_h);
+    c.re[j] = re;
+    c.im[j] = im;
+    s0 += hw * re;
+    s1 += h * im;
+    mb0 += hw * ((re * bc + im * bs) + (re * cl + im * sl));
+    mb1 += h * ((im * bc - re * bs) + (im * cl - re * sl));
+  }
+  return {s0, s1, mb0, mb1};
 }
 
 // C_j <- C_j e^{-i omega_j (tau_B + delta)} + i speed kick_j, and the next flight's models:
@@ -591,7 +607,7 @@ std::array<Real, model_order + 1> model_moments(const ModeArrays<Real>& modes,
 template <class Real>
 KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
                                const Anchor<Real>& anchor, Real delta, Real kick_per_h,
-                               std::size_t begin, std::size_t end, bool full_models = true) {
+                               std::size_t begin, std::size_t end, bool apply_kick = true) {
   using Low = AnchorLow<Real>;
   constexpr int K = model_order;
   // sums at 0 (model 0's k < 4), B_0..B_3, B_{K+1}, model 0's k = 4..K, model B, energy
@@ -619,39 +635,39 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
     // (h / omega) omega, within an ulp of the stored h: one array fewer to stream (the pass is
     // bandwidth-bound at large n; measured 6% faster at n = 10^5).
     KickTerms<Real> a;
-    std::size_t j = first;
-    if constexpr (std::is_same_v<Real, double>) {
-      KickTerms<Vec8> v;
-      for (; j + vec_lanes <= last; j += vec_lanes) {
-        Vec8 re = load8(cr + j), im = load8(ci + j);
-        const Vec8 wv = load8(w + j), hwv = load8(hw + j);
-        kick_step<double>(wv, hwv * wv, hwv, load8(bc + j), load8(bs + j),
-                          load8(bcl + j), load8(bsl + j), re, im, delta, kick_per_h, v);
-        store8(cr + j, re);
-        store8(ci + j, im);
+    const auto terms = [&](auto kick) {  // kick: std::bool_constant<apply_kick>
+      constexpr bool do_kick = decltype(kick)::value;
+      std::size_t j = first;
+      if constexpr (std::is_same_v<Real, double>) {
+        KickTerms<Vec8> v;
+        for (; j + vec_lanes <= last; j += vec_lanes) {
+          Vec8 re = load8(cr + j), im = load8(ci + j);
+          const Vec8 wv = load8(w + j), hwv = load8(hw + j);
+          kick_step<do_kick, double>(wv, hwv * wv, hwv, load8(bc + j), load8(bs + j),
+                                     load8(bcl + j), load8(bsl + j), re, im, delta, kick_per_h, v);
+          if constexpr (do_kick) {
+            store8(cr + j, re);
+            store8(ci + j, im);
+          }
+        }
+        a = {lane_sum(v.s0), lane_sum(v.s1), lane_sum(v.s2), lane_sum(v.s3), lane_sum(v.b0),
+             lane_sum(v.b1), lane_sum(v.b2), lane_sum(v.b3), lane_sum(v.top), lane_sum(v.a4),
+             lane_sum(v.a5), lane_sum(v.a6), lane_sum(v.a7), lane_sum(v.a8), lane_sum(v.e)};
       }
-      a = {lane_sum(v.s0), lane_sum(v.s1), lane_sum(v.s2), lane_sum(v.s3), lane_sum(v.b0),
-           lane_sum(v.b1), lane_sum(v.b2), lane_sum(v.b3), lane_sum(v.top), lane_sum(v.a4),
-           lane_sum(v.a5), lane_sum(v.a6), lane_sum(v.a7), lane_sum(v.a8), lane_sum(v.e)};
-    }
-    for (; j < last; ++j) {  // the rest of the block (all of it in long double)
-      kick_step<Real>(w[j], hw[j] * w[j], hw[j], bc[j], bs[j], static_cast<Real>(bcl[j]),
-                      static_cast<Real>(bsl[j]), cr[j], ci[j], delta, kick_per_h, a);
+      for (; j < last; ++j) {  // the rest of the block (all of it in long double)
+        kick_step<do_kick, Real>(w[j], hw[j] * w[j], hw[j], bc[j], bs[j],
+                                 static_cast<Real>(bcl[j]), static_cast<Real>(bsl[j]), cr[j], ci[j],
+                                 delta, kick_per_h, a);
+      }
+    };
+    if (apply_kick) {
+      terms(std::true_type{});
+    } else {
+      terms(std::false_type{});
     }
     std::array<Real, N> out{a.s0, a.s1, a.s2, a.s3, a.b0, a.b1, a.b2, a.b3, a.top,
                             a.a4, a.a5, a.a6, a.a7, a.a8};
     out[N - 1] = a.e;
-    if (!full_models) {  // model B's y and y' only (the long-double head: see modal_state.cpp)
-      Real mb0 = 0, mb1 = 0;
-      for (j = first; j < last; ++j) {
-        const Real re = cr[j], im = ci[j], cl = bcl[j], sl = bsl[j];
-        mb0 += hw[j] * ((re * bc[j] + im * bs[j]) + (re * cl + im * sl));
-        mb1 += hw[j] * w[j] * ((im * bc[j] - re * bs[j]) + (im * cl - re * sl));
-      }
-      out[at_b] = mb0;
-      out[at_b + 1] = mb1;
-      return out;
-    }
     const auto m = model_block<Real>(first, last, w, hw, cr, ci, bc, bs, bcl, bsl);
     for (std::size_t k = 0; k < m.size(); ++k) out[at_b + k] = m[k];
     return out;
