@@ -160,19 +160,16 @@ Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
 
 template <class Real>
 void ModalState<Real>::take_anchor(Real tau_b) {
-  // A nearby old anchor is rotated into place by a series; otherwise fresh sin/cos.
-  const Real shift = tau_b - anchor_.tau_b;
-  if (anchored_ && std::abs(modes_.omega_max * shift) <= static_cast<Real>(anchor_shift_limit)) {
-    shift_anchor(modes_, anchor_, shift, head_, modes_.size());
-    shift_anchor(head_modes_, head_anchor_, static_cast<Wide>(shift), 0, head_);
-    anchor_.tau_b = tau_b;  // (exactly; the shifts above summed it)
-    head_anchor_.tau_b = static_cast<Wide>(tau_b);
-    ++passes_;
-  } else {
-    anchor_pass(modes_, anchor_, tau_b, head_, modes_.size());
-    anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
-    passes_ += 2;  // two sin/cos per mode
-  }
+  // Always fresh long-double sin/cos. An anchor serves every impact of its plateau stretch, so
+  // an error in |e^{-i omega tau_B}| scales the amplitudes by the same factor impact after
+  // impact; fresh phases carry ~1e-19 there. Rotating the old anchor into place by a series
+  // (tried: cheaper per anchor) let those errors compound over consecutive anchors: eta at
+  // n = 3 10^4 was 2.5e-12 below the long-double run on average over eight velocity rescalings
+  // (every one below), fresh anchors 0.5e-12 (scattered either side); at n = 10^4, 3.1e-13 and
+  // 1.4e-13; the time is the same within 2-5 %.
+  anchor_pass(modes_, anchor_, tau_b, head_, modes_.size());
+  anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
+  passes_ += 2;  // two sin/cos per mode
   // The head's double anchor (read by its double terms) is the long-double one rounded.
   for (std::size_t j = 0; j < head_; ++j) {
     const Wide c = head_anchor_.b_cos[j] + head_anchor_.b_cos_lo[j];

@@ -373,42 +373,6 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
   });
 }
 
-// e^{-i x} for |x| <= anchor_shift_limit in long double: degree 17, truncation below
-// x^18/18! = 5e-26.
-inline constexpr double anchor_shift_limit = 0.25;
-inline void series_angle_long(long double x, long double& cs, long double& sn) {
-  cos_sinc_series(x * x, 16, cs, sn);
-  sn *= x;
-}
-
-// Moves an anchor from tau_B to tau_B + shift without trigonometry, for |omega_max shift| <=
-// anchor_shift_limit: the phases rotate by a long-double series and keep their hi + lo split,
-// so consecutive anchors on a slowly drifting plateau cost a few multiplications.
-template <class Real>
-void shift_anchor(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real shift,
-                  std::size_t begin, std::size_t end) {
-  using Low = AnchorLow<Real>;
-  const Real* w = modes.omega.data();
-  Real* bc = anchor.b_cos.data();
-  Real* bs = anchor.b_sin.data();
-  Low* bcl = anchor.b_cos_lo.data();
-  Low* bsl = anchor.b_sin_lo.data();
-  const long double d = shift;
-  anchor.tau_b += shift;
-  block_sum<std::array<Real, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
-    for (std::size_t j = first; j < last; ++j) {
-      long double dc, ds;
-      series_angle_long(static_cast<long double>(w[j]) * d, dc, ds);
-      const long double b_c = static_cast<long double>(bc[j]) + bcl[j];
-      const long double b_s = static_cast<long double>(bs[j]) + bsl[j];
-      const long double c = b_c * dc - b_s * ds, s = b_s * dc + b_c * ds;
-      split_phase(c, bc[j], bcl[j]);
-      split_phase(s, bs[j], bsl[j]);
-    }
-    return std::array<Real, 1>{};
-  });
-}
-
 // ---- explicit SIMD for the fused pass ----
 // gcc keeps `omp simd` reduction variables in stack arrays when a loop has many of them (the
 // kick loop has 15: ~90 stack accesses per iteration in its code), so the double kick loop is
