@@ -36,6 +36,23 @@ TEST(FastPath, GivesTheReferenceEta) {
   }
 }
 
+// Held back: eta of homogeneous(10^4) from the whole mapping in long double (`restitution hard
+// --n 10000 --precision extended`, 83 s here; 0.9986125376601694 at velocity 1.5). Rescaling the
+// approach speed changes every rounding but not eta: measured errors of the fast path -1.4e-13
+// (velocity 1), 2.3e-14 (0.7), 1.2e-14 (1.5). With anchors rotated into place by a series (an
+// earlier version) the errors were -3.1e-13 and -1.2e-13 at 1 and 1.5: one-signed, coherent.
+TEST(FastPath, MatchesTheLongDoubleEtaAtTenThousand) {
+  const double held_back = 0.9986125376601792;
+  const Chain c = homogeneous(10000);
+  const Spectrum s = spectrum(c);
+  for (const double v : {1.0, 0.7, 1.5}) {
+    HardWallOptions o;
+    o.velocity = v;
+    const double eta = run_hard_wall(c, s, o).eta;
+    EXPECT_TRUE(near_absolute(eta, held_back, 2.5e-13)) << "velocity " << v << ": " << eta;
+  }
+}
+
 // On the homogeneous plateau the fast path is what runs: about one pass per impact.
 TEST(FastPath, EngagesOnThePlateau) {
   const HardWallResult r = run(homogeneous(2000), true);
