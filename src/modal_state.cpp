@@ -164,9 +164,9 @@ void ModalState<Real>::take_anchor(Real tau_b) {
   // an error in |e^{-i omega tau_B}| scales the amplitudes by the same factor impact after
   // impact; fresh phases carry ~1e-19 there. Rotating the old anchor into place by a series
   // (tried: cheaper per anchor) let those errors compound over consecutive anchors: eta at
-  // n = 3 10^4 was 2.5e-12 below the long-double run on average over eight velocity rescalings
-  // (every one below), fresh anchors 0.5e-12 (scattered either side); at n = 10^4, 3.1e-13 and
-  // 1.4e-13; the time is the same within 2-5 %.
+  // n = 3 10^4 was 2.5e-12 below the long-double run on average over ten velocity rescalings
+  // (every one below), fresh anchors +0.5e-12 over eight (scattered either side); at n = 10^4,
+  // 3.1e-13 and 1.4e-13; the time is the same within 2-5 %.
   anchor_pass(modes_, anchor_, tau_b, head_, modes_.size());
   anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
   passes_ += 2;  // two sin/cos per mode
