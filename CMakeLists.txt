@@ -38,6 +38,7 @@ configure_file(cmake/paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/path
 add_library(restitution_core
   src/chain.cpp
   src/spectrum.cpp
+  src/sturm_laguerre.cpp
   src/mode_sums_simd.cpp
   src/modal_state.cpp
   src/hard_wall.cpp

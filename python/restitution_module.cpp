@@ -53,7 +53,8 @@ SpectrumSolver solver_from(const std::string& s) {
   if (s == "auto") return SpectrumSolver::automatic;
   if (s == "closed-form") return SpectrumSolver::closed_form;
   if (s == "general") return SpectrumSolver::general;
-  throw InputError("solver", "must be auto, closed-form or general, not '" + s + "'");
+  if (s == "lapack") return SpectrumSolver::lapack;
+  throw InputError("solver", "must be auto, closed-form, general or lapack, not '" + s + "'");
 }
 
 HardWallRun hard_wall(const Chain& chain, double velocity, py::object modes, bool final_modes,
@@ -235,6 +236,8 @@ same chain on every platform.
       .def_property_readonly("g", [](const Spectrum& s) { return array(s.g); })
       .def_readonly("solver", &Spectrum::solver)
       .def_readonly("completeness_error", &Spectrum::completeness_error)
+      .def_readonly("long_double_weights", &Spectrum::long_double_weights)
+      .def_readonly("twisted_weights", &Spectrum::twisted_weights)
       .def("size", &Spectrum::size);
   m.def(
       "spectrum",
@@ -244,14 +247,22 @@ same chain on every platform.
       },
       py::arg("chain"), py::arg("solver") = "auto",
       R"(Frequencies omega_j and first components g_j of the mass-weighted eigenvectors.
-solver: "auto" (closed form for homogeneous chains), "closed-form" or "general".
+solver: "auto" (closed form for homogeneous chains), "closed-form", "general" or "lapack"
+(LAPACK's dqds and dlar1v: slower, an independent cross-check of "general").
 
 >>> s = restitution.spectrum(restitution.homogeneous(4), solver="general")
 >>> round(s.omega[1], 12) == round(2 * __import__("math").sin(__import__("math").pi / 8), 12)
 True
 )");
-  m.def("wall_spectrum", &wall_spectrum, py::arg("chain"), py::arg("zeta"),
-        R"(The modes with particle 1 in a harmonic well zeta (K' of paper Sec. V); no zero mode.
+  m.def(
+      "wall_spectrum",
+      [](const Chain& c, double zeta, const std::string& solver) {
+        py::gil_scoped_release release;
+        return wall_spectrum(c, zeta, solver_from(solver));
+      },
+      py::arg("chain"), py::arg("zeta"), py::arg("solver") = "general",
+      R"(The modes with particle 1 in a harmonic well zeta (K' of paper Sec. V); no zero mode.
+solver: "general" (the default) or "lapack".
 
 >>> restitution.wall_spectrum(restitution.homogeneous(3), 1.0).omega[0] > 0
 True

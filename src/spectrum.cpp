@@ -10,6 +10,7 @@
 #include <string>
 
 #include "restitution/errors.hpp"
+#include "sturm_laguerre.hpp"
 
 // LAPACK's twisted-factorisation kernel (auxiliary routine, exported by liblapack; no LAPACKE
 // wrapper exists). Computes z with z_r = 1 solving (L D L^T - lambda I) z = gamma_r e_r.
@@ -66,11 +67,10 @@ struct Factored {
   double pivmin = DBL_MIN;            // smallest pivot dlar1v may use (as LAPACK's dlarre sets it)
   explicit Factored(std::size_t n) : d(n), l(n, 0.0), ld(n, 0.0), lld(n, 0.0) {}
 
-  // |z_index| / |z| for every lambda_j, j in [first, n): independent solves, so they run on
+  // |z_index| / |z| for lambda_j = omega_j^2, j in `which`: independent solves, so they run on
   // OpenMP threads (each with its own workspace); the results do not depend on the threads.
-  void components(const std::vector<double>& omega, std::size_t first, std::size_t index,
-                  std::vector<double>& out) {
-    const std::size_t n = omega.size();
+  void components(const std::vector<double>& omega, const std::vector<std::size_t>& which,
+                  std::size_t index, std::vector<double>& out) {
     double max_off = 0.0;
     for (double x : ld) max_off = std::max(max_off, std::abs(x));
     pivmin = DBL_MIN * std::max(1.0, max_off * max_off);
@@ -78,8 +78,10 @@ struct Factored {
     {
       std::vector<double> z(d.size()), work(4 * d.size());
 #pragma omp for schedule(dynamic, 64)
-      for (std::size_t j = first; j < n; ++j)
+      for (std::size_t i = 0; i < which.size(); ++i) {
+        const std::size_t j = which[i];
         out[j] = component(omega[j] * omega[j], index, z, work);
+      }
     }
   }
 
@@ -99,6 +101,44 @@ struct Factored {
   }
 };
 
+// L^T L = L_u D L_u^T with D_i = b_i^2, L_u,i = c_i / b_i (unit lower bidiagonal), so
+// L_u D = b_i c_i and L_u^2 D = c_i^2 are formed without any division or cancellation.
+Factored free_chain_factored(const Bidiagonal& b) {
+  const std::size_t n = b.diagonal.size();
+  Factored f(n);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    f.d[i] = b.diagonal[i] * b.diagonal[i];
+    f.l[i] = b.superdiagonal[i] / b.diagonal[i];
+    f.ld[i] = b.diagonal[i] * b.superdiagonal[i];
+    f.lld[i] = b.superdiagonal[i] * b.superdiagonal[i];
+  }
+  f.d[n - 1] = 0.0;  // the zero pad: L^T L is singular (the c.m. mode)
+  return f;
+}
+
+// Reversing the particle order turns L'^T L' = U U^T into L D L^T with D_p = d_{n-1-p}^2 and
+// L_p = e_{n-1-p} / d_{n-1-p}; particle 1 is then the last index.
+Factored wall_factored(const std::vector<double>& diagonal, const std::vector<double>& sub) {
+  const std::size_t n = diagonal.size();
+  Factored f(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::size_t i = n - 1 - p;
+    f.d[p] = diagonal[i] * diagonal[i];
+    if (p + 1 < n) {
+      f.l[p] = sub[i - 1] / diagonal[i];
+      f.ld[p] = sub[i - 1] * diagonal[i];
+      f.lld[p] = sub[i - 1] * sub[i - 1];
+    }
+  }
+  return f;
+}
+
+std::vector<std::size_t> indices(std::size_t first, std::size_t n) {
+  std::vector<std::size_t> out;
+  for (std::size_t j = first; j < n; ++j) out.push_back(j);
+  return out;
+}
+
 std::vector<double> singular_values_ascending(char uplo, std::vector<double> diagonal,
                                               std::vector<double> off) {
   double dummy = 0.0;
@@ -109,6 +149,17 @@ std::vector<double> singular_values_ascending(char uplo, std::vector<double> dia
     throw std::runtime_error("spectrum: LAPACK dbdsqr failed, info = " + std::to_string(info));
   std::reverse(diagonal.begin(), diagonal.end());
   return diagonal;
+}
+
+Spectrum wall_spectrum_lapack(const std::vector<double>& diagonal, const std::vector<double>& sub) {
+  const std::size_t n = diagonal.size();
+  Spectrum s;
+  s.solver = "lapack";
+  s.omega = singular_values_ascending('L', diagonal, sub);
+  s.g.resize(n);
+  wall_factored(diagonal, sub).components(s.omega, indices(0, n), n - 1, s.g);
+  renormalise(s, 0);
+  return s;
 }
 
 }  // namespace
@@ -136,62 +187,95 @@ Spectrum closed_form_spectrum(const Chain& chain) {
   return s;
 }
 
-Spectrum general_spectrum(const Chain& chain) {
+Spectrum lapack_spectrum(const Chain& chain) {
   validate(chain);
   const std::size_t n = chain.size();
   const Bidiagonal b = bidiagonal_factor(chain);
   Spectrum s;
-  s.solver = "general";
+  s.solver = "lapack";
   // Singular values of the padded upper bidiagonal (no vectors requested: dqds, dlasq1).
   s.omega = singular_values_ascending('U', b.diagonal, b.superdiagonal);
   s.omega[0] = 0.0;  // the c.m. mode: exactly zero (the padded row), computed as ~0
-  // L^T L = L_u D L_u^T with D_i = b_i^2, L_u,i = c_i / b_i (unit lower bidiagonal), so
-  // L_u D = b_i c_i and L_u^2 D = c_i^2 are formed without any division or cancellation.
-  Factored f(n);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    f.d[i] = b.diagonal[i] * b.diagonal[i];
-    f.l[i] = b.superdiagonal[i] / b.diagonal[i];
-    f.ld[i] = b.diagonal[i] * b.superdiagonal[i];
-    f.lld[i] = b.superdiagonal[i] * b.superdiagonal[i];
-  }
-  f.d[n - 1] = 0.0;  // the zero pad: L^T L is singular (the c.m. mode)
   s.g.assign(n, 0.0);
   s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
-  f.components(s.omega, 1, 0, s.g);
+  free_chain_factored(b).components(s.omega, indices(1, n), 0, s.g);
   renormalise(s);
   return s;
 }
 
-Spectrum wall_spectrum(const Chain& chain, double zeta) {
+Spectrum general_spectrum(const Chain& chain) {
+  validate(chain);
+  const std::size_t n = chain.size();
+  const Bidiagonal b = bidiagonal_factor(chain);
+  // L^T L = L_u D L_u^T, D_i = b_i^2 (D_{n-1} = 0, the c.m. mode), L_u,i^2 D_i = c_i^2. Swept
+  // from the far end toward particle 1 (LAPACK's progressive qd transform, as in dlar1v):
+  // D-_i = c_i^2 + p_{i+1}, p_i = p_{i+1} b_i^2 / D-_i - x, gamma_1 = p_1.
+  detail::PivotRecurrence f;
+  f.a.resize(n - 1);
+  f.b.resize(n - 1);
+  for (std::size_t t = 0; t + 1 < n; ++t) {
+    const std::size_t i = n - 2 - t;
+    f.a[t] = b.superdiagonal[i] * b.superdiagonal[i];
+    f.b[t] = b.diagonal[i] * b.diagonal[i];
+  }
+  const detail::TridiagonalRoots roots = detail::tridiagonal_roots(f, 1);
+  Spectrum s;
+  s.solver = "general";
+  s.omega.resize(n);
+  s.g.resize(n);
+  s.omega[0] = 0.0;  // the c.m. mode, exactly
+  s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
+  for (std::size_t j = 1; j < n; ++j) {
+    s.omega[j] = std::sqrt(roots.lambda[j]);
+    s.g[j] = std::sqrt(roots.weight[j]);
+  }
+  if (!roots.unresolved.empty())
+    free_chain_factored(b).components(s.omega, roots.unresolved, 0, s.g);
+  s.long_double_weights = roots.long_double.size();
+  s.twisted_weights = roots.unresolved.size();
+  renormalise(s);
+  return s;
+}
+
+// D' = L'^T L', L' lower bidiagonal: row 0 the wall spring, row i spring i-1: diagonal
+// d_0 = sqrt(zeta / m_1), d_i = sqrt(k_{i-1} / m_i); subdiagonal e_i = sqrt(k_{i-1} / m_{i-1}).
+Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver) {
   validate(chain);
   if (!std::isfinite(zeta) || zeta <= 0.0) throw InputError("zeta", "must be positive and finite");
+  if (solver == SpectrumSolver::closed_form)
+    throw InputError("solver", "the wall spectrum has no closed form; use general or lapack");
   const std::size_t n = chain.size();
-  // D' = L'^T L', L' lower bidiagonal: row 0 the wall spring, row i spring i-1:
-  // diagonal d_0 = sqrt(zeta / m_1), d_i = sqrt(k_{i-1} / m_i); subdiagonal e_i = sqrt(k_{i-1} /
-  // m_{i-1}).
   std::vector<double> diagonal(n), sub(n - 1);
   diagonal[0] = std::sqrt(zeta / chain.masses[0]);
   for (std::size_t i = 1; i < n; ++i) {
     diagonal[i] = std::sqrt(chain.springs[i - 1] / chain.masses[i]);
     sub[i - 1] = std::sqrt(chain.springs[i - 1] / chain.masses[i - 1]);
   }
+  if (solver == SpectrumSolver::lapack) return wall_spectrum_lapack(diagonal, sub);
+  // In the reversed particle order L'^T L' = U U^T is L D L^T with D_p = d_{n-1-p}^2 and
+  // L_p^2 D_p = e_{n-1-p}^2; particle 1 is the last index, reached by the forward (stationary
+  // qd) sweep: D+_p = D_p + s_p, s_{p+1} = s_p L_p^2 D_p / D+_p - x, gamma = D_{n-1} + s_{n-1}.
+  detail::PivotRecurrence f;
+  f.a.resize(n - 1);
+  f.b.resize(n - 1);
+  for (std::size_t t = 0; t + 1 < n; ++t) {
+    f.a[t] = diagonal[n - 1 - t] * diagonal[n - 1 - t];
+    f.b[t] = sub[n - 2 - t] * sub[n - 2 - t];
+  }
+  f.end = diagonal[0] * diagonal[0];
+  const detail::TridiagonalRoots roots = detail::tridiagonal_roots(f, 0);
   Spectrum s;
   s.solver = "general";
-  s.omega = singular_values_ascending('L', diagonal, sub);
-  // Reversing the particle order turns L'^T L' = U U^T into L D L^T with D_p = d_{n-1-p}^2 and
-  // L_p = e_{n-1-p} / d_{n-1-p}; particle 1 is then the last index.
-  Factored f(n);
-  for (std::size_t p = 0; p < n; ++p) {
-    const std::size_t i = n - 1 - p;
-    f.d[p] = diagonal[i] * diagonal[i];
-    if (p + 1 < n) {
-      f.l[p] = sub[i - 1] / diagonal[i];
-      f.ld[p] = sub[i - 1] * diagonal[i];
-      f.lld[p] = sub[i - 1] * sub[i - 1];
-    }
-  }
+  s.omega.resize(n);
   s.g.resize(n);
-  f.components(s.omega, 0, n - 1, s.g);
+  for (std::size_t j = 0; j < n; ++j) {
+    s.omega[j] = std::sqrt(roots.lambda[j]);
+    s.g[j] = std::sqrt(roots.weight[j]);
+  }
+  if (!roots.unresolved.empty())
+    wall_factored(diagonal, sub).components(s.omega, roots.unresolved, n - 1, s.g);
+  s.long_double_weights = roots.long_double.size();
+  s.twisted_weights = roots.unresolved.size();
   renormalise(s, 0);
   return s;
 }
@@ -202,6 +286,8 @@ Spectrum spectrum(const Chain& chain, SpectrumSolver solver) {
       return closed_form_spectrum(chain);
     case SpectrumSolver::general:
       return general_spectrum(chain);
+    case SpectrumSolver::lapack:
+      return lapack_spectrum(chain);
     case SpectrumSolver::automatic:
       break;
   }

@@ -77,7 +77,7 @@ TEST(FastPath, BitIdenticalForAnyThreadCount) {
   EXPECT_EQ(one.eta, two.eta);
   EXPECT_EQ(one.impact_times, two.impact_times);
   EXPECT_EQ(one.impact_speeds, two.impact_speeds);
-  // The general spectrum's parallel dlar1v solves too.
+  // The general spectrum: fixed blocks of eigenvalue indices on the threads, whichever runs them.
   const Chain r = random_chain(3000, 3, 0.5, 0.5);
   omp_set_num_threads(1);
   const Spectrum a = general_spectrum(r);

@@ -101,7 +101,10 @@ TEST(HardWall, ImpulseBalance) {
 }
 
 // The same mapping carried entirely in long double (64-bit mantissa, reference search): the
-// double engine's eta must agree to 13 digits (measured: 1e-15 .. 4e-14 up to n = 1000).
+// double engine's eta must agree to 13 digits (measured: 1e-15 .. 4e-14 up to n = 1000). The
+// contact time (last impact minus first) of cushioned(201, 0.2), 156 impacts, is the most
+// sensitive figure here: double vs long double measured 3.4e-14 .. 2.6e-13 relative with the
+// spectra of the two general solvers and the two builds (library, test), so it gets 1e-12.
 TEST(HardWall, AgreesWithExtendedPrecisionRun) {
   for (const Chain& c :
        {homogeneous(9, 8.0), homogeneous(1000, 1.0), cushioned(33, 0.2), cushioned(201, 0.2)}) {
@@ -111,7 +114,7 @@ TEST(HardWall, AgreesWithExtendedPrecisionRun) {
     const HardWallResult d = run_hard_wall<double>(c, s), ld = run_hard_wall<long double>(c, s, reference);
     EXPECT_EQ(d.collisions, ld.collisions) << c.name;
     EXPECT_TRUE(near_absolute(d.eta, ld.eta, 1e-13)) << c.name;
-    EXPECT_TRUE(near_relative(d.contact_time, ld.contact_time, 1e-13)) << c.name;
+    EXPECT_TRUE(near_relative(d.contact_time, ld.contact_time, 1e-12)) << c.name;
   }
 }
 

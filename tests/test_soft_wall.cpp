@@ -30,8 +30,16 @@ TEST(WallModes, MatchIndependentSolvers) {
                          std::pair{random_chain(30, 3, 0.8, 0.8), 1e4}}) {
     const WallModes w(spectrum(c), zeta / c.masses[0]);
     const Spectrum bidiagonal = wall_spectrum(c, zeta);
+    const Spectrum lapack = wall_spectrum(c, zeta, SpectrumSolver::lapack);
+    EXPECT_EQ(lapack.solver, "lapack");
     const auto ref = jacobi_reference(c, zeta);
     for (std::size_t j = 0; j < c.size(); ++j) {
+      EXPECT_TRUE(near_relative(lapack.omega[j], bidiagonal.omega[j], 1e-13))
+          << c.name << " j=" << j;
+      EXPECT_TRUE(near_absolute(bidiagonal.g[j], static_cast<double>(ref.g[j]), 1e-13))
+          << c.name << " j=" << j;
+      EXPECT_TRUE(near_absolute(lapack.g[j], static_cast<double>(ref.g[j]), 1e-13))
+          << c.name << " j=" << j;
       EXPECT_TRUE(near_relative(w.spectrum().omega[j], bidiagonal.omega[j], 1e-13))
           << c.name << " j=" << j;
       EXPECT_TRUE(near_relative(w.spectrum().omega[j],

@@ -29,28 +29,46 @@ TEST(Spectrum, ClosedFormRejectsInhomogeneousChains) {
   EXPECT_EQ(spectrum(homogeneous(9)).solver, "closed-form");
 }
 
-// The acceptance: the general solver against the closed form, n = 2000, every omega_j
-// to 1e-12 relative. The lowest modes carry the physics, so their g_j must be as good; near the
-// top of the band g_j is limited by the relative gap (eps / relgap ~ 5e-10 here, measured).
+// The acceptance: the general solver against the closed form, every omega_j to 1e-12
+// and every g_j to 1e-10 relative (the full n = 10^5 is in `make bench`). Near the top of the band
+// g_j ~ n^-3/2 is the sensitive one: one ulp of lambda_j moves the plain -1/gamma' by 1e-3 at
+// n = 10^4; the pole fit and the long-double sweep of sturm_laguerre.cpp keep it (measured:
+// n = 2000 worst g 1.4e-13, n = 20000 worst g 2.3e-12, omega <= 1e-15).
 TEST(Spectrum, GeneralMatchesClosedFormHomogeneous) {
-  const std::size_t n = 2000;
-  const Chain c = homogeneous(n, 1.7);
-  const Spectrum exact = closed_form_spectrum(c), general = general_spectrum(c);
-  ASSERT_EQ(general.size(), n);
-  EXPECT_EQ(general.omega[0], 0.0);
-  double worst_omega = 0, worst_g_low = 0, worst_g = 0;
-  for (std::size_t j = 1; j < n; ++j) {
-    worst_omega = std::max(worst_omega, std::abs(general.omega[j] / exact.omega[j] - 1));
-    const double rel_g = std::abs(general.g[j] / exact.g[j] - 1);
-    worst_g = std::max(worst_g, rel_g);
-    if (j < n / 2) worst_g_low = std::max(worst_g_low, rel_g);
+  for (const std::size_t n : {2, 3, 2000, 20000}) {
+    const Chain c = homogeneous(n, 1.7);
+    const Spectrum exact = closed_form_spectrum(c), general = general_spectrum(c);
+    ASSERT_EQ(general.size(), n);
+    EXPECT_EQ(general.omega[0], 0.0);
+    double worst_omega = 0, worst_g = 0;
+    for (std::size_t j = 1; j < n; ++j) {
+      worst_omega = std::max(worst_omega, std::abs(general.omega[j] / exact.omega[j] - 1));
+      worst_g = std::max(worst_g, std::abs(general.g[j] / exact.g[j] - 1));
+    }
+    EXPECT_LT(worst_omega, 1e-12) << n;
+    EXPECT_LT(worst_g, n < 10000 ? 1e-12 : 1e-10) << n;
+    EXPECT_LT(std::abs(general.completeness_error), 1e-13) << n;
+    EXPECT_EQ(general.twisted_weights, 0u) << n;
+    RecordProperty("worst_g_rel_" + std::to_string(n), std::to_string(worst_g));
   }
-  EXPECT_LT(worst_omega, 1e-12);
-  EXPECT_LT(worst_g_low, 1e-11);
-  EXPECT_LT(worst_g, 1e-8);
-  EXPECT_LT(std::abs(general.completeness_error), 1e-13);
-  RecordProperty("worst_omega_rel", std::to_string(worst_omega));
-  RecordProperty("worst_g_rel", std::to_string(worst_g));
+}
+
+// The two general solvers are independent (Laguerre on pivot sweeps with a pole fit; LAPACK's
+// dqds and dlar1v): on a disordered chain they agree where both are accurate (omega measured
+// 5e-14 apart at n = 20000; here n = 1500).
+TEST(Spectrum, GeneralAgreesWithLapack) {
+  for (const Chain& c : {random_chain(1500, 1, 0.3, 0.3), cushioned(1001, 0.2)}) {
+    const Spectrum a = general_spectrum(c), b = lapack_spectrum(c);
+    EXPECT_EQ(b.solver, "lapack");
+    for (std::size_t j = 1; j < c.size(); ++j) {
+      EXPECT_TRUE(near_relative(a.omega[j], b.omega[j], 1e-13)) << c.name << " j=" << j;
+      if (b.g[j] > 1e-6) {
+        EXPECT_TRUE(near_relative(a.g[j], b.g[j], 1e-9)) << c.name << " j=" << j;
+      } else {
+        EXPECT_TRUE(near_absolute(a.g[j], b.g[j], 1e-14)) << c.name << " j=" << j;
+      }
+    }
+  }
 }
 
 TEST(Spectrum, ClosedFormMatchesIndependentReference) {

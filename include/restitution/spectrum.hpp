@@ -22,6 +22,10 @@ struct Spectrum {
   std::vector<double> g;      // g_j >= 0, first components of the normalised eigenvectors of D.
   std::string solver;         // "closed-form" or "general".
   double completeness_error = 0.0;  // sum_j g_j^2 - 1 as computed, before renormalisation.
+  // General solver only: how many g_j needed more than the double pole fit (sturm_laguerre.hpp):
+  // a long-double sweep (the top of long chains), or LAPACK's twisted factorisation (modes
+  // localised far from particle 1, with exponentially small g_j).
+  std::size_t long_double_weights = 0, twisted_weights = 0;
 
   std::size_t size() const noexcept { return omega.size(); }
 };
@@ -29,21 +33,28 @@ struct Spectrum {
 enum class SpectrumSolver {
   automatic,    // closed form for homogeneous chains, general otherwise
   closed_form,  // homogeneous chains only (throws InputError otherwise)
-  general,      // any chain
+  general,      // any chain: Laguerre on pivot sweeps (below), the default
+  lapack,       // any chain: LAPACK dqds + dlar1v, the slower O(n^2) cross-check
 };
 
 Spectrum closed_form_spectrum(const Chain& chain);
-// Any chain, O(n) memory, O(n^2) time. omega_j: LAPACK dbdsqr on the bidiagonal L (dqds, high
-// relative accuracy for every singular value, the small ones that carry the physics included).
-// g_j: LAPACK dlar1v, the twisted factorisation of L^T L - omega_j^2 (the MRRR kernel), which
-// gives the eigenvector entries to high relative accuracy for relatively isolated omega_j.
+// Any chain, O(n) memory, O(n^2) time (src/sturm_laguerre.hpp): every lambda_j = omega_j^2 by
+// Laguerre's method on the pivots of L^T L - x in factored form (each sweep gives the Sturm count,
+// so no root is missed or found twice, and relatively accurate pivots, so the small omega_j keep
+// their relative accuracy), 32 shifts per sweep in SIMD lanes, blocks of indices on OpenMP
+// threads; g_j^2 from the pole of 1 / [(L^T L - x)^{-1}]_{11} at x = lambda_j.
 Spectrum general_spectrum(const Chain& chain);
+// The same by LAPACK: dbdsqr on the bidiagonal L (dqds: high relative accuracy for every singular
+// value) and dlar1v (the twisted factorisation of MRRR) for g_j. An independent cross-check.
+Spectrum lapack_spectrum(const Chain& chain);
 Spectrum spectrum(const Chain& chain, SpectrumSolver solver = SpectrumSolver::automatic);
 
 // The chain with particle 1 in a harmonic well H_I = zeta x_1^2 / 2 (paper Sec. V: K' is K with
 // k_0 = zeta): D' = M^-1/2 K' M^-1/2 = L'^T L', L' the n x n lower bidiagonal with the wall
-// spring as its first row. No zero mode; omega'_j ascending, g'_j = e'_j[1] >= 0. Same solvers.
-Spectrum wall_spectrum(const Chain& chain, double zeta);
+// spring as its first row. No zero mode; omega'_j ascending, g'_j = e'_j[1] >= 0. Same solvers
+// (general, the default, or lapack; there is no closed form).
+Spectrum wall_spectrum(const Chain& chain, double zeta,
+                       SpectrumSolver solver = SpectrumSolver::general);
 
 // Full eigenvectors, O(n^2) memory: only for what needs every particle (trajectories, tests).
 struct NormalModes {

@@ -68,8 +68,9 @@ void ChainOptions::add_to(CLI::App& app) {
     file->excludes(o);
   }
   app.add_option("--solver", solver,
-                 "Spectrum solver: auto (closed form for homogeneous chains), closed-form, general")
-      ->check(CLI::IsMember({"auto", "closed-form", "general"}))
+                 "Spectrum solver: auto (closed form for homogeneous chains), closed-form, general, "
+                 "lapack (LAPACK dqds + dlar1v: slower, a cross-check of general)")
+      ->check(CLI::IsMember({"auto", "closed-form", "general", "lapack"}))
       ->default_str("auto")
       ->group(group);
 }
@@ -100,6 +101,7 @@ Chain ChainOptions::chain() const {
 SpectrumSolver ChainOptions::spectrum_solver() const {
   if (solver == "closed-form") return SpectrumSolver::closed_form;
   if (solver == "general") return SpectrumSolver::general;
+  if (solver == "lapack") return SpectrumSolver::lapack;
   return SpectrumSolver::automatic;
 }
 

@@ -45,14 +45,14 @@ class SpectrumCommand : public Command {
       throw InputError("--out", "give --out FILE.csv or --json");
     const Chain chain = chain_.chain();
     if (zeta_opt_->count() > 0 && chain_.solver == "closed-form") {
-      throw InputError("--solver", "the wall spectrum has no closed form; use general");
+      throw InputError("--solver", "the wall spectrum has no closed form; use general or lapack");
     }
     if (chain_.spectrum_solver() == SpectrumSolver::closed_form && !chain.homogeneous()) {
       throw InputError("--solver",
                        "closed-form needs a homogeneous chain (equal masses and springs)");
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const Spectrum s = zeta_opt_->count() > 0 ? wall_spectrum(chain, zeta_)
+    const Spectrum s = zeta_opt_->count() > 0 ? wall_spectrum(chain, zeta_, chain_.spectrum_solver())
                                               : spectrum(chain, chain_.spectrum_solver());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -73,6 +73,8 @@ class SpectrumCommand : public Command {
           {"solver", s.solver},
           {"wall_zeta", zeta_opt_->count() > 0 ? nlohmann::json(zeta_) : nlohmann::json(nullptr)},
           {"completeness_error", s.completeness_error},
+          {"long_double_weights", s.long_double_weights},
+          {"twisted_weights", s.twisted_weights},
           {"omega", s.omega},
           {"g", s.g},
           {"timing", {{"spectrum_s", seconds}}},

@@ -70,7 +70,7 @@ BAD = [
     (["hard", "--record-dt", "0.1"], "--record-dt"),
     (["hard", "--max-impacts", "0"], "--max-impacts"),
     (["hard", "--preset", "cushioned", "--solver", "closed-form"], "--solver"),
-    (["hard", "--solver", "lapack"], "--solver"),
+    (["hard", "--solver", "qr"], "--solver"),
     (["hard", "--precision", "quad"], "--precision"),
     (["hard", "--precision", "extended", "--record", "modes"], "--precision"),
     (["hard", "--n", "20", "--record", "trajectory", "--record-dt", "1e-7"], "--record-dt"),

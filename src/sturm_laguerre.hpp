@@ -1,0 +1,41 @@
+#pragma once
+// Every eigenvalue of a symmetric tridiagonal T, given as a factored form (the relatively robust
+// representation of LAPACK's MRRR), with the squared first component of each eigenvector, in
+// O(n) memory and O(n^2) time spread over SIMD lanes and OpenMP threads. Used by spectrum.cpp.
+//
+// The form is given by the pivot recurrence of T - x I swept toward the index whose eigenvector
+// component is wanted (particle 1):
+//
+//   p_0 = start - x;   for t = 0 .. m-1:  D_t = a_t + p_t,   p_{t+1} = p_t b_t / D_t - x;
+//   gamma = end + p_m.
+//
+// The pivots {D_t, gamma} are those of a triangular factorisation of T - x (LAPACK's dlar1v:
+// the stationary qd transform when sweeping forward, the progressive one backward), so
+// count(x) = #{negative pivots} = #{eigenvalues < x} (Sylvester), and gamma(x) is the twisted
+// pivot 1 / [(T - x)^{-1}]_{rr} at the end index r, whence e_j[r]^2 = -1 / gamma'(lambda_j).
+#include <cstddef>
+#include <vector>
+
+namespace restitution::detail {
+
+struct PivotRecurrence {
+  std::vector<double> a, b;  // m = a.size() = b.size() steps, all entries >= 0
+  double start = 0.0, end = 0.0;
+  std::size_t size() const noexcept { return a.size() + 1; }  // dimension of T
+};
+
+struct TridiagonalRoots {
+  std::vector<double> lambda;  // ascending eigenvalues, index [first, n); entries below first: 0
+  std::vector<double> weight;  // e_j[r]^2 at the same indices
+  std::vector<std::size_t> long_double;  // indices whose weight was recomputed in long double
+  // Indices where the pole fit is not valid (weight[j] left as the fit gave it): modes with a
+  // tiny component at r, whose weight the caller computes from the eigenvector (dlar1v).
+  std::vector<std::size_t> unresolved;
+  std::size_t sweeps = 0;      // 32-lane pivot sweeps done (each O(n)): the cost
+};
+
+// Eigenvalues lambda_first .. lambda_{n-1} (0-based ascending order) and their weights.
+// Deterministic: the result does not depend on the number of OpenMP threads.
+TridiagonalRoots tridiagonal_roots(const PivotRecurrence& form, std::size_t first);
+
+}  // namespace restitution::detail
