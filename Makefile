@@ -2,7 +2,7 @@
 #   make run    the main job: reproduce the paper (claims table and figures) into out/
 #   make test   every test (C++ unit/physics tests, CLI tests, README snippets)
 #   make bench  benchmarks (speed, memory, peers); never part of `make test`
-#   make bench-large  the opt-in large cases: n = 10^6 hard wall, n = 10^5 general spectrum
+#   make bench-large  the opt-in large case: n = 10^6 hard wall
 #   make build  configure and build only
 PYTHON ?= /usr/bin/python3
 PRESET ?= release
@@ -41,7 +41,7 @@ bench: build
 
 bench-large: build
 	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution --sizes 1000000 --repeat 1 \
-	  --peers-n 0 --spectrum-n 100000 --md-sizes ""
+	  --peers-n 0 --spectrum-n 0 --md-sizes ""
 
 clean:
 	rm -rf $(BUILD_DIR)

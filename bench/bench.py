@@ -124,15 +124,27 @@ def peers(exe, n, lammps_n):
               f"{abs(eta - ext['eta']):>10.1e}")
 
 
-def general_spectrum(exe, n):
-    closed = run_case(exe, ["spectrum", "--n", str(n), "--solver", "closed-form", "--json"])
-    gen = run_case(exe, ["spectrum", "--n", str(n), "--solver", "general", "--json"])
-    dw = max(abs(a - b) / b for a, b in zip(gen["omega"][1:], closed["omega"][1:]))
-    dg = [abs(a - b) / abs(b) for a, b in zip(gen["g"], closed["g"])]
+def spectrum_errors(doc, closed):
+    dw = max(abs(a - b) / b for a, b in zip(doc["omega"][1:], closed["omega"][1:]))
+    dg = [abs(a - b) / abs(b) for a, b in zip(doc["g"], closed["g"])]
     half = len(dg) // 2
-    print(f"\ngeneral spectrum solver on the homogeneous chain, n = {n}: {gen['timing']['spectrum_s']:.2f} s, "
-          f"peak {gen['peak_mb']:.0f} MB; max relative error omega {dw:.1e}, g lower half "
-          f"{max(dg[:half]):.1e}, g upper half {max(dg[half:]):.1e} (targets 1e-12, 1e-10)")
+    return dw, max(dg[:half]), max(dg[half:])
+
+
+def general_spectrum(exe, n, lapack_n):
+    """The general solvers on the homogeneous chain against its closed form."""
+    print(f"\ngeneral spectrum solvers on the homogeneous chain against the closed form "
+          f"(targets at n = 10^5: 60 s, omega 1e-12, g 1e-10)")
+    print(f"{'solver':>8} {'n':>7} {'s':>8} {'peak MB':>8} {'omega err':>10} {'g err low':>10} "
+          f"{'g err high':>10} {'long-dbl g':>10} {'twisted g':>9}")
+    cases = [("general", n)] + ([("general", lapack_n), ("lapack", lapack_n)] if lapack_n else [])
+    for solver, size in cases:
+        closed = run_case(exe, ["spectrum", "--n", str(size), "--solver", "closed-form", "--json"])
+        doc = run_case(exe, ["spectrum", "--n", str(size), "--solver", solver, "--json"])
+        dw, dg_low, dg_high = spectrum_errors(doc, closed)
+        print(f"{solver:>8} {size:>7} {doc['timing']['spectrum_s']:>8.2f} {doc['peak_mb']:>8.1f} "
+              f"{dw:>10.1e} {dg_low:>10.1e} {dg_high:>10.1e} {doc.get('long_double_weights', 0):>10} "
+              f"{doc.get('twisted_weights', 0):>9}")
 
 
 def md_versus_modes(exe, sizes):
@@ -163,8 +175,10 @@ def main():
     parser.add_argument("--repeat", type=int, default=3, help="runs per case; the best is reported")
     parser.add_argument("--peers-n", type=int, default=1000, help="n for the peer comparison (0: skip)")
     parser.add_argument("--lammps-n", type=int, default=100, help="n for the LAMMPS comparison")
-    parser.add_argument("--spectrum-n", type=int, default=10000,
+    parser.add_argument("--spectrum-n", type=int, default=100000,
                         help="n for the general spectrum solver check (0: skip)")
+    parser.add_argument("--lapack-n", type=int, default=10000,
+                        help="n for the two general solvers side by side (0: skip)")
     parser.add_argument("--md-sizes", default="100,1000",
                         help="n for the paper's MD comparison ('' to skip)")
     opts = parser.parse_args()
@@ -174,7 +188,7 @@ def main():
     if opts.peers_n:
         peers(opts.exe, opts.peers_n, opts.lammps_n)
     if opts.spectrum_n:
-        general_spectrum(opts.exe, opts.spectrum_n)
+        general_spectrum(opts.exe, opts.spectrum_n, opts.lapack_n)
     if opts.md_sizes:
         md_versus_modes(opts.exe, [int(s) for s in opts.md_sizes.split(",")])
 

@@ -227,12 +227,10 @@ Spectrum general_spectrum(const Chain& chain) {
   s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
   for (std::size_t j = 1; j < n; ++j) {
     s.omega[j] = std::sqrt(roots.lambda[j]);
-    s.g[j] = std::sqrt(roots.weight[j]);
+    s.g[j] = roots.component[j];
   }
-  if (!roots.unresolved.empty())
-    free_chain_factored(b).components(s.omega, roots.unresolved, 0, s.g);
   s.long_double_weights = roots.long_double.size();
-  s.twisted_weights = roots.unresolved.size();
+  s.twisted_weights = roots.twisted.size();
   renormalise(s);
   return s;
 }
@@ -270,12 +268,10 @@ Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver) {
   s.g.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     s.omega[j] = std::sqrt(roots.lambda[j]);
-    s.g[j] = std::sqrt(roots.weight[j]);
+    s.g[j] = roots.component[j];
   }
-  if (!roots.unresolved.empty())
-    wall_factored(diagonal, sub).components(s.omega, roots.unresolved, n - 1, s.g);
   s.long_double_weights = roots.long_double.size();
-  s.twisted_weights = roots.unresolved.size();
+  s.twisted_weights = roots.twisted.size();
   renormalise(s, 0);
   return s;
 }

@@ -150,13 +150,136 @@ PoleFit<long double> long_double_fit(const PivotRecurrence& f, long double pivmi
   return pole_fit(d, dp, ddp, x);
 }
 
+// Weights of the modes the pole fit cannot give (a tiny component at the end index), from the
+// eigenvector itself as in MRRR's twisted factorisation (LAPACK's dlar1v), L modes per sweep.
+// The sweep back from the end index is the same recurrence with a and b exchanged and the order
+// reversed (the other qd transform): q_0 = end - x, D'_u = b_{m-1-u} + q_u,
+// q_{u+1} = q_u a_{m-1-u} / D'_u - x, q_u sitting at position m - u. At each position t the
+// twisted pivot is gamma_t = p_t + q_t + x; at the twist r where |gamma_t| is least, the
+// eigenvector z (z_r = 1) has
+//  - on the far side, z_t / z_{t+1} = sqrt(a_t b_t) / D_t and -p'_r = sum_{t <= r} z_t^2;
+//  - on the near side, z grows from the end to r by |D'_u| / sqrt(a b) per site, and -q'_r is
+//    the near side's sum of squares,
+// so e_j[end]^2 = (z_end / z_r)^2 / (-p'_r - q'_r - 1). Both are products of relatively accurate
+// pivots, so tiny components keep their digits; z_r / z_end is carried as mantissa and power of
+// two (it reaches e^5000 in cushioned chains). Three sweeps: back (storing q), forward (finding
+// r), back again to r. The stored q cost L doubles per site and thread, so the lane count L
+// (which hides the division latency) is 32 up to 10^5 sites and 8 beyond.
+template <std::size_t L>
+void twisted_components(const PivotRecurrence& f, double pivmin, const std::vector<double>& lambda,
+                        const std::vector<std::size_t>& which, std::vector<double>& component) {
+  const std::size_t m = f.a.size();
+  std::vector<double> inv_root_ab(m);
+  for (std::size_t t = 0; t < m; ++t) inv_root_ab[t] = 1.0 / std::sqrt(f.a[t] * f.b[t]);
+  const double* a = f.a.data();
+  const double* b = f.b.data();
+  const std::size_t groups = (which.size() + L - 1) / L;
+#pragma omp parallel
+  {
+    std::vector<double> stored((m + 1) * L);  // q at every position, per lane
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t group = 0; group < groups; ++group) {
+      alignas(64) double x[L], p[L], norm[L], best[L], twist[L], far[L], near[L], rho[L],
+          power[L];
+      for (std::size_t l = 0; l < L; ++l)
+        x[l] = lambda[which[std::min(group * L + l, which.size() - 1)]];
+      // Back from the end index, storing q_t.
+#pragma omp simd
+      for (std::size_t l = 0; l < L; ++l) p[l] = f.end - x[l];
+      for (std::size_t u = 0; u < m; ++u) {
+        const std::size_t t = m - 1 - u;
+        const double at = a[t], bt = b[t];
+        double* q = &stored[(t + 1) * L];
+#pragma omp simd
+        for (std::size_t l = 0; l < L; ++l) {
+          q[l] = p[l];
+          double d = bt + p[l];
+          d = std::abs(d) < pivmin ? -pivmin : d;
+          p[l] = p[l] * (at / d) - x[l];
+        }
+      }
+#pragma omp simd
+      for (std::size_t l = 0; l < L; ++l) stored[l] = p[l];
+      // Toward the end index: the twist and the far side's norm there.
+#pragma omp simd
+      for (std::size_t l = 0; l < L; ++l) {
+        p[l] = f.start - x[l];
+        norm[l] = 1.0;
+        best[l] = INFINITY;
+        twist[l] = far[l] = 0.0;
+      }
+      for (std::size_t t = 0; t <= m; ++t) {
+        const double* q = &stored[t * L];
+        const double tt = static_cast<double>(t);
+        const double at = t < m ? a[t] : 0.0, bt = t < m ? b[t] : 0.0;
+#pragma omp simd
+        for (std::size_t l = 0; l < L; ++l) {
+          const double gamma = std::abs(p[l] + q[l] + x[l]);
+          const bool smaller = gamma < best[l];
+          best[l] = smaller ? gamma : best[l];
+          twist[l] = smaller ? tt : twist[l];
+          far[l] = smaller ? norm[l] : far[l];
+          double d = at + p[l];
+          d = std::abs(d) < pivmin ? -pivmin : d;
+          const double r = 1.0 / d, br = bt * r;
+          norm[l] = 1.0 + norm[l] * (br * (at * r));
+          p[l] = p[l] * br - x[l];
+        }
+      }
+      // Back again to the twist: the near side's norm and z_r / z_end.
+      double deepest = 0.0;
+      for (std::size_t l = 0; l < L; ++l) deepest = std::max(deepest, static_cast<double>(m) - twist[l]);
+#pragma omp simd
+      for (std::size_t l = 0; l < L; ++l) {
+        p[l] = f.end - x[l];
+        norm[l] = rho[l] = 1.0;
+        power[l] = near[l] = 0.0;
+      }
+      double rho_r[L], power_r[L];
+      for (std::size_t l = 0; l < L; ++l) rho_r[l] = 1.0, power_r[l] = 0.0;
+      const std::size_t steps = static_cast<std::size_t>(deepest);
+      for (std::size_t u = 0; u <= steps; ++u) {
+        const double position = static_cast<double>(m - u);
+        const std::size_t t = m - 1 - std::min(u, m - 1);
+        const double at = a[t], bt = b[t], inv = inv_root_ab[t];
+#pragma omp simd
+        for (std::size_t l = 0; l < L; ++l) {
+          const bool here = twist[l] == position;
+          near[l] = here ? norm[l] : near[l];
+          rho_r[l] = here ? rho[l] : rho_r[l];
+          power_r[l] = here ? power[l] : power_r[l];
+          double d = bt + p[l];
+          d = std::abs(d) < pivmin ? -pivmin : d;
+          const double r = 1.0 / d, ar = at * r;
+          norm[l] = 1.0 + norm[l] * (ar * (bt * r));
+          double g = rho[l] * std::abs(d) * inv;
+          const bool big = g > 0x1p400, small = g < 0x1p-400;
+          g = big ? g * 0x1p-400 : small ? g * 0x1p400 : g;
+          power[l] += big ? 400.0 : small ? -400.0 : 0.0;
+          rho[l] = g;
+          p[l] = p[l] * ar - x[l];
+        }
+      }
+      for (std::size_t l = 0; l < L; ++l) {
+        const std::size_t i = group * L + l;
+        if (i >= which.size()) break;
+        // |e_j[end]| itself, not its square: it can be below DBL_MIN^(1/2) (1e-206 seen at
+        // n = 2000) and still representable.
+        const double total = far[l] + near[l] - 1.0;
+        component[which[i]] =
+            std::ldexp(1.0 / (rho_r[l] * std::sqrt(total)), -static_cast<int>(power_r[l]));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) {
   const std::size_t n = f.size(), m = f.a.size();
   TridiagonalRoots out;
   out.lambda.assign(n, 0.0);
-  out.weight.assign(n, 0.0);
+  out.component.assign(n, 0.0);
   if (first >= n) return out;
   double trace = f.start + f.end, max_ab = 0.0;
   for (std::size_t t = 0; t < m; ++t) {
@@ -256,7 +379,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
         }
         out.lambda[lane.k] = root;
         const PoleFit<double> fit = pole_fit(e.gamma[l], e.dgamma[l], e.ddgamma[l], xl);
-        out.weight[lane.k] = fit.weight;
+        out.component[lane.k] = fit.weight;
         status[lane.k] = !pole_fit_valid(fit, kEps)               ? kUnresolved
                          : fit.correction < kLongDoubleThreshold ? kDouble
                                                                  : kLongDouble;
@@ -280,11 +403,16 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
   for (std::size_t i = 0; i < out.long_double.size(); ++i) {
     const std::size_t j = out.long_double[i];
     const PoleFit<long double> fit = long_double_fit(f, pivmin, last_x[j]);
-    out.weight[j] = static_cast<double>(fit.weight);
+    out.component[j] = static_cast<double>(fit.weight);
     if (!pole_fit_valid(fit, kEps)) status[j] = kUnresolved;
   }
   for (std::size_t j = first; j < n; ++j)
-    if (status[j] == kUnresolved) out.unresolved.push_back(j);
+    if (status[j] == kUnresolved) out.twisted.push_back(j);
+  for (std::size_t j = first; j < n; ++j) out.component[j] = std::sqrt(out.component[j]);
+  if (n <= 100000)
+    twisted_components<32>(f, pivmin, out.lambda, out.twisted, out.component);
+  else
+    twisted_components<8>(f, pivmin, out.lambda, out.twisted, out.component);
   return out;
 }
 

@@ -26,15 +26,15 @@ struct PivotRecurrence {
 
 struct TridiagonalRoots {
   std::vector<double> lambda;  // ascending eigenvalues, index [first, n); entries below first: 0
-  std::vector<double> weight;  // e_j[r]^2 at the same indices
+  std::vector<double> component;  // |e_j[r]| at the same indices (normalised eigenvectors)
   std::vector<std::size_t> long_double;  // indices whose weight was recomputed in long double
-  // Indices where the pole fit is not valid (weight[j] left as the fit gave it): modes with a
-  // tiny component at r, whose weight the caller computes from the eigenvector (dlar1v).
-  std::vector<std::size_t> unresolved;
+  // Indices where the pole fit is not valid, modes with a tiny component at r: their weight
+  // comes from the eigenvector (the twisted factorisation, as LAPACK's dlar1v).
+  std::vector<std::size_t> twisted;
   std::size_t sweeps = 0;      // 32-lane pivot sweeps done (each O(n)): the cost
 };
 
-// Eigenvalues lambda_first .. lambda_{n-1} (0-based ascending order) and their weights.
+// Eigenvalues lambda_first .. lambda_{n-1} (0-based ascending order) and |e_j[r]|.
 // Deterministic: the result does not depend on the number of OpenMP threads.
 TridiagonalRoots tridiagonal_roots(const PivotRecurrence& form, std::size_t first);
 

@@ -71,6 +71,25 @@ TEST(Spectrum, GeneralAgreesWithLapack) {
   }
 }
 
+// Modes localised far from particle 1 (strong disorder) or evanescent in its half (cushioned,
+// above the weak springs' band) have exponentially small g_j, beyond the pole fit: the general
+// solver takes them from the twisted factorisation. Against LAPACK's dlar1v, relative: measured
+// 3.1e-13 (g down to 8e-41) and 5.9e-13 (g down to 1e-47).
+TEST(Spectrum, GeneralGivesTinyComponentsToRelativeAccuracy) {
+  for (const Chain& c : {random_chain(60, 3, 0.9, 0.9), cushioned(301, 0.05)}) {
+    const Spectrum a = general_spectrum(c), b = lapack_spectrum(c);
+    EXPECT_GT(a.twisted_weights, 10u) << c.name;
+    std::size_t tiny = 0;
+    for (std::size_t j = 1; j < c.size(); ++j) {
+      if (b.g[j] < 1e-8 && b.g[j] > 1e-290) {
+        ++tiny;
+        EXPECT_TRUE(near_relative(a.g[j], b.g[j], 1e-10)) << c.name << " j=" << j;
+      }
+    }
+    EXPECT_GT(tiny, 10u) << c.name;
+  }
+}
+
 TEST(Spectrum, ClosedFormMatchesIndependentReference) {
   const Chain c = homogeneous(40, 2.0);
   const Spectrum s = closed_form_spectrum(c);
