@@ -168,6 +168,7 @@ PoleFit<long double> long_double_fit(const PivotRecurrence& f, long double pivmi
 template <std::size_t L>
 void twisted_components(const PivotRecurrence& f, double pivmin, const std::vector<double>& lambda,
                         const std::vector<std::size_t>& which, std::vector<double>& component) {
+  if (which.empty()) return;
   const std::size_t m = f.a.size();
   std::vector<double> inv_root_ab(m);
   for (std::size_t t = 0; t < m; ++t) inv_root_ab[t] = 1.0 / std::sqrt(f.a[t] * f.b[t]);

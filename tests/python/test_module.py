@@ -94,6 +94,17 @@ def test_n2_closed_form_and_spectrum():
     assert np.max(np.abs(general.g / closed.g - 1)) < 1e-10
 
 
+def test_general_and_lapack_solvers_agree():
+    c = rs.random_chain(200, seed=4, spread=0.5, mass_spread=0.5)
+    general, lapack = rs.spectrum(c, solver="general"), rs.spectrum(c, solver="lapack")
+    assert lapack.solver == "lapack" and general.long_double_weights >= 0
+    assert np.max(np.abs(general.omega[1:] / lapack.omega[1:] - 1)) < 1e-13
+    big = lapack.g > 1e-6
+    assert np.max(np.abs(general.g[big] / lapack.g[big] - 1)) < 1e-9
+    well = rs.wall_spectrum(c, 2.0), rs.wall_spectrum(c, 2.0, solver="lapack")
+    assert np.max(np.abs(well[0].omega / well[1].omega - 1)) < 1e-13
+
+
 def test_extended_precision_agrees():
     c = rs.cushioned(101, 0.2)
     assert rs.hard_wall(c, precision="extended").eta == pytest.approx(rs.hard_wall(c).eta,
