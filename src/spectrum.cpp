@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -50,10 +51,16 @@ void renormalise(Spectrum& s, std::size_t exact = 1) {
   for (std::size_t j = 0; j < s.size(); ++j)
     (j < exact ? fixed : rest) += static_cast<long double>(s.g[j]) * s.g[j];
   s.completeness_error = static_cast<double>(fixed + rest - 1.0L);
+  // Where two modes are closer than rounding can separate (a chain cut nearly in two by a
+  // very weak spring: 1e-10 in the middle of homogeneous(200) gives 6e-6 here, with both
+  // solvers), their g_j are not determined by the double-precision chain: an input outside what
+  // the method can answer, not an internal error.
   if (!(std::abs(s.completeness_error) < 1e-8)) {
-    throw std::runtime_error(
-        "spectrum: eigenvector first components fail completeness (sum g^2 - 1 = " +
-        std::to_string(s.completeness_error) + ")");
+    char value[32];
+    std::snprintf(value, sizeof value, "%.1e", s.completeness_error);
+    throw InputError("chain", std::string("modes closer than rounding (a nearly decoupled "
+                                          "chain?) leave g_j undetermined: sum g_j^2 - 1 = ") +
+                                  value + ", limit 1e-8");
   }
   if (rest > 0.0L) {
     const double factor = static_cast<double>(std::sqrt((1.0L - fixed) / rest));

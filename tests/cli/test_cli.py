@@ -129,6 +129,18 @@ def test_bad_chain_files_give_one_line_and_exit_2(tmp_path, text, field):
     assert len(lines) == 1 and lines[0].startswith("error: ") and field in lines[0], lines
 
 
+def test_nearly_decoupled_chain_is_refused_not_a_crash(tmp_path):
+    springs = [1.0] * 199
+    springs[99] = 1e-14  # two identical halves, their modes degenerate to rounding
+    path = tmp_path / "weak.json"
+    path.write_text(json.dumps({"springs": springs}))
+    for command in ("hard", "spectrum"):
+        r = run(command, "--chain", str(path), "--json")
+        assert r.returncode == 2, r.stderr
+        lines = r.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("error: chain: modes closer than rounding")
+
+
 def test_chain_file_conflicts_with_preset_flags(tmp_path):
     path = tmp_path / "chain.json"
     path.write_text('{"springs": [1, 1, 1]}')
