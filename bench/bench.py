@@ -4,7 +4,7 @@
 Runs build/restitution as a child process per case and reports, for the homogeneous chain:
 wall time (best of --repeat runs, whole process: spectrum + dynamics + start-up), the engine's own
 dynamics time, ns per (impact x mode), passes over the modes per impact, and peak resident memory
-of the child (getrusage ru_maxrss via os.wait4); then the peers (bench/peer_scipy.py,
+of the child (its own VmHWM, reported in its JSON); then the peers (bench/peer_scipy.py,
 bench/peer_lammps.py, our own Euler-Cromer) on the same chain, and the general spectrum solver
 against the closed form. Run with Debian's /usr/bin/python3 (the scipy peer needs numpy, scipy).
 """
@@ -28,7 +28,9 @@ def run_case(exe, args):
         sys.exit(f"bench: {' '.join(args)} failed: {err.decode().strip()}")
     doc = json.loads(out)
     doc["wall_s"] = wall
-    doc["peak_mb"] = usage.ru_maxrss / 1024.0  # KiB on Linux
+    # The child's own high-water mark (VmHWM, in its JSON): wait4's ru_maxrss also counts this
+    # Python process's pages inherited up to exec (12-35 MB here), not the child's use.
+    doc["peak_mb"] = doc.get("peak_memory_mb", usage.ru_maxrss / 1024.0)
     return doc
 
 

@@ -2,6 +2,8 @@
 
 #include <sys/resource.h>
 
+#include <cstdio>
+
 #include "restitution/errors.hpp"
 
 namespace restitution::cli {
@@ -23,7 +25,20 @@ nlohmann::json units_json() {
           {"spring", "m/t0^2"}};
 }
 
+// The high-water mark of this process's own memory (VmHWM). ru_maxrss would also count the
+// parent's pages inherited up to exec: a run started from a Python script that has grown to
+// 35 MB reported 35 MB for a 8 MB job.
 double peak_memory_mb() {
+  std::FILE* status = std::fopen("/proc/self/status", "r");
+  if (status != nullptr) {
+    char line[256];
+    long kib = -1;
+    while (std::fgets(line, sizeof line, status) != nullptr) {
+      if (std::sscanf(line, "VmHWM: %ld kB", &kib) == 1) break;
+    }
+    std::fclose(status);
+    if (kib >= 0) return static_cast<double>(kib) / 1024.0;
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
