@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "restitution/errors.hpp"
@@ -66,6 +67,32 @@ TEST(Spectrum, GeneralAgreesWithLapack) {
         EXPECT_TRUE(near_relative(a.g[j], b.g[j], 1e-9)) << c.name << " j=" << j;
       } else {
         EXPECT_TRUE(near_absolute(a.g[j], b.g[j], 1e-14)) << c.name << " j=" << j;
+      }
+    }
+  }
+}
+
+// Chains a user might write down: masses and springs log-uniform over up to 12 decades each,
+// n up to 600. The two independent solvers must agree (a scratch run of 610 such chains up to
+// n = 3000 found omega_j within 2.6e-14 and g_j > 1e-6 within 2e-9, never a disagreement).
+TEST(Spectrum, GeneralAgreesWithLapackOnWideRandomChains) {
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const std::size_t n = 2 + rng() % 600;
+    const double mass_decades = static_cast<double>(rng() % 7),
+                 spring_decades = static_cast<double>(rng() % 7);
+    Chain c;
+    c.masses.resize(n);
+    c.springs.resize(n - 1);
+    for (double& m : c.masses) m = std::pow(10.0, mass_decades * u(rng));
+    for (double& k : c.springs) k = std::pow(10.0, spring_decades * u(rng));
+    c.name = "wide random " + std::to_string(trial);
+    const Spectrum a = general_spectrum(c), b = lapack_spectrum(c);
+    for (std::size_t j = 1; j < n; ++j) {
+      ASSERT_TRUE(near_relative(a.omega[j], b.omega[j], 1e-12)) << c.name << " j=" << j;
+      if (b.g[j] > 1e-6) {
+        ASSERT_TRUE(near_relative(a.g[j], b.g[j], 1e-7)) << c.name << " j=" << j;
       }
     }
   }
