@@ -147,6 +147,21 @@ def general_spectrum(exe, n, lapack_n):
         print(f"{solver:>8} {size:>7} {doc['timing']['spectrum_s']:>8.2f} {doc['peak_mb']:>8.1f} "
               f"{dw:>10.1e} {dg_low:>10.1e} {dg_high:>10.1e} {doc.get('long_double_weights', 0):>10} "
               f"{doc.get('twisted_weights', 0):>9}")
+    # Chains without a closed form: most of their modes are localised (or evanescent at particle
+    # 1), and their tiny g_j come from the twisted factorisation; LAPACK beside for the time.
+    print(f"\nchains without a closed form, n = {lapack_n}: general against lapack")
+    print(f"{'chain':>52} {'general s':>9} {'lapack s':>9} {'omega diff':>10} {'g diff':>9} "
+          f"{'twisted g':>9}")
+    for preset in (["--preset", "random", "--seed", "1", "--spread", "0.3", "--mass-spread", "0.3"],
+                   ["--preset", "cushioned", "--ratio", "0.05"]):
+        if not lapack_n:
+            break
+        a = run_case(exe, ["spectrum", *preset, "--n", str(lapack_n), "--solver", "general", "--json"])
+        b = run_case(exe, ["spectrum", *preset, "--n", str(lapack_n), "--solver", "lapack", "--json"])
+        dw = max(abs(x - y) / y for x, y in zip(a["omega"][1:], b["omega"][1:]))
+        dg = max((abs(x - y) / y for x, y in zip(a["g"], b["g"]) if y > 1e-8), default=0.0)
+        print(f"{a['chain']:>52} {a['timing']['spectrum_s']:>9.2f} {b['timing']['spectrum_s']:>9.2f} "
+              f"{dw:>10.1e} {dg:>9.1e} {a['twisted_weights']:>9}")
 
 
 def md_versus_modes(exe, sizes):
