@@ -12,7 +12,9 @@ namespace {
 // makes a single scalar sweep (LAPACK's dqds, dlar1v) several times slower per shift.
 constexpr std::size_t kLanes = 32;
 constexpr double kEps = DBL_EPSILON;
-constexpr int kMaxEvaluations = 400;  // bisection alone needs < 64 + 2 x 1100 / 64; never reached
+// A safety net only: bisection alone would need ~64 steps for the bits of a double plus ~11 for
+// the geometric steps across its exponent range; Laguerre needs 2-5 (measured, homogeneous).
+constexpr int kMaxEvaluations = 400;
 
 // At each lane's shift x: gamma, gamma', gamma'', the count of negative pivots, and Laguerre's
 // sums G = (log|det(T - x)|)' = sum_t D_t' / D_t = sum_j 1 / (x - lambda_j) and

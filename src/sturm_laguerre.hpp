@@ -1,7 +1,8 @@
 #pragma once
 // Every eigenvalue of a symmetric tridiagonal T, given as a factored form (the relatively robust
-// representation of LAPACK's MRRR), with the squared first component of each eigenvector, in
-// O(n) memory and O(n^2) time spread over SIMD lanes and OpenMP threads. Used by spectrum.cpp.
+// representation of LAPACK's MRRR), with each normalised eigenvector's component at one end
+// index r, in O(n) memory and O(n^2) time spread over SIMD lanes and OpenMP threads. Used by
+// spectrum.cpp (T = L^T L of the chain, r = particle 1).
 //
 // The form is given by the pivot recurrence of T - x I swept toward the index whose eigenvector
 // component is wanted (particle 1):
@@ -12,7 +13,8 @@
 // The pivots {D_t, gamma} are those of a triangular factorisation of T - x (LAPACK's dlar1v:
 // the stationary qd transform when sweeping forward, the progressive one backward), so
 // count(x) = #{negative pivots} = #{eigenvalues < x} (Sylvester), and gamma(x) is the twisted
-// pivot 1 / [(T - x)^{-1}]_{rr} at the end index r, whence e_j[r]^2 = -1 / gamma'(lambda_j).
+// pivot 1 / [(T - x)^{-1}]_{rr} at the end index r, whose residue at lambda_j is e_j[r]^2
+// (sturm_laguerre.cpp: the pole fit, a long-double sweep, or the twisted factorisation).
 #include <cstddef>
 #include <vector>
 
@@ -31,7 +33,7 @@ struct TridiagonalRoots {
   // Indices where the pole fit is not valid, modes with a tiny component at r: their weight
   // comes from the eigenvector (the twisted factorisation, as LAPACK's dlar1v).
   std::vector<std::size_t> twisted;
-  std::size_t sweeps = 0;      // 32-lane pivot sweeps done (each O(n)): the cost
+  std::size_t sweeps = 0;  // 32-lane pivot sweeps of the eigenvalue search (each O(n))
 };
 
 // Eigenvalues lambda_first .. lambda_{n-1} (0-based ascending order) and |e_j[r]|.
