@@ -74,10 +74,11 @@ struct Factored {
   double pivmin = DBL_MIN;            // smallest pivot dlar1v may use (as LAPACK's dlarre sets it)
   explicit Factored(std::size_t n) : d(n), l(n, 0.0), ld(n, 0.0), lld(n, 0.0) {}
 
-  // |z_index| / |z| for lambda_j = omega_j^2, j in `which`: independent solves, so they run on
+  // |z_index| / |z| for every lambda_j, j in [first, n): independent solves, so they run on
   // OpenMP threads (each with its own workspace); the results do not depend on the threads.
-  void components(const std::vector<double>& omega, const std::vector<std::size_t>& which,
-                  std::size_t index, std::vector<double>& out) {
+  void components(const std::vector<double>& omega, std::size_t first, std::size_t index,
+                  std::vector<double>& out) {
+    const std::size_t n = omega.size();
     double max_off = 0.0;
     for (double x : ld) max_off = std::max(max_off, std::abs(x));
     pivmin = DBL_MIN * std::max(1.0, max_off * max_off);
@@ -85,10 +86,8 @@ struct Factored {
     {
       std::vector<double> z(d.size()), work(4 * d.size());
 #pragma omp for schedule(dynamic, 64)
-      for (std::size_t i = 0; i < which.size(); ++i) {
-        const std::size_t j = which[i];
+      for (std::size_t j = first; j < n; ++j)
         out[j] = component(omega[j] * omega[j], index, z, work);
-      }
     }
   }
 
@@ -140,10 +139,19 @@ Factored wall_factored(const std::vector<double>& diagonal, const std::vector<do
   return f;
 }
 
-std::vector<std::size_t> indices(std::size_t first, std::size_t n) {
-  std::vector<std::size_t> out;
-  for (std::size_t j = first; j < n; ++j) out.push_back(j);
-  return out;
+// The general solver's result as a Spectrum: omega_j = sqrt(lambda_j), g_j = |e_j[1]|.
+Spectrum from_roots(const detail::TridiagonalRoots& roots) {
+  Spectrum s;
+  s.solver = "general";
+  s.omega.resize(roots.lambda.size());
+  s.g.resize(roots.lambda.size());
+  for (std::size_t j = 0; j < s.omega.size(); ++j) {
+    s.omega[j] = std::sqrt(roots.lambda[j]);
+    s.g[j] = roots.component[j];
+  }
+  s.long_double_weights = roots.long_double.size();
+  s.twisted_weights = roots.twisted.size();
+  return s;
 }
 
 std::vector<double> singular_values_ascending(char uplo, std::vector<double> diagonal,
@@ -164,7 +172,7 @@ Spectrum wall_spectrum_lapack(const std::vector<double>& diagonal, const std::ve
   s.solver = "lapack";
   s.omega = singular_values_ascending('L', diagonal, sub);
   s.g.resize(n);
-  wall_factored(diagonal, sub).components(s.omega, indices(0, n), n - 1, s.g);
+  wall_factored(diagonal, sub).components(s.omega, 0, n - 1, s.g);
   renormalise(s, 0);
   return s;
 }
@@ -205,7 +213,7 @@ Spectrum lapack_spectrum(const Chain& chain) {
   s.omega[0] = 0.0;  // the c.m. mode: exactly zero (the padded row), computed as ~0
   s.g.assign(n, 0.0);
   s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
-  free_chain_factored(b).components(s.omega, indices(1, n), 0, s.g);
+  free_chain_factored(b).components(s.omega, 1, 0, s.g);
   renormalise(s);
   return s;
 }
@@ -225,19 +233,9 @@ Spectrum general_spectrum(const Chain& chain) {
     f.a[t] = b.superdiagonal[i] * b.superdiagonal[i];
     f.b[t] = b.diagonal[i] * b.diagonal[i];
   }
-  const detail::TridiagonalRoots roots = detail::tridiagonal_roots(f, 1);
-  Spectrum s;
-  s.solver = "general";
-  s.omega.resize(n);
-  s.g.resize(n);
+  Spectrum s = from_roots(detail::tridiagonal_roots(f, 1));
   s.omega[0] = 0.0;  // the c.m. mode, exactly
   s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
-  for (std::size_t j = 1; j < n; ++j) {
-    s.omega[j] = std::sqrt(roots.lambda[j]);
-    s.g[j] = roots.component[j];
-  }
-  s.long_double_weights = roots.long_double.size();
-  s.twisted_weights = roots.twisted.size();
   renormalise(s);
   return s;
 }
@@ -268,17 +266,7 @@ Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver) {
     f.b[t] = sub[n - 2 - t] * sub[n - 2 - t];
   }
   f.end = diagonal[0] * diagonal[0];
-  const detail::TridiagonalRoots roots = detail::tridiagonal_roots(f, 0);
-  Spectrum s;
-  s.solver = "general";
-  s.omega.resize(n);
-  s.g.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    s.omega[j] = std::sqrt(roots.lambda[j]);
-    s.g[j] = roots.component[j];
-  }
-  s.long_double_weights = roots.long_double.size();
-  s.twisted_weights = roots.twisted.size();
+  Spectrum s = from_roots(detail::tridiagonal_roots(f, 0));
   renormalise(s, 0);
   return s;
 }
