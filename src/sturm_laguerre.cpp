@@ -302,11 +302,10 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
   const std::size_t blocks = std::min<std::size_t>(8 * kLanes, (wanted + 15) / 16);
   const std::size_t groups = (blocks + kLanes - 1) / kLanes;
   const std::size_t per_block = (wanted + blocks - 1) / blocks;
-  std::size_t total_sweeps = 0;
   std::vector<double> last_x(n, 0.0);
   std::vector<Status> status(n, kDouble);
 
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : total_sweeps)
+#pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t group = 0; group < groups; ++group) {
     Lane lanes[kLanes];
     alignas(64) double x[kLanes];
@@ -328,7 +327,6 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
       }
       if (!any) break;
       sweep(f, pivmin, x, e);
-      ++total_sweeps;
       for (std::size_t l = 0; l < kLanes; ++l) {
         Lane& lane = lanes[l];
         if (!lane.active()) continue;
@@ -399,7 +397,6 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
       }
     }
   }
-  out.sweeps = total_sweeps;
   for (std::size_t j = first; j < n; ++j)
     if (status[j] == kLongDouble) out.long_double.push_back(j);
 #pragma omp parallel for schedule(dynamic, 1)

@@ -33,7 +33,6 @@ struct TridiagonalRoots {
   // Indices where the pole fit is not valid, modes with a tiny component at r: their weight
   // comes from the eigenvector (the twisted factorisation, as LAPACK's dlar1v).
   std::vector<std::size_t> twisted;
-  std::size_t sweeps = 0;  // 32-lane pivot sweeps of the eigenvalue search (each O(n))
 };
 
 // Eigenvalues lambda_first .. lambda_{n-1} (0-based ascending order) and |e_j[r]|.
