@@ -302,7 +302,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
   const std::size_t blocks = std::min<std::size_t>(8 * kLanes, (wanted + 15) / 16);
   const std::size_t groups = (blocks + kLanes - 1) / kLanes;
   const std::size_t per_block = (wanted + blocks - 1) / blocks;
-  std::vector<double> last_x(n, 0.0);
+  std::vector<double> last_x(n, 0.0), weight(n, 0.0);  // the last shift, e_j[r]^2 there
   std::vector<Status> status(n, kDouble);
 
 #pragma omp parallel for schedule(dynamic, 1)
@@ -380,7 +380,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
         }
         out.lambda[lane.k] = root;
         const PoleFit<double> fit = pole_fit(e.gamma[l], e.dgamma[l], e.ddgamma[l], xl);
-        out.component[lane.k] = fit.weight;
+        weight[lane.k] = fit.weight;
         status[lane.k] = !pole_fit_valid(fit, kEps)               ? kUnresolved
                          : fit.correction < kLongDoubleThreshold ? kDouble
                                                                  : kLongDouble;
@@ -403,12 +403,12 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
   for (std::size_t i = 0; i < out.long_double.size(); ++i) {
     const std::size_t j = out.long_double[i];
     const PoleFit<long double> fit = long_double_fit(f, pivmin, last_x[j]);
-    out.component[j] = static_cast<double>(fit.weight);
+    weight[j] = static_cast<double>(fit.weight);
     if (!pole_fit_valid(fit, kEps)) status[j] = kUnresolved;
   }
   for (std::size_t j = first; j < n; ++j)
     if (status[j] == kUnresolved) out.twisted.push_back(j);
-  for (std::size_t j = first; j < n; ++j) out.component[j] = std::sqrt(out.component[j]);
+  for (std::size_t j = first; j < n; ++j) out.component[j] = std::sqrt(weight[j]);
   if (n <= 100000)
     twisted_components<32>(f, pivmin, out.lambda, out.twisted, out.component);
   else
