@@ -218,7 +218,7 @@ Spectrum lapack_spectrum(const Chain& chain) {
   return s;
 }
 
-Spectrum general_spectrum(const Chain& chain) {
+Spectrum general_spectrum(const Chain& chain, const SpectrumProgress& progress) {
   validate(chain);
   const std::size_t n = chain.size();
   const Bidiagonal b = bidiagonal_factor(chain);
@@ -233,7 +233,7 @@ Spectrum general_spectrum(const Chain& chain) {
     f.a[t] = b.superdiagonal[i] * b.superdiagonal[i];
     f.b[t] = b.diagonal[i] * b.diagonal[i];
   }
-  Spectrum s = from_roots(detail::tridiagonal_roots(f, 1));
+  Spectrum s = from_roots(detail::tridiagonal_roots(f, 1, progress));
   s.omega[0] = 0.0;  // the c.m. mode, exactly
   s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
   renormalise(s);
@@ -242,7 +242,8 @@ Spectrum general_spectrum(const Chain& chain) {
 
 // D' = L'^T L', L' lower bidiagonal: row 0 the wall spring, row i spring i-1: diagonal
 // d_0 = sqrt(zeta / m_1), d_i = sqrt(k_{i-1} / m_i); subdiagonal e_i = sqrt(k_{i-1} / m_{i-1}).
-Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver) {
+Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver,
+                       const SpectrumProgress& progress) {
   validate(chain);
   if (!std::isfinite(zeta) || zeta <= 0.0) throw InputError("zeta", "must be positive and finite");
   if (solver == SpectrumSolver::closed_form)
@@ -266,23 +267,23 @@ Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver) {
     f.b[t] = sub[n - 2 - t] * sub[n - 2 - t];
   }
   f.end = diagonal[0] * diagonal[0];
-  Spectrum s = from_roots(detail::tridiagonal_roots(f, 0));
+  Spectrum s = from_roots(detail::tridiagonal_roots(f, 0, progress));
   renormalise(s, 0);
   return s;
 }
 
-Spectrum spectrum(const Chain& chain, SpectrumSolver solver) {
+Spectrum spectrum(const Chain& chain, SpectrumSolver solver, const SpectrumProgress& progress) {
   switch (solver) {
     case SpectrumSolver::closed_form:
       return closed_form_spectrum(chain);
     case SpectrumSolver::general:
-      return general_spectrum(chain);
+      return general_spectrum(chain, progress);
     case SpectrumSolver::lapack:
       return lapack_spectrum(chain);
     case SpectrumSolver::automatic:
       break;
   }
-  return chain.homogeneous() ? closed_form_spectrum(chain) : general_spectrum(chain);
+  return chain.homogeneous() ? closed_form_spectrum(chain) : general_spectrum(chain, progress);
 }
 
 NormalModes normal_modes(const Chain& chain) {

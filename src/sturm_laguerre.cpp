@@ -1,6 +1,9 @@
 #include "sturm_laguerre.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cfloat>
 #include <cmath>
 
@@ -169,7 +172,8 @@ PoleFit<long double> long_double_fit(const PivotRecurrence& f, long double pivmi
 // (which hides the division latency) is 32 up to 10^5 sites and 8 beyond.
 template <std::size_t L>
 void twisted_components(const PivotRecurrence& f, double pivmin, const std::vector<double>& lambda,
-                        const std::vector<std::size_t>& which, std::vector<double>& component) {
+                        const std::vector<std::size_t>& which, std::vector<double>& component,
+                        const RootsProgress& progress) {
   if (which.empty()) return;
   const std::size_t m = f.a.size();
   std::vector<double> inv_root_ab(m);
@@ -177,6 +181,7 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
   const double* a = f.a.data();
   const double* b = f.b.data();
   const std::size_t groups = (which.size() + L - 1) / L;
+  std::atomic<std::size_t> done{0};
 #pragma omp parallel
   {
     std::vector<double> stored((m + 1) * L);  // q at every position, per lane
@@ -272,13 +277,17 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
         component[which[i]] =
             std::ldexp(1.0 / (rho_r[l] * std::sqrt(total)), -static_cast<int>(power_r[l]));
       }
+      const std::size_t finished = done.fetch_add(L, std::memory_order_relaxed) + L;
+      if (progress && omp_get_thread_num() == 0)
+        progress("tiny g_j", std::min(finished, which.size()), which.size());
     }
   }
 }
 
 }  // namespace
 
-TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) {
+TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
+                                   const RootsProgress& progress) {
   const std::size_t n = f.size(), m = f.a.size();
   TridiagonalRoots out;
   out.lambda.assign(n, 0.0);
@@ -304,6 +313,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
   const std::size_t per_block = (wanted + blocks - 1) / blocks;
   std::vector<double> last_x(n, 0.0), weight(n, 0.0);  // the last shift, e_j[r]^2 there
   std::vector<Status> status(n, kDouble);
+  std::atomic<std::size_t> found{0};
 
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t group = 0; group < groups; ++group) {
@@ -327,6 +337,8 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
       }
       if (!any) break;
       sweep(f, pivmin, x, e);
+      if (progress && omp_get_thread_num() == 0)
+        progress("eigenvalues", found.load(std::memory_order_relaxed), wanted);
       for (std::size_t l = 0; l < kLanes; ++l) {
         Lane& lane = lanes[l];
         if (!lane.active()) continue;
@@ -379,6 +391,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
           continue;
         }
         out.lambda[lane.k] = root;
+        found.fetch_add(1, std::memory_order_relaxed);
         const PoleFit<double> fit = pole_fit(e.gamma[l], e.dgamma[l], e.ddgamma[l], xl);
         weight[lane.k] = fit.weight;
         status[lane.k] = !pole_fit_valid(fit, kEps)               ? kUnresolved
@@ -410,9 +423,9 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first) 
     if (status[j] == kUnresolved) out.twisted.push_back(j);
   for (std::size_t j = first; j < n; ++j) out.component[j] = std::sqrt(weight[j]);
   if (n <= 100000)
-    twisted_components<32>(f, pivmin, out.lambda, out.twisted, out.component);
+    twisted_components<32>(f, pivmin, out.lambda, out.twisted, out.component, progress);
   else
-    twisted_components<8>(f, pivmin, out.lambda, out.twisted, out.component);
+    twisted_components<8>(f, pivmin, out.lambda, out.twisted, out.component, progress);
   return out;
 }
 

@@ -16,6 +16,7 @@
 // pivot 1 / [(T - x)^{-1}]_{rr} at the end index r, whose residue at lambda_j is e_j[r]^2
 // (sturm_laguerre.cpp: the pole fit, a long-double sweep, or the twisted factorisation).
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace restitution::detail {
@@ -37,6 +38,9 @@ struct TridiagonalRoots {
 
 // Eigenvalues lambda_first .. lambda_{n-1} (0-based ascending order) and |e_j[r]|.
 // Deterministic: the result does not depend on the number of OpenMP threads.
-TridiagonalRoots tridiagonal_roots(const PivotRecurrence& form, std::size_t first);
+// `progress` (may be empty) is called from one thread with (phase, done, total).
+using RootsProgress = std::function<void(const char*, std::size_t, std::size_t)>;
+TridiagonalRoots tridiagonal_roots(const PivotRecurrence& form, std::size_t first,
+                                   const RootsProgress& progress = {});
 
 }  // namespace restitution::detail

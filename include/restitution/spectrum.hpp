@@ -10,6 +10,7 @@
 // Closed form (homogeneous chain, m_i = m, k_i = k; numerics.md):
 //   omega_q = 2 sqrt(k/m) sin(pi q / 2n),  g_0 = 1/sqrt(n),  g_q = sqrt(2/n) cos(pi q / 2n).
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,24 +38,32 @@ enum class SpectrumSolver {
   lapack,       // any chain: LAPACK dqds + dlar1v, the slower O(n^2) cross-check
 };
 
+// Called now and then by the general solver's long loops, from one thread: the phase
+// ("eigenvalues", then "tiny g_j" where some modes need the twisted factorisation), the work
+// done and its total. Empty: no reports.
+using SpectrumProgress =
+    std::function<void(const char* phase, std::size_t done, std::size_t total)>;
+
 Spectrum closed_form_spectrum(const Chain& chain);
 // Any chain, O(n) memory, O(n^2) time (src/sturm_laguerre.hpp): every lambda_j = omega_j^2 by
 // Laguerre's method on the pivots of L^T L - x in factored form (each sweep gives the Sturm count,
 // so no root is missed or found twice, and relatively accurate pivots, so the small omega_j keep
 // their relative accuracy), 32 shifts per sweep in SIMD lanes, blocks of indices on OpenMP
 // threads; g_j^2 from the pole of 1 / [(L^T L - x)^{-1}]_{11} at x = lambda_j.
-Spectrum general_spectrum(const Chain& chain);
+Spectrum general_spectrum(const Chain& chain, const SpectrumProgress& progress = {});
 // The same by LAPACK: dbdsqr on the bidiagonal L (dqds: high relative accuracy for every singular
 // value) and dlar1v (the twisted factorisation of MRRR) for g_j. An independent cross-check.
 Spectrum lapack_spectrum(const Chain& chain);
-Spectrum spectrum(const Chain& chain, SpectrumSolver solver = SpectrumSolver::automatic);
+Spectrum spectrum(const Chain& chain, SpectrumSolver solver = SpectrumSolver::automatic,
+                  const SpectrumProgress& progress = {});
 
 // The chain with particle 1 in a harmonic well H_I = zeta x_1^2 / 2 (paper Sec. V: K' is K with
 // k_0 = zeta): D' = M^-1/2 K' M^-1/2 = L'^T L', L' the n x n lower bidiagonal with the wall
 // spring as its first row. No zero mode; omega'_j ascending, g'_j = e'_j[1] >= 0. Same solvers
 // (general, the default, or lapack; there is no closed form).
 Spectrum wall_spectrum(const Chain& chain, double zeta,
-                       SpectrumSolver solver = SpectrumSolver::general);
+                       SpectrumSolver solver = SpectrumSolver::general,
+                       const SpectrumProgress& progress = {});
 
 // Full eigenvectors, O(n^2) memory: only for what needs every particle (trajectories, tests).
 struct NormalModes {

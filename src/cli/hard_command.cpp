@@ -123,7 +123,10 @@ class HardCommand : public Command {
                        "closed-form needs a homogeneous chain (equal masses and springs)");
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const Spectrum spectrum = restitution::spectrum(chain, chain_.spectrum_solver());
+    const Spectrum spectrum = [&] {
+      SpectrumProgressLine line;
+      return restitution::spectrum(chain, chain_.spectrum_solver(), line.callback());
+    }();
     const auto t1 = std::chrono::steady_clock::now();
 
     RecorderSet recorders;

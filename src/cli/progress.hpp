@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "restitution/hard_wall.hpp"
+#include "restitution/spectrum.hpp"
 
 namespace restitution::cli {
 
@@ -39,6 +40,50 @@ class ProgressLine {
   bool enabled_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_, last_{};
+};
+
+// The same for the general spectrum solver's phases (spectrum.hpp, SpectrumProgress): work done
+// in the current phase, its total, elapsed time, the phase's ETA. Seconds at n = 10^5 for a
+// homogeneous chain, ~30 s for a disordered one, minutes beyond.
+class SpectrumProgressLine {
+ public:
+  SpectrumProgressLine()
+      : enabled_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+  ~SpectrumProgressLine() {
+    if (shown_) std::fputs("\n", stderr);
+  }
+  SpectrumProgressLine(const SpectrumProgressLine&) = delete;
+  SpectrumProgressLine& operator=(const SpectrumProgressLine&) = delete;
+
+  void update(const char* phase, std::size_t done, std::size_t total) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (phase != phase_) {  // a new phase: its own clock for the ETA
+      phase_ = phase;
+      phase_start_ = now;
+    }
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < 0.5) return;
+    last_ = now;
+    shown_ = true;
+    const double fraction = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1;
+    const double in_phase = std::chrono::duration<double>(now - phase_start_).count();
+    const double eta = fraction > 0 && fraction < 1 ? in_phase * (1 - fraction) / fraction : 0;
+    std::fprintf(stderr, "\rspectrum: %s %zu of %zu (%.0f%%), %.0f s elapsed, ~%.0f s left   ",
+                 phase, done, total, 100.0 * fraction, elapsed, eta);
+    std::fflush(stderr);
+  }
+  SpectrumProgress callback() {
+    return [this](const char* phase, std::size_t done, std::size_t total) {
+      update(phase, done, total);
+    };
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  const char* phase_ = nullptr;
+  std::chrono::steady_clock::time_point start_, phase_start_, last_{};
 };
 
 // For runs without recorders (any precision): only the progress line.

@@ -11,6 +11,7 @@
 #include "chain_options.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/perturbation.hpp"
 #include "restitution/soft_wall.hpp"
@@ -92,7 +93,10 @@ class SoftCommand : public Command {
     if (scanning && json_)
       throw InputError("--json", "conflicts with --zeta-scan (which writes CSV)");
     const Chain chain = chain_.chain();
-    const Spectrum free = spectrum(chain, chain_.spectrum_solver());
+    const Spectrum free = [&] {
+      SpectrumProgressLine line;
+      return spectrum(chain, chain_.spectrum_solver(), line.callback());
+    }();
     return scanning ? run_scan(chain, free, parse_scan(scan_)) : run_one(chain, free);
   }
 

@@ -8,6 +8,7 @@
 #include "chain_options.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/spectrum.hpp"
 #include "restitution/version.hpp"
@@ -52,8 +53,11 @@ class SpectrumCommand : public Command {
                        "closed-form needs a homogeneous chain (equal masses and springs)");
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const Spectrum s = zeta_opt_->count() > 0 ? wall_spectrum(chain, zeta_, chain_.spectrum_solver())
-                                              : spectrum(chain, chain_.spectrum_solver());
+    SpectrumProgressLine line;
+    const Spectrum s =
+        zeta_opt_->count() > 0
+            ? wall_spectrum(chain, zeta_, chain_.spectrum_solver(), line.callback())
+            : spectrum(chain, chain_.spectrum_solver(), line.callback());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (out_opt_->count() > 0) {
