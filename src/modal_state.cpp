@@ -131,9 +131,20 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out) const 
   out.scale2 = static_cast<Real>(bound_[2] * growth);
   // A model is only worth its evaluation where its remainder is small against what it certifies;
   // near a return (y -> 0) only the accurate model B or a real pass decides.
-  if (!accurate &&
-      !(out.err0 <= 0.25 * std::abs(out.y) && out.err1 <= 0.25 * std::abs(out.dy) + out.err0)) {
-    return false;
+  if (!accurate) {
+    if (!(out.err0 <= 0.25 * std::abs(out.y) && out.err1 <= 0.25 * std::abs(out.dy) + out.err0))
+      return false;
+    // Its rounding term too, where the growth makes it more than twice a real pass's: first_return
+    // takes y within that term of 0 for the wall's rounding band and certifies only y > -2 e_0
+    // there. With omega_max r ~ 27 (cushioned(1001, 0.01), 0.06 after an impact) the term was
+    // 1.1 against y = 0.02, and the search stepped over the next impact (fast path 101100
+    // impacts, the reference path 791). Near the models' centres, where the returns are
+    // decided, growth ~ 1 and nothing changes.
+    if (growth > 2) {
+      const Real band = std::numeric_limits<Real>::epsilon() * static_cast<Real>(rounding_band);
+      const Real e0 = band * out.scale0 + out.err0, e1 = band * out.scale1 + out.err1;
+      if (!(e0 <= 0.25 * std::abs(out.y) && e1 <= 0.25 * std::abs(out.dy) + e0)) return false;
+    }
   }
   return true;
 }

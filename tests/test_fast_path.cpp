@@ -36,6 +36,20 @@ TEST(FastPath, GivesTheReferenceEta) {
   }
 }
 
+// Stiff chains, where e^{omega_max r} makes a model's rounding term large away from its centre:
+// taken once as the wall's rounding band, it let the search step over impacts (cushioned(1001,
+// 0.01): 101100 impacts on the fast path against 791, eta 0.597 against 0.661). Measured now:
+// the same 791 and 821 impacts, eta 2.9e-14 and 1.2e-11 apart (0.05 is mildly chaotic).
+TEST(FastPath, MissesNoImpactOnStiffCushions) {
+  for (const double ratio : {0.01, 0.05}) {
+    const Chain c = cushioned(1001, ratio);
+    const HardWallResult ref = run(c, false), fast = run(c, true);
+    EXPECT_EQ(fast.collisions, ref.collisions) << c.name;
+    EXPECT_EQ(fast.stop_reason, StopReason::receded) << c.name;
+    EXPECT_TRUE(near_absolute(fast.eta, ref.eta, 1e-10)) << c.name;
+  }
+}
+
 // Held back: eta of homogeneous(10^4) from the whole mapping in long double (`restitution hard
 // --n 10000 --precision extended`, 83 s here; 0.9986125376601694 at velocity 1.5). Rescaling the
 // approach speed changes every rounding but not eta: measured errors of the fast path -1.4e-13
