@@ -43,8 +43,9 @@ class ProgressLine {
 };
 
 // The same for the general spectrum solver's phases (spectrum.hpp, SpectrumProgress): work done
-// in the current phase, its total, elapsed time, the phase's ETA. Seconds at n = 10^5 for a
-// homogeneous chain, ~30 s for a disordered one, minutes beyond.
+// in the current phase, its total, elapsed time, the phase's ETA. At n = 10^5 the solver takes
+// ~6 s on a homogeneous chain (`--solver general`), ~12-27 s on cushioned and disordered ones,
+// and O(n^2) beyond.
 class SpectrumProgressLine {
  public:
   SpectrumProgressLine()
