@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cfloat>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace restitution::detail {
 namespace {
@@ -314,6 +316,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
   std::vector<double> last_x(n, 0.0), weight(n, 0.0);  // the last shift, e_j[r]^2 there
   std::vector<Status> status(n, kDouble);
   std::atomic<std::size_t> found{0};
+  std::atomic<bool> stuck{false};
 
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t group = 0; group < groups; ++group) {
@@ -381,9 +384,13 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
             y = NAN;
           }
         }
-        if (!done && (lane.hi - lane.lo <= 4.0 * kEps * lane.hi ||
-                      lane.evaluations >= kMaxEvaluations)) {
+        if (!done && lane.hi - lane.lo <= 4.0 * kEps * lane.hi) {
           done = true;  // a cluster narrower than rounding: its members share a value
+          root = lane.lo + 0.5 * (lane.hi - lane.lo);
+        }
+        if (!done && lane.evaluations >= kMaxEvaluations) {
+          stuck.store(true, std::memory_order_relaxed);  // never seen; reported, not guessed
+          done = true;
           root = lane.lo + 0.5 * (lane.hi - lane.lo);
         }
         if (!done) {
@@ -409,6 +416,10 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
         lane.x = step > 0.0 && guess < lane.hi ? guess : bisect(lane.lo, lane.hi);
       }
     }
+  }
+  if (stuck.load()) {
+    throw std::runtime_error("spectrum: an eigenvalue search did not converge in " +
+                             std::to_string(kMaxEvaluations) + " sweeps");
   }
   for (std::size_t j = first; j < n; ++j)
     if (status[j] == kLongDouble) out.long_double.push_back(j);
