@@ -11,23 +11,43 @@
 
 namespace restitution::cli {
 
-class ProgressLine {
+// A line rewritten in place on stderr, only when stderr is a terminal: nothing in the first
+// second, then at most every half second; a newline at the end if anything was shown.
+class TerminalLine {
  public:
-  explicit ProgressLine(std::size_t n)
-      : expected_(0.87 * static_cast<double>(n)),
-        enabled_(isatty(STDERR_FILENO) == 1),
-        start_(std::chrono::steady_clock::now()) {}
-  ~ProgressLine() {
+  TerminalLine() : enabled_(isatty(STDERR_FILENO) == 1), start_(Clock::now()) {}
+  ~TerminalLine() {
     if (shown_) std::fputs("\n", stderr);
   }
+  TerminalLine(const TerminalLine&) = delete;
+  TerminalLine& operator=(const TerminalLine&) = delete;
 
-  void update(std::size_t impacts) {
-    if (!enabled_ || (impacts & 63) != 0) return;
-    const auto now = std::chrono::steady_clock::now();
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    if (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < 0.5) return;
+ protected:
+  using Clock = std::chrono::steady_clock;
+  bool enabled() const noexcept { return enabled_; }
+  // Whether to print now; `elapsed` gets the seconds since the start.
+  bool due(Clock::time_point now, double& elapsed) {
+    elapsed = std::chrono::duration<double>(now - start_).count();
+    if (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < 0.5) return false;
     last_ = now;
     shown_ = true;
+    return true;
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  Clock::time_point start_, last_{};
+};
+
+class ProgressLine : TerminalLine {
+ public:
+  explicit ProgressLine(std::size_t n) : expected_(0.87 * static_cast<double>(n)) {}
+
+  void update(std::size_t impacts) {
+    if (!enabled() || (impacts & 63) != 0) return;
+    double elapsed = 0;
+    if (!due(Clock::now(), elapsed)) return;
     const double done = static_cast<double>(impacts) / expected_;
     const double eta = done < 1.0 ? elapsed * (1.0 - done) / done : 0.0;
     std::fprintf(stderr, "\rimpacts %zu of ~%.0f (%.0f%%), %.0f s elapsed, ~%.0f s left   ",
@@ -37,36 +57,23 @@ class ProgressLine {
 
  private:
   double expected_;
-  bool enabled_;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point start_, last_{};
 };
 
 // The same for the general spectrum solver's phases (spectrum.hpp, SpectrumProgress): work done
 // in the current phase, its total, elapsed time, the phase's ETA. At n = 10^5 the solver takes
 // ~6 s on a homogeneous chain (`--solver general`), ~12-27 s on cushioned and disordered ones,
 // and O(n^2) beyond.
-class SpectrumProgressLine {
+class SpectrumProgressLine : TerminalLine {
  public:
-  SpectrumProgressLine()
-      : enabled_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
-  ~SpectrumProgressLine() {
-    if (shown_) std::fputs("\n", stderr);
-  }
-  SpectrumProgressLine(const SpectrumProgressLine&) = delete;
-  SpectrumProgressLine& operator=(const SpectrumProgressLine&) = delete;
-
   void update(const char* phase, std::size_t done, std::size_t total) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
+    if (!enabled()) return;
+    const auto now = Clock::now();
     if (phase != phase_) {  // a new phase: its own clock for the ETA
       phase_ = phase;
       phase_start_ = now;
     }
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    if (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < 0.5) return;
-    last_ = now;
-    shown_ = true;
+    double elapsed = 0;
+    if (!due(now, elapsed)) return;
     const double fraction = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1;
     const double in_phase = std::chrono::duration<double>(now - phase_start_).count();
     const double eta = fraction > 0 && fraction < 1 ? in_phase * (1 - fraction) / fraction : 0;
@@ -81,10 +88,8 @@ class SpectrumProgressLine {
   }
 
  private:
-  bool enabled_;
-  bool shown_ = false;
   const char* phase_ = nullptr;
-  std::chrono::steady_clock::time_point start_, phase_start_, last_{};
+  Clock::time_point phase_start_;
 };
 
 // For runs without recorders (any precision): only the progress line.
