@@ -21,6 +21,13 @@ constexpr double kEps = DBL_EPSILON;
 // the geometric steps across its exponent range; Laguerre needs 2-5 (measured, homogeneous).
 constexpr int kMaxEvaluations = 400;
 
+// A pivot that rounds to (almost) zero is replaced by -pivmin, as in LAPACK's dlaneg: the count
+// stays that of a nearby shift and nothing overflows to inf / inf.
+template <class Real>
+inline Real guarded(Real d, Real pivmin) {
+  return std::fabs(d) < pivmin ? -pivmin : d;
+}
+
 // At each lane's shift x: gamma, gamma', gamma'', the count of negative pivots, and Laguerre's
 // sums G = (log|det(T - x)|)' = sum_t D_t' / D_t = sum_j 1 / (x - lambda_j) and
 // H = -G' = sum_j 1 / (x - lambda_j)^2, from the exact derivatives of the recurrence:
@@ -49,10 +56,7 @@ void sweep(const PivotRecurrence& f, double pivmin, const double* x, Evaluation&
     const double at = a[t], bt = b[t];
 #pragma omp simd
     for (std::size_t l = 0; l < kLanes; ++l) {
-      double d = at + p[l];
-      // A pivot that rounds to (almost) zero is replaced by -pivmin, as in LAPACK's dlaneg: the
-      // count stays that of a nearby shift and nothing overflows to inf / inf.
-      d = std::abs(d) < pivmin ? -pivmin : d;
+      const double d = guarded(at + p[l], pivmin);
       neg[l] += d < 0.0 ? 1.0 : 0.0;
       const double r = 1.0 / d;
       const double q = dp[l] * r;
@@ -71,8 +75,7 @@ void sweep(const PivotRecurrence& f, double pivmin, const double* x, Evaluation&
   }
 #pragma omp simd
   for (std::size_t l = 0; l < kLanes; ++l) {
-    double d = f.end + p[l];
-    d = std::abs(d) < pivmin ? -pivmin : d;
+    const double d = guarded(f.end + p[l], pivmin);
     e.gamma[l] = d;
     e.dgamma[l] = dp[l];
     e.ddgamma[l] = ddp[l];
@@ -144,16 +147,14 @@ PoleFit<long double> long_double_fit(const PivotRecurrence& f, long double pivmi
   const long double x = shift;
   long double p = f.start - x, dp = -1.0L, ddp = 0.0L;
   for (std::size_t t = 0; t < f.a.size(); ++t) {
-    long double d = f.a[t] + p;
-    d = fabsl(d) < pivmin ? -pivmin : d;
+    const long double d = guarded(f.a[t] + p, pivmin);
     const long double r = 1.0L / d, br = f.b[t] * r;
     const long double fr = br * (f.a[t] * r);
     ddp = fr * (ddp - 2.0L * dp * dp * r);
     dp = dp * fr - 1.0L;
     p = p * br - x;
   }
-  long double d = f.end + p;
-  d = fabsl(d) < pivmin ? -pivmin : d;
+  const long double d = guarded(f.end + p, pivmin);
   return pole_fit(d, dp, ddp, x);
 }
 
@@ -203,8 +204,7 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
 #pragma omp simd
         for (std::size_t l = 0; l < L; ++l) {
           q[l] = p[l];
-          double d = bt + p[l];
-          d = std::abs(d) < pivmin ? -pivmin : d;
+          const double d = guarded(bt + p[l], pivmin);
           p[l] = p[l] * (at / d) - x[l];
         }
       }
@@ -229,8 +229,7 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
           best[l] = smaller ? gamma : best[l];
           twist[l] = smaller ? tt : twist[l];
           far[l] = smaller ? norm[l] : far[l];
-          double d = at + p[l];
-          d = std::abs(d) < pivmin ? -pivmin : d;
+          const double d = guarded(at + p[l], pivmin);
           const double r = 1.0 / d, br = bt * r;
           norm[l] = 1.0 + norm[l] * (br * (at * r));
           p[l] = p[l] * br - x[l];
@@ -258,8 +257,7 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
           near[l] = here ? norm[l] : near[l];
           rho_r[l] = here ? rho[l] : rho_r[l];
           power_r[l] = here ? power[l] : power_r[l];
-          double d = bt + p[l];
-          d = std::abs(d) < pivmin ? -pivmin : d;
+          const double d = guarded(bt + p[l], pivmin);
           const double r = 1.0 / d, ar = at * r;
           norm[l] = 1.0 + norm[l] * (ar * (bt * r));
           double g = rho[l] * std::abs(d) * inv;
