@@ -36,6 +36,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 #include <numbers>
 #include <type_traits>
 #include <vector>
@@ -286,7 +289,6 @@ struct KickModel {
   // Internal y^(k) (k = 0..K) at tau = 0, model 0 (its k < 4 are `derivative`), and at tau_B,
   // model B.
   std::array<Real, model_order + 1> at_0{}, at_b{};
-  Real energy = 0;
 };
 
 // A long-double phase stored as hi + lo (the anchor's representation).
@@ -388,9 +390,15 @@ inline constexpr std::size_t vec_lanes = 8;
 template <class T>  // double or float
 inline Vec8 load8(const T* p) {
   if constexpr (std::is_same_v<T, float>) {
+#if defined(__AVX512F__)
+    // One vcvtps2pd zmm: gcc splits __builtin_convertvector into two ymm halves and an insert
+    // (four instructions per load, a tenth of the fused pass's arithmetic).
+    return reinterpret_cast<Vec8>(_mm512_maskz_cvtps_pd(0xff, _mm256_loadu_ps(p)));
+#else
     Vec8f v;
     std::memcpy(&v, p, sizeof v);
     return __builtin_convertvector(v, Vec8);
+#endif
   } else {
     Vec8 v;
     std::memcpy(&v, p, sizeof v);
@@ -407,8 +415,13 @@ inline double lane_sum(V v) {  // pairwise, fixed order
 }
 template <class T>
 inline T abs_of(T x) {
-  if constexpr (std::is_same_v<T, Vec8>) return x < 0 ? -x : x;
-  else return std::abs(x);
+  // For vectors, clear the sign bits: one `and` (a compare and blend cost three instructions).
+  if constexpr (std::is_same_v<T, Vec8>) {
+    using Bits = long long __attribute__((vector_size(64)));
+    return reinterpret_cast<Vec8>(reinterpret_cast<Bits>(x) & 0x7fffffffffffffffLL);
+  } else {
+    return std::abs(x);
+  }
 }
 template <class T>
 inline T max_of(T a, T b) {
@@ -427,7 +440,6 @@ struct KickTerms {                 // the fused pass's sums over modes, one accu
   T b0{}, b1{}, b2{}, b3{};        // B_0..B_3
   T top{};                         // B_{K+1}
   T a4{}, a5{}, a6{}, a7{}, a8{};  // model 0's k = 4..8, before the signs s_k
-  T e{};                           // energy
 };
 
 // One mode (or 8 lanes of modes) of the impulse, C <- C e^{-i omega (tau_B + delta)} + i
@@ -435,16 +447,16 @@ struct KickTerms {                 // the fused pass's sums over modes, one accu
 template <class S, class T>
 inline void kick_rotate(T w, T h, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta, S kick_per_h) {
   // e^{-i x} = 1 + (cm1 - i ds) for |x| <= anchor_series_limit, cm1 = cos x - 1 kept apart
-  // from the 1: degree-9 series (multiplications by reciprocal constants: a division by a
-  // constant is a real division).
+  // from the 1: degree-9 series, Horner in x^2 on the coefficients +-1/k! (one multiply-add per
+  // term). Their rounding (an ulp of each coefficient) errs by ~eps x^2 in cm1 and eps x in ds,
+  // which enter C only through r1 cm1 and i1 ds: below an ulp of C.
   const T x = w * delta, x2 = x * x;
-  const T cm1 = -x2 * static_cast<S>(1.0L / 2) *
-                (1 - x2 * static_cast<S>(1.0L / 12) *
-                         (1 - x2 * static_cast<S>(1.0L / 30) * (1 - x2 * static_cast<S>(1.0L / 56))));
-  const T ds = x * (1 - x2 * static_cast<S>(1.0L / 6) *
-                            (1 - x2 * static_cast<S>(1.0L / 20) *
-                                     (1 - x2 * static_cast<S>(1.0L / 42) *
-                                              (1 - x2 * static_cast<S>(1.0L / 72)))));
+  constexpr S c2 = static_cast<S>(-1.0L / 2), c4 = static_cast<S>(1.0L / 24),
+              c6 = static_cast<S>(-1.0L / 720), c8 = static_cast<S>(1.0L / 40320);
+  constexpr S s3 = static_cast<S>(-1.0L / 6), s5 = static_cast<S>(1.0L / 120),
+              s7 = static_cast<S>(-1.0L / 5040), s9 = static_cast<S>(1.0L / 362880);
+  const T cm1 = x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)));
+  const T ds = x + x * (x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * s9))));
   // C e^{-i omega (tau_B + delta)}: first the anchor phase b + b_lo, applied to C itself, then
   // 1 + (cm1 - i ds). Why in this order: on a plateau delta repeats, impact after impact, to ~12
   // digits, so a rotation factor formed first (cos, sin of tau_B + delta rounded to double, or
@@ -490,7 +502,6 @@ inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S de
   a.b2 += p2 * mag;
   a.b3 += p3 * mag;
   a.top += p8 * w * mag;  // h omega^8 |C|
-  a.e += (re * re + im * im) * static_cast<S>(0.5);
 }
 
 // Model B's Taylor coefficients y^(k) (k = 0..model_order, before the signs s_k) at tau_B of the
@@ -574,8 +585,8 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
                                std::size_t begin, std::size_t end, bool apply_kick = true) {
   using Low = AnchorLow<Real>;
   constexpr int K = model_order;
-  // sums at 0 (model 0's k < 4), B_0..B_3, B_{K+1}, model 0's k = 4..K, model B, energy
-  constexpr int N = 4 + 4 + 1 + (K - 3) + (K + 1) + 1;
+  // sums at 0 (model 0's k < 4), B_0..B_3, B_{K+1}, model 0's k = 4..K, model B
+  constexpr int N = 4 + 4 + 1 + (K - 3) + (K + 1);
   constexpr int at_0_rest = 9, at_b = at_0_rest + K - 3;
   const Real* const w_ = modes.omega.data();
   const Real* const hw_ = modes.h_omega.data();
@@ -616,7 +627,7 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
         }
         a = {lane_sum(v.s0), lane_sum(v.s1), lane_sum(v.s2), lane_sum(v.s3), lane_sum(v.b0),
              lane_sum(v.b1), lane_sum(v.b2), lane_sum(v.b3), lane_sum(v.top), lane_sum(v.a4),
-             lane_sum(v.a5), lane_sum(v.a6), lane_sum(v.a7), lane_sum(v.a8), lane_sum(v.e)};
+             lane_sum(v.a5), lane_sum(v.a6), lane_sum(v.a7), lane_sum(v.a8)};
       }
       for (; j < last; ++j) {  // the rest of the block (all of it in long double)
         kick_step<do_kick, Real>(w[j], hw[j] * w[j], hw[j], bc[j], bs[j],
@@ -631,7 +642,6 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
     }
     std::array<Real, N> out{a.s0, a.s1, a.s2, a.s3, a.b0, a.b1, a.b2, a.b3, a.top,
                             a.a4, a.a5, a.a6, a.a7, a.a8};
-    out[N - 1] = a.e;
     const auto m = model_block<Real>(first, last, w, hw, cr, ci, bc, bs, bcl, bsl);
     for (std::size_t k = 0; k < m.size(); ++k) out[at_b + k] = m[k];
     return out;
@@ -646,7 +656,6 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   out.top_bound = t[8];
   for (int k = 4; k <= K; ++k) out.at_0[k] = derivative_sign<Real>(k) * t[at_0_rest + k - 4];
   for (int k = 0; k <= K; ++k) out.at_b[k] = derivative_sign<Real>(k) * t[at_b + k];
-  out.energy = t[N - 1];
   return out;
 }
 
