@@ -171,7 +171,7 @@ Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
 
 template <class Real>
 void ModalState<Real>::take_anchor(Real tau_b) {
-  // Always fresh long-double sin/cos. An anchor serves every impact of its plateau stretch, so
+  // Always fresh phases to ~2x working precision (anchor_pass). An anchor serves every impact of its plateau stretch, so
   // an error in |e^{-i omega tau_B}| scales the amplitudes by the same factor impact after
   // impact; fresh phases carry ~1e-19 there. Rotating the old anchor into place by a series
   // (tried: cheaper per anchor) let those errors compound over consecutive anchors: eta at

@@ -25,6 +25,8 @@ template ModeSums<double> jet_sums<false, double>(const ModeArrays<double>&,
 template KickSums<double> rotate_and_kick<double>(const ModeArrays<double>&, Amplitudes<double>&,
                                                   const Phases<double>&, double, double,
                                                   std::size_t, std::size_t);
+template void anchor_pass<double>(const ModeArrays<double>&, Anchor<double>&, double, std::size_t,
+                                  std::size_t);
 template KickModel<double> kick_and_model<double>(const ModeArrays<double>&, Amplitudes<double>&,
                                                   const Anchor<double>&, double, double,
                                                   std::size_t, std::size_t, bool);

@@ -17,7 +17,9 @@ add_executable(restitution_tests
   test_observers.cpp
 )
 target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS})
-target_link_libraries(restitution_tests PRIVATE restitution::core GTest::gtest GTest::gtest_main)
+# quadmath (gcc's own, libgcc-12-dev): quad-precision references for the anchor phases.
+target_link_libraries(restitution_tests PRIVATE restitution::core GTest::gtest GTest::gtest_main
+                      quadmath)
 gtest_discover_tests(restitution_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The command line, end to end (exit codes, one-line errors, JSON keys, CSV files), and every

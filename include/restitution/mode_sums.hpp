@@ -16,7 +16,8 @@
 //   mode_sums_accurate  the jet at an impact; scalar sin/cos (<= 1 ulp), phases kept
 //   rotate_and_kick     the impulse; rotates by the kept phases times e^{-i omega_j delta} for
 //                       the small remaining delta, summed as a Taylor series: no transcendental
-//   anchor_pass         phases at tau_B, a predicted return (scalar sin/cos)
+//   anchor_pass         phases at tau_B, a predicted return, to ~2x working precision
+//                       (double: vectorised double-double cos/sin; long double: x87 series)
 //   kick_and_model      the fast path's one pass per impact: the impulse at tau_B + delta from
 //                       the anchor phases and, in the same loop, the Taylor coefficients y^(k)
 //                       of the next flight at tau = 0 and tau_B (k = 0..model_order) with the
@@ -345,7 +346,110 @@ inline void cos_sin_long(long double x, long double& c, long double& s) {
   }
 }
 
-// Phases at tau_b over [begin, end), cos and sin in long double, split into hi + lo.
+// ---- cos and sin of omega tau in double-double, for the double anchor ----
+// Error-free transformations (with a fused multiply-add): a b = p + e and a + b = s + e exactly.
+[[gnu::always_inline]] inline void two_prod(double a, double b, double& p, double& e) {
+  p = a * b;
+  e = std::fma(a, b, -p);
+}
+[[gnu::always_inline]] inline void two_sum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double bb = s - a;
+  e = (a - (s - bb)) + (b - bb);
+}
+// (ah + al)(bh + bl) + (ch + cl) as a normalised pair, to ~2^-100 of its size: the product's
+// al bl (~2^-106 of it) is dropped. Used where |ch| exceeds the product (the Horner steps below).
+[[gnu::always_inline]] inline void dd_mul_add(double ah, double al, double bh, double bl, double ch,
+                                              double cl, double& h, double& l) {
+  double p, e, s, f;
+  two_prod(ah, bh, p, e);
+  e += ah * bl + al * bh;
+  two_sum(p, ch, s, f);
+  f += e + cl;
+  h = s + f;
+  l = f - (h - s);
+}
+
+// cos and sin of x = w tb (w, tb doubles, 0 <= x < 2^24) as hi + lo pairs, to ~1e-21 absolute:
+// what cos_sin_long gives (a few 1e-20), in 8 SIMD lanes instead of the x87's one. The steps:
+// x = xh + xl exactly (two_prod); k = nearest integer to x / (pi/2); r = x - k pi/2 with pi/2 in
+// three parts (the first two of 29 bits, so k times each is exact for k < 2^24, and xh - k p1 is
+// exact by Sterbenz), as a pair rh + rl; then cos r = 1 + u (-1/2 + u (1/24 + u (-1/720 + u
+// q_c))), u = r^2, sin r = r (1 + u (-1/6 + u (1/120 + u (-1/5040 + u q_s)))), where the tails
+// q_c, q_s (terms r^8 .. r^22 and r^9 .. r^23, below 2.5e-5 u^4, truncation 5e-27) are summed
+// in double and the four outer steps in double-double; the quarter turns k pi/2 are exact.
+[[gnu::always_inline]] inline void cos_sin_dd(double w, double tb, double& ch, double& cl,
+                                              double& sh, double& sl) {
+  constexpr double p1 = 0x1.921fb54000000p+0, p2 = 0x1.10b4611000000p-30,
+                   p3 = 0x1.4c4c6628b80dcp-59;
+  double xh, xl;
+  two_prod(w, tb, xh, xl);
+  constexpr double round_shift = 0x1.8p52;  // adding and subtracting it rounds to an integer
+  const double k = (xh * 0x1.45f306dc9c883p-1 + round_shift) - round_shift;  // x * 2/pi
+  const double t1 = xh - k * p1;
+  double rh, rl;
+  two_sum(t1, -(k * p2), rh, rl);
+  rl += xl - k * p3;
+  const double r0 = rh + rl;
+  rl = rl - (r0 - rh);
+  rh = r0;
+  double uh, ul;
+  two_prod(rh, rh, uh, ul);
+  ul += 2 * rh * rl;
+  // Tails in double: sum_{k>=4} (-1)^k u^(k-4) / (2k)! and / (2k+1)!, k = 4..11.
+  const double u = uh;
+  const double tc =
+      0x1.a01a01a01a01ap-16 +
+      u * (-0x1.27e4fb7789f5cp-22 +
+           u * (0x1.1eed8eff8d898p-29 +
+                u * (-0x1.93974a8c07c9dp-37 +
+                     u * (0x1.ae7f3e733b81fp-45 +
+                          u * (-0x1.6827863b97d97p-53 +
+                               u * (0x1.e542ba4020225p-62 + u * -0x1.0ce396db7f853p-70))))));
+  const double ts =
+      0x1.71de3a556c734p-19 +
+      u * (-0x1.ae64567f544e4p-26 +
+           u * (0x1.6124613a86d09p-33 +
+                u * (-0x1.ae7f3e733b81fp-41 +
+                     u * (0x1.952c77030ad4ap-49 +
+                          u * (-0x1.2f49b46814157p-57 +
+                               u * (0x1.71b8ef6dcf572p-66 + u * -0x1.761b41316381ap-75))))));
+  double ah, al;
+  dd_mul_add(uh, ul, tc, 0, -0x1.6c16c16c16c17p-10, 0x1.f49f49f49f49fp-65, ah, al);
+  dd_mul_add(uh, ul, ah, al, 0x1.5555555555555p-5, 0x1.5555555555555p-59, ah, al);
+  dd_mul_add(uh, ul, ah, al, -0.5, 0, ah, al);
+  double cosh_, cosl_;
+  dd_mul_add(uh, ul, ah, al, 1, 0, cosh_, cosl_);
+  double bh, bl;
+  dd_mul_add(uh, ul, ts, 0, -0x1.a01a01a01a01ap-13, -0x1.a01a01a01a01ap-73, bh, bl);
+  dd_mul_add(uh, ul, bh, bl, 0x1.1111111111111p-7, 0x1.1111111111111p-63, bh, bl);
+  dd_mul_add(uh, ul, bh, bl, -0x1.5555555555555p-3, -0x1.5555555555555p-57, bh, bl);
+  dd_mul_add(uh, ul, bh, bl, 1, 0, bh, bl);
+  double sinh_, sinl_;
+  dd_mul_add(rh, rl, bh, bl, 0, 0, sinh_, sinl_);
+  // e^{i k pi/2}: quarter turns, exact.
+  // Selected by weights 0 and 1 (exact: 1 a + 0 b = a), all in double arithmetic: gcc 12 did not
+  // vectorise this loop with the selects written as conditionals on doubles, and an integer
+  // version came out of its vectoriser with lanes 8-15 of sin taking lanes 0-7's values.
+  // q = k mod 4; cos takes the signs +, -, -, + and sin +, +, -, - over q = 0..3.
+  // floor(m / 4) and floor(m / 2) of small integers m >= 0 as round(m / 4 - 3/8), round(m / 2 -
+  // 1/4): the rounding shift again (std::floor kept gcc from vectorising).
+  const auto round = [](double x) { return (x + round_shift) - round_shift; };
+  const double q = k - 4 * round(k * 0.25 - 0.375);
+  const double q1 = q + 1 - 4 * round((q + 1) * 0.25 - 0.375);  // (q + 1) mod 4
+  const double half = round(q * 0.5 - 0.25);                    // floor(q / 2)
+  const double odd = q - 2 * half, even = 1 - odd;
+  const double sign_c = 1 - 2 * round(q1 * 0.5 - 0.25);
+  const double sign_s = 1 - 2 * half;
+  ch = sign_c * (odd * sinh_ + even * cosh_);
+  cl = sign_c * (odd * sinl_ + even * cosl_);
+  sh = sign_s * (odd * cosh_ + even * sinh_);
+  sl = sign_s * (odd * cosl_ + even * sinl_);
+}
+
+// Phases at tau_b over [begin, end), split into hi + lo: for double by cos_sin_dd where FMA is
+// available (x < 2^24), else cos and sin in long double. Measured at n = 1000: 5 us per anchor
+// pass against 65 us for the x87 series, which took ~10 % of a homogeneous run.
 template <class Real>
 void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b, std::size_t begin,
                  std::size_t end) {
@@ -358,8 +462,40 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
   Low* bcl = anchor.b_cos_lo.data();
   Low* bsl = anchor.b_sin_lo.data();
   const long double tb = tau_b;
+#if defined(__FMA__)
+  if constexpr (std::is_same_v<Real, double>) {
+    // Vectorised double-double phases (cos_sin_dd); the rare x >= 2^24 (stiff chains, long
+    // flights) go through long double below.
+    const double t = tau_b;
+    const auto big = block_sum<std::array<int, 1>>(begin, end, [=](std::size_t first,
+                                                                  std::size_t last) {
+      const double* __restrict wr = w;
+      double* __restrict c = bc;
+      double* __restrict sn = bs;
+      Low* __restrict c_lo = bcl;
+      Low* __restrict s_lo = bsl;
+      const double tt = t;  // (a local: the closure's copy would be reloaded after each store)
+      int count = 0;
+#pragma omp simd reduction(+ : count)
+      for (std::size_t j = first; j < last; ++j) {
+        double ch, cl, sh, sl;
+        cos_sin_dd(wr[j], tt, ch, cl, sh, sl);
+        c[j] = ch;
+        c_lo[j] = static_cast<Low>(cl);
+        sn[j] = sh;
+        s_lo[j] = static_cast<Low>(sl);
+        count += wr[j] * tt < 0x1p24 ? 0 : 1;
+      }
+      return std::array<int, 1>{count};
+    });
+    if (big[0] == 0) return;
+  }
+#endif
   block_sum<std::array<Real, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
     for (std::size_t j = first; j < last; ++j) {
+#if defined(__FMA__)
+      if (std::is_same_v<Real, double> && w[j] * tau_b < 0x1p24) continue;  // done above
+#endif
       const long double wj = w[j];
       long double c, s;
       if (wj * tb < 0x1p24L) {
@@ -659,7 +795,8 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   return out;
 }
 
-// The double fast pass, kick and fused kick are instantiated in mode_sums_simd.cpp.
+// The double fast pass, kick, anchor and fused kick are instantiated in mode_sums_simd.cpp (built
+// for this machine's CPU, -march=native: the anchor's double-double phases need its FMA).
 #ifndef RESTITUTION_GENERIC_SUMS  // (defined only by experiments comparing the two paths)
 extern template ModeSums<double> jet_sums<false, double>(const ModeArrays<double>&,
                                                          const Amplitudes<double>&, double,
@@ -667,6 +804,8 @@ extern template ModeSums<double> jet_sums<false, double>(const ModeArrays<double
 extern template KickSums<double> rotate_and_kick<double>(const ModeArrays<double>&,
                                                          Amplitudes<double>&, const Phases<double>&,
                                                          double, double, std::size_t, std::size_t);
+extern template void anchor_pass<double>(const ModeArrays<double>&, Anchor<double>&, double,
+                                         std::size_t, std::size_t);
 extern template KickModel<double> kick_and_model<double>(const ModeArrays<double>&,
                                                          Amplitudes<double>&, const Anchor<double>&,
                                                          double, double, std::size_t, std::size_t,
