@@ -54,6 +54,22 @@ constexpr std::array<long double, model_order + 2> inverse_factorials() {
 }
 constexpr std::array<long double, model_order + 2> inverse_factorial = inverse_factorials();
 
+// A long double as hi + lo doubles (exact: 64 bits of mantissa fit in two 53).
+void split_wide(long double x, double& hi, double& lo) {
+  hi = static_cast<double>(x);
+  lo = static_cast<double>(x - static_cast<long double>(hi));
+}
+
+// The head's fast-path impulse in SIMD double-double (kick_head_dd) where the CPU has FMA,
+// else in x87 long double (kick_head).
+#if defined(__FMA__)
+template <class Real>
+constexpr bool double_double_head = std::is_same_v<Real, double>;
+#else
+template <class Real>
+constexpr bool double_double_head = false;
+#endif
+
 }  // namespace
 
 template <class Real>
@@ -69,6 +85,19 @@ ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, doubl
   init_at_rest(amp_, phases_, internal);
   init_modes(head_modes_, spectrum, head_, chain.masses.front());
   init_at_rest(head_amp_, head_phases_, head_);
+  if constexpr (double_double_head<Real>) {
+    DoubleDoubleHead& d = head_dd_;
+    const std::size_t padded = (head_ + vec_lanes - 1) / vec_lanes * vec_lanes;
+    for (auto* v : {&d.w, &d.hw_hi, &d.hw_lo, &d.h_hi, &d.h_lo, &d.re_hi, &d.re_lo, &d.im_hi,
+                    &d.im_lo})
+      v->assign(padded, 0.0);
+    for (std::size_t j = 0; j < head_; ++j) {
+      const Wide hw = head_modes_.h_omega[j], h = hw * head_modes_.omega[j];  // as kick_head's
+      d.w[j] = static_cast<double>(head_modes_.omega[j]);
+      split_wide(hw, d.hw_hi[j], d.hw_lo[j]);
+      split_wide(h, d.h_hi[j], d.h_lo[j]);
+    }
+  }
   total_mass_ = static_cast<Wide>(chain.total_mass());
   first_mass_ = static_cast<Wide>(chain.masses.front());
   cm_position_ = 0;
@@ -171,16 +200,21 @@ Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
 
 template <class Real>
 void ModalState<Real>::take_anchor(Real tau_b) {
-  // Always fresh phases to ~2x working precision (anchor_pass). An anchor serves every impact of its plateau stretch, so
-  // an error in |e^{-i omega tau_B}| scales the amplitudes by the same factor impact after
-  // impact; fresh phases carry ~1e-19 there. Rotating the old anchor into place by a series
-  // (tried: cheaper per anchor) let those errors compound over consecutive anchors: eta at
-  // n = 3 10^4 was 2.5e-12 below the long-double run on average over ten velocity rescalings
-  // (every one below), fresh anchors +0.5e-12 over eight (scattered either side); at n = 10^4,
-  // 3.1e-13 and 1.4e-13; the time is the same within 2-5 %.
+  // Always fresh phases to ~2x working precision (anchor_pass). An anchor serves every impact
+  // of its plateau stretch, so an error in |e^{-i omega tau_B}| scales the amplitudes by the
+  // same factor impact after impact; fresh phases carry ~1e-19 or less there. Rotating the old
+  // anchor into place by a series (tried: cheaper per anchor) let those errors compound over
+  // consecutive anchors: eta at n = 3 10^4 was 2.5e-12 below the long-double run on average over
+  // ten velocity rescalings (every one below), fresh anchors +0.5e-12 over eight (scattered either
+  // side); at n = 10^4, 3.1e-13 and 1.4e-13; the time is the same within 2-5 %.
+  passes_ += 2;  // two sin/cos per mode
+  anchored_ = true;
+  if constexpr (double_double_head<Real>) {  // the double anchor (hi + lo) serves the head too
+    anchor_pass(modes_, anchor_, tau_b, 0, modes_.size());
+    return;
+  }
   anchor_pass(modes_, anchor_, tau_b, head_, modes_.size());
   anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
-  passes_ += 2;  // two sin/cos per mode
   // The head's double anchor (read by its double terms) is the long-double one rounded.
   for (std::size_t j = 0; j < head_; ++j) {
     const Wide c = head_anchor_.b_cos[j] + head_anchor_.b_cos_lo[j];
@@ -188,7 +222,6 @@ void ModalState<Real>::take_anchor(Real tau_b) {
     split_phase(c, anchor_.b_cos[j], anchor_.b_cos_lo[j]);
     split_phase(s, anchor_.b_sin[j], anchor_.b_sin_lo[j]);
   }
-  anchored_ = true;
 }
 
 template <class Real>
@@ -208,9 +241,25 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     const KickModel<Real> tail = kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n);
     // The head: its impulse and the sums that need long double (y, y' at the impact and at
     // tau_B) in long double, its other terms from its amplitudes rounded to double.
-    const std::array<Wide, 4> head_wide =
-        kick_head(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
-                  2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
+    std::array<Wide, 4> head_wide;
+    if constexpr (double_double_head<Real>) {
+      DoubleDoubleHead& d = head_dd_;
+      if (!head_dd_valid_) {  // the reference path's impulse moved head_amp_
+        for (std::size_t j = 0; j < head_; ++j) {
+          split_wide(head_amp_.re[j], d.re_hi[j], d.re_lo[j]);
+          split_wide(head_amp_.im[j], d.im_hi[j], d.im_lo[j]);
+        }
+        head_dd_valid_ = true;
+      }
+      head_wide = kick_head_dd(d, anchor_, delta, 2 * first_mass_ * static_cast<Wide>(speed));
+      for (std::size_t j = 0; j < head_; ++j) {
+        head_amp_.re[j] = static_cast<Wide>(d.re_hi[j]) + d.re_lo[j];
+        head_amp_.im[j] = static_cast<Wide>(d.im_hi[j]) + d.im_lo[j];
+      }
+    } else {
+      head_wide = kick_head(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
+                            2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
+    }
     mirror_head();
     const KickModel<Real> head =
         kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, 0, head_, false);
@@ -242,6 +291,7 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     const KickSums<Wide> head =
         rotate_and_kick(head_modes_, head_amp_, head_phases_, static_cast<Wide>(delta),
                         static_cast<Wide>(speed), 0, head_);
+    head_dd_valid_ = false;
     ++passes_;
     for (int k = 0; k < 4; ++k) {
       sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];

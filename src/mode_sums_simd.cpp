@@ -19,6 +19,14 @@ double cos(double) noexcept;
 
 namespace restitution {
 
+bool anchor_phases_double_double() noexcept {
+#if defined(__FMA__)
+  return true;
+#else
+  return false;
+#endif
+}
+
 template ModeSums<double> jet_sums<false, double>(const ModeArrays<double>&,
                                                   const Amplitudes<double>&, double,
                                                   Phases<double>*, std::size_t, std::size_t);

@@ -105,11 +105,48 @@ TEST(FastPath, BitIdenticalForAnyThreadCount) {
   EXPECT_EQ(a.omega, b.omega);
 }
 
+// The long-double head's impulse (double-double where the CPU has FMA, kick_head_dd; else x87)
+// against the state carried wholly in long double, both driven through the same impacts (times
+// and speeds given, not searched): a head mode's amplitude depends on nothing else, so the two
+// differ only by rounding. 11 head modes (not a whole number of 8-lane vectors), 60 impacts on
+// and off an anchor, the intervals jittered as on a plateau.
+TEST(FastPath, HeadAmplitudesAgreeWithLongDouble) {
+  const Chain c = homogeneous(1500);  // head: 1500 / 128 = 11 modes
+  const Spectrum s = spectrum(c);
+  // Largest difference over the head modes, relative to their largest amplitude, with the
+  // default head and with none (those modes then in double like the tail).
+  const auto worst_difference = [&](std::size_t head) {
+    ModalState<double> fast(c, s, 1.0, head);
+    ModalState<long double> wide(c, s, 1.0);
+    fast.impact(0.0, 1.0);
+    wide.impact(0.0L, 1.0L);
+    double worst = 0, scale = 0;
+    for (int p = 0; p < 60; ++p) {
+      const double tau = 2.2995 + 0.004 * std::sin(1.7 * p) + (p % 20 == 19 ? 0.05 : 0.0);
+      const double speed = 1.15 + 0.01 * std::cos(0.9 * p);
+      fast.impact(tau, speed);
+      wide.impact(static_cast<long double>(tau), static_cast<long double>(speed));
+      for (std::size_t j = 1; j <= 11; ++j) {
+        worst = std::max({worst, std::abs(fast.amplitude_re(j) - wide.amplitude_re(j)),
+                          std::abs(fast.amplitude_im(j) - wide.amplitude_im(j))});
+        scale = std::max(scale, std::sqrt(2 * wide.mode_energy(j)));
+      }
+    }
+    return worst / scale;
+  };
+  const double with_head = worst_difference(ModalState<double>::automatic_extended_modes);
+  const double without = worst_difference(0);
+  // Read out rounded to double (amplitude_re). Measured: 1.1e-17 with the head, 1.0e-15 without.
+  EXPECT_LT(with_head, 1e-16) << with_head;
+  EXPECT_GT(without, 10 * with_head) << without << " vs " << with_head;
+}
+
 // The double anchor's phases (cos_sin_dd, vectorised) against quad precision at the exact
 // argument omega tau_B: homogeneous-chain frequencies at plateau intervals, and a wide range of
 // both (up to omega tau_B ~ 10^8, where lanes beyond 2^24 take the long-double path, whose
 // argument omega tau_B is rounded to long double).
 TEST(FastPath, AnchorPhasesAreDoubleDouble) {
+  if (!anchor_phases_double_double()) GTEST_SKIP() << "library built without FMA: long double";
   ModeArrays<double> modes;
   for (int j = 1; j <= 4000; ++j) {
     modes.omega.push_back(j <= 1000 ? 2 * std::sin(j * std::numbers::pi / 2002)

@@ -76,7 +76,9 @@ class ModalState {
   // The head grows with n, as the cancellation it removes does: none below n = 256, then
   // clamp(n / 128, 8, 64) modes. Measured fast-path eta errors against the long-double
   // reference: n = 300, no head 3.8e-13, 8 modes 3e-15; n = 1000, none 1.9e-12, 8 modes 4e-14;
-  // n = 10^4, 64 modes ~1e-13 (plain double there: 6e-12).
+  // n = 10^4, 64 modes ~1e-13 (plain double there: 6e-12). The fast path's impulse on the head
+  // runs in SIMD double-double where the CPU has FMA (kick_head_dd; x87 cost ~12 % of a run at
+  // n = 1000), its amplitudes stored back in long double: n = 1000 5e-14, n = 10^4 5e-14.
   static constexpr std::size_t automatic_extended_modes = static_cast<std::size_t>(-1);
   static std::size_t default_extended_modes(std::size_t n) {
     return n < 256 ? 0 : std::min<std::size_t>(64, std::max<std::size_t>(8, n / 128));
@@ -97,6 +99,10 @@ class ModalState {
   Phases<Real> phases_;     // tail phases from the last accurate pass; tau = NaN when stale
   std::size_t head_ = 0;    // internal modes [0, head_) are carried in Wide
   ModeArrays<Wide> head_modes_;
+  // The head in double-double for the fast path's impulse (kick_head_dd, where the CPU has FMA):
+  // its amplitudes are the master copy while head_dd_valid_, head_amp_ their long-double rounding.
+  DoubleDoubleHead head_dd_;
+  bool head_dd_valid_ = true;
   Amplitudes<Wide> head_amp_;
   Phases<Wide> head_phases_;
   Wide cm_position_ = 0, cm_velocity_ = 0;

@@ -467,27 +467,27 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
     // Vectorised double-double phases (cos_sin_dd); the rare x >= 2^24 (stiff chains, long
     // flights) go through long double below.
     const double t = tau_b;
-    const auto big = block_sum<std::array<int, 1>>(begin, end, [=](std::size_t first,
-                                                                  std::size_t last) {
-      const double* __restrict wr = w;
-      double* __restrict c = bc;
-      double* __restrict sn = bs;
-      Low* __restrict c_lo = bcl;
-      Low* __restrict s_lo = bsl;
-      const double tt = t;  // (a local: the closure's copy would be reloaded after each store)
-      int count = 0;
+    const auto big =
+        block_sum<std::array<int, 1>>(begin, end, [=](std::size_t first, std::size_t last) {
+          const double* __restrict wr = w;
+          double* __restrict c = bc;
+          double* __restrict sn = bs;
+          Low* __restrict c_lo = bcl;
+          Low* __restrict s_lo = bsl;
+          const double tt = t;  // (a local: the closure's copy would be reloaded after each store)
+          int count = 0;
 #pragma omp simd reduction(+ : count)
-      for (std::size_t j = first; j < last; ++j) {
-        double ch, cl, sh, sl;
-        cos_sin_dd(wr[j], tt, ch, cl, sh, sl);
-        c[j] = ch;
-        c_lo[j] = static_cast<Low>(cl);
-        sn[j] = sh;
-        s_lo[j] = static_cast<Low>(sl);
-        count += wr[j] * tt < 0x1p24 ? 0 : 1;
-      }
-      return std::array<int, 1>{count};
-    });
+          for (std::size_t j = first; j < last; ++j) {
+            double ch, cl, sh, sl;
+            cos_sin_dd(wr[j], tt, ch, cl, sh, sl);
+            c[j] = ch;
+            c_lo[j] = static_cast<Low>(cl);
+            sn[j] = sh;
+            s_lo[j] = static_cast<Low>(sl);
+            count += wr[j] * tt < 0x1p24 ? 0 : 1;
+          }
+          return std::array<int, 1>{count};
+        });
     if (big[0] == 0) return;
   }
 #endif
@@ -710,6 +710,126 @@ std::array<Real, 4> kick_head(const ModeArrays<Real>& modes, Amplitudes<Real>& c
   return {s0, s1, mb0, mb1};
 }
 
+// The head as kick_head_dd keeps it: modes [0, head), padded with zero modes (omega = h = 0,
+// C = 0, which stay 0 and add 0) to whole vectors; amplitudes hi + lo.
+struct DoubleDoubleHead {
+  aligned_vector<double> w, hw_hi, hw_lo, h_hi, h_lo, re_hi, re_lo, im_hi, im_lo;
+  std::size_t size() const noexcept { return w.size(); }  // a multiple of vec_lanes
+};
+
+#if defined(__FMA__)
+// ---- the head's impulse in double-double, 8 modes per SIMD vector ----
+// Replaces kick_head's x87 loop (~12 % of a homogeneous run at n = 1000, whose head is 8
+// modes) with the same arithmetic on pairs hi + lo of doubles: every step to ~2^-100 instead of
+// long double's 2^-64, the amplitudes rounded back to long double once per impact.
+template <class T>
+struct DD {  // hi + lo, |lo| <= ulp(hi) / 2 (T: double or Vec8)
+  T hi, lo;
+};
+template <class T>
+[[gnu::always_inline]] inline T fms(T a, T b, T c) {  // a b - c with one rounding
+  if constexpr (std::is_same_v<T, double>) {
+    return std::fma(a, b, -c);
+  } else {
+#if defined(__AVX512F__)
+    return reinterpret_cast<T>(_mm512_fmsub_pd(
+        reinterpret_cast<__m512d>(a), reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(c)));
+#else
+    T r;
+    for (int k = 0; k < 8; ++k) r[k] = std::fma(a[k], b[k], -c[k]);
+    return r;
+#endif
+  }
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> quick_sum(T a, T b) {  // |a| >= |b|
+  const T s = a + b;
+  return {s, b - (s - a)};
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> exact_product(T a, T b) {
+  const T p = a * b;
+  return {p, fms(a, b, p)};
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> operator*(DD<T> a, DD<T> b) {  // a.lo b.lo dropped
+  const DD<T> p = exact_product(a.hi, b.hi);
+  return quick_sum(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> operator+(DD<T> a, DD<T> b) {
+  const T s = a.hi + b.hi, bb = s - a.hi;
+  const T e = (a.hi - (s - bb)) + (b.hi - bb);  // a.hi + b.hi = s + e exactly
+  return quick_sum(s, e + (a.lo + b.lo));
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> operator-(DD<T> a) {
+  return {-a.hi, -a.lo};
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> operator-(DD<T> a, DD<T> b) {
+  return a + (-b);
+}
+
+// One vector of head modes: kick_rotate's impulse (the same series and order: anchor phase
+// first, then 1 + (cm1 - i ds)) and the four long-double sums' terms.
+template <class T>
+[[gnu::always_inline]] inline void head_step(T w, DD<T> hw, DD<T> h, DD<T> bc, DD<T> bs, DD<T>& cr,
+                                             DD<T>& ci, double delta, DD<T> kick,
+                                             std::array<DD<T>, 4>& sum) {
+  const DD<T> x = exact_product(w, T{} + delta);
+  const DD<T> x2 = x * x;
+  // cm1 = -x^2/2 + x^4/24 - ...: the leading term exact, the rest (below 2.6e-5 x^2 for
+  // |x| <= anchor_series_limit) in double. ds = x - x^3 (1/6 - x^2/120 + ...) likewise.
+  const T u = x2.hi;
+  const T tc = u * (1.0 / 24 + u * (-1.0 / 720 + u * (1.0 / 40320)));
+  const DD<T> cm1 = DD<T>{x2.hi * -0.5, x2.lo * -0.5} + exact_product(x2.hi, tc);
+  const T ts = u * (1.0 / 120 + u * (-1.0 / 5040 + u * (1.0 / 362880)));
+  const DD<T> sixth{T{} - 0x1.5555555555555p-3, T{} - 0x1.5555555555555p-57};  // -1/6
+  const DD<T> ds = x + (x * x2) * (sixth + DD<T>{ts, T{}});
+  const DD<T> r1 = cr * bc + ci * bs, i1 = ci * bc - cr * bs;
+  cr = r1 + (r1 * cm1 + i1 * ds);
+  ci = i1 + (i1 * cm1 - r1 * ds) + kick * h;
+  sum[0] = sum[0] + hw * cr;
+  sum[1] = sum[1] + h * ci;
+  sum[2] = sum[2] + hw * (cr * bc + ci * bs);
+  sum[3] = sum[3] + h * (ci * bc - cr * bs);
+}
+
+// The head's impulse and its sums y, y' at tau = 0 and at tau_B (kick_head's), the anchor read
+// as hi + float lo from the double one. The lanes' sums are added in long double, in a fixed
+// order (as kick_head's).
+inline std::array<long double, 4> kick_head_dd(DoubleDoubleHead& head, const Anchor<double>& anchor,
+                                               double delta, long double kick_per_h) {
+  std::array<DD<Vec8>, 4> sum{};
+  const double kick_hi = static_cast<double>(kick_per_h);
+  const DD<Vec8> kick{Vec8{} + kick_hi,
+                      Vec8{} + static_cast<double>(kick_per_h - static_cast<long double>(kick_hi))};
+  for (std::size_t j = 0; j < head.size(); j += vec_lanes) {
+    DD<Vec8> cr{load8(&head.re_hi[j]), load8(&head.re_lo[j])};
+    DD<Vec8> ci{load8(&head.im_hi[j]), load8(&head.im_lo[j])};
+    head_step<Vec8>(load8(&head.w[j]), {load8(&head.hw_hi[j]), load8(&head.hw_lo[j])},
+                    {load8(&head.h_hi[j]), load8(&head.h_lo[j])},
+                    {load8(&anchor.b_cos[j]), load8(&anchor.b_cos_lo[j])},
+                    {load8(&anchor.b_sin[j]), load8(&anchor.b_sin_lo[j])}, cr, ci, delta, kick,
+                    sum);
+    store8(&head.re_hi[j], cr.hi);
+    store8(&head.re_lo[j], cr.lo);
+    store8(&head.im_hi[j], ci.hi);
+    store8(&head.im_lo[j], ci.lo);
+  }
+  std::array<long double, 4> out{};
+  for (int i = 0; i < 4; ++i) {
+    long double lane[vec_lanes];
+    for (std::size_t k = 0; k < vec_lanes; ++k)
+      lane[k] = static_cast<long double>(sum[i].hi[k]) + sum[i].lo[k];
+    out[i] =
+        ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
+  }
+  return out;
+}
+#endif
+
 // C_j <- C_j e^{-i omega_j (tau_B + delta)} + i speed kick_j, and the next flight's models:
 // model 0 about the impact (tau = 0), which needs no phases, and model B about tau_B.
 // `kick_per_h` = 2 m_1 speed: kick_j = 2 sqrt(m_1) g_j = 2 m_1 h_j, so no kick array is read.
@@ -794,6 +914,10 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   for (int k = 0; k <= K; ++k) out.at_b[k] = derivative_sign<Real>(k) * t[at_b + k];
   return out;
 }
+
+// Whether this build's double anchors are double-double (cos_sin_dd: the library was built with
+// FMA, e.g. -march=native) rather than long double.
+bool anchor_phases_double_double() noexcept;
 
 // The double fast pass, kick, anchor and fused kick are instantiated in mode_sums_simd.cpp (built
 // for this machine's CPU, -march=native: the anchor's double-double phases need its FMA).
