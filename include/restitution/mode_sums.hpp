@@ -346,28 +346,57 @@ inline void cos_sin_long(long double x, long double& c, long double& s) {
   }
 }
 
-// ---- cos and sin of omega tau in double-double, for the double anchor ----
-// Error-free transformations (with a fused multiply-add): a b = p + e and a + b = s + e exactly.
-[[gnu::always_inline]] inline void two_prod(double a, double b, double& p, double& e) {
-  p = a * b;
-  e = std::fma(a, b, -p);
+// ---- double-double arithmetic (the anchor's phases, the head's impulse) ----
+// Pairs hi + lo of doubles, |lo| <= ulp(hi) / 2, built on error-free transformations: with a
+// fused multiply-add a b = p + e exactly, and a + b = s + e exactly. T: double or Vec8 (the
+// vector type is declared below; these are templates, instantiated only where used).
+template <class T>
+struct DD {
+  T hi, lo;
+};
+template <class T>
+[[gnu::always_inline]] inline T fms(T a, T b, T c) {  // a b - c with one rounding
+  if constexpr (std::is_same_v<T, double>) {
+    return std::fma(a, b, -c);
+  } else {
+#if defined(__AVX512F__)
+    return reinterpret_cast<T>(_mm512_fmsub_pd(
+        reinterpret_cast<__m512d>(a), reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(c)));
+#else
+    T r;
+    for (int k = 0; k < 8; ++k) r[k] = std::fma(a[k], b[k], -c[k]);
+    return r;
+#endif
+  }
 }
-[[gnu::always_inline]] inline void two_sum(double a, double b, double& s, double& e) {
-  s = a + b;
-  const double bb = s - a;
-  e = (a - (s - bb)) + (b - bb);
+template <class T>
+[[gnu::always_inline]] inline DD<T> quick_sum(T a, T b) {  // |a| >= |b|
+  const T s = a + b;
+  return {s, b - (s - a)};
 }
-// (ah + al)(bh + bl) + (ch + cl) as a normalised pair, to ~2^-100 of its size: the product's
-// al bl (~2^-106 of it) is dropped. Used where |ch| exceeds the product (the Horner steps below).
-[[gnu::always_inline]] inline void dd_mul_add(double ah, double al, double bh, double bl, double ch,
-                                              double cl, double& h, double& l) {
-  double p, e, s, f;
-  two_prod(ah, bh, p, e);
-  e += ah * bl + al * bh;
-  two_sum(p, ch, s, f);
-  f += e + cl;
-  h = s + f;
-  l = f - (h - s);
+template <class T>
+[[gnu::always_inline]] inline DD<T> exact_product(T a, T b) {
+  const T p = a * b;
+  return {p, fms(a, b, p)};
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> operator*(DD<T> a, DD<T> b) {  // a.lo b.lo dropped
+  const DD<T> p = exact_product(a.hi, b.hi);
+  return quick_sum(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> operator+(DD<T> a, DD<T> b) {
+  const T s = a.hi + b.hi, bb = s - a.hi;
+  const T e = (a.hi - (s - bb)) + (b.hi - bb);  // a.hi + b.hi = s + e exactly
+  return quick_sum(s, e + (a.lo + b.lo));
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> operator-(DD<T> a) {
+  return {-a.hi, -a.lo};
+}
+template <class T>
+[[gnu::always_inline]] inline DD<T> operator-(DD<T> a, DD<T> b) {
+  return a + (-b);
 }
 
 // cos and sin of x = w tb (w, tb doubles, 0 <= x < 2^24) as hi + lo pairs, to ~1e-21 absolute:
@@ -380,53 +409,39 @@ inline void cos_sin_long(long double x, long double& c, long double& s) {
 // in double and the four outer steps in double-double; the quarter turns k pi/2 are exact.
 [[gnu::always_inline]] inline void cos_sin_dd(double w, double tb, double& ch, double& cl,
                                               double& sh, double& sl) {
+  using D = DD<double>;
   constexpr double p1 = 0x1.921fb54000000p+0, p2 = 0x1.10b4611000000p-30,
                    p3 = 0x1.4c4c6628b80dcp-59;
-  double xh, xl;
-  two_prod(w, tb, xh, xl);
+  const D x = exact_product(w, tb);
   constexpr double round_shift = 0x1.8p52;  // adding and subtracting it rounds to an integer
-  const double k = (xh * 0x1.45f306dc9c883p-1 + round_shift) - round_shift;  // x * 2/pi
-  const double t1 = xh - k * p1;
-  double rh, rl;
-  two_sum(t1, -(k * p2), rh, rl);
-  rl += xl - k * p3;
-  const double r0 = rh + rl;
-  rl = rl - (r0 - rh);
-  rh = r0;
-  double uh, ul;
-  two_prod(rh, rh, uh, ul);
-  ul += 2 * rh * rl;
+  const double k = (x.hi * 0x1.45f306dc9c883p-1 + round_shift) - round_shift;  // x * 2/pi
+  const D r = D{x.hi - k * p1, 0.0} + D{-(k * p2), x.lo - k * p3};
+  const D u = r * r;
   // Tails in double: sum_{k>=4} (-1)^k u^(k-4) / (2k)! and / (2k+1)!, k = 4..11.
-  const double u = uh;
-  const double tc =
-      0x1.a01a01a01a01ap-16 +
-      u * (-0x1.27e4fb7789f5cp-22 +
-           u * (0x1.1eed8eff8d898p-29 +
-                u * (-0x1.93974a8c07c9dp-37 +
-                     u * (0x1.ae7f3e733b81fp-45 +
-                          u * (-0x1.6827863b97d97p-53 +
-                               u * (0x1.e542ba4020225p-62 + u * -0x1.0ce396db7f853p-70))))));
-  const double ts =
-      0x1.71de3a556c734p-19 +
-      u * (-0x1.ae64567f544e4p-26 +
-           u * (0x1.6124613a86d09p-33 +
-                u * (-0x1.ae7f3e733b81fp-41 +
-                     u * (0x1.952c77030ad4ap-49 +
-                          u * (-0x1.2f49b46814157p-57 +
-                               u * (0x1.71b8ef6dcf572p-66 + u * -0x1.761b41316381ap-75))))));
-  double ah, al;
-  dd_mul_add(uh, ul, tc, 0, -0x1.6c16c16c16c17p-10, 0x1.f49f49f49f49fp-65, ah, al);
-  dd_mul_add(uh, ul, ah, al, 0x1.5555555555555p-5, 0x1.5555555555555p-59, ah, al);
-  dd_mul_add(uh, ul, ah, al, -0.5, 0, ah, al);
-  double cosh_, cosl_;
-  dd_mul_add(uh, ul, ah, al, 1, 0, cosh_, cosl_);
-  double bh, bl;
-  dd_mul_add(uh, ul, ts, 0, -0x1.a01a01a01a01ap-13, -0x1.a01a01a01a01ap-73, bh, bl);
-  dd_mul_add(uh, ul, bh, bl, 0x1.1111111111111p-7, 0x1.1111111111111p-63, bh, bl);
-  dd_mul_add(uh, ul, bh, bl, -0x1.5555555555555p-3, -0x1.5555555555555p-57, bh, bl);
-  dd_mul_add(uh, ul, bh, bl, 1, 0, bh, bl);
-  double sinh_, sinl_;
-  dd_mul_add(rh, rl, bh, bl, 0, 0, sinh_, sinl_);
+  constexpr std::array<double, 8> cos_tail{
+      0x1.a01a01a01a01ap-16, -0x1.27e4fb7789f5cp-22, 0x1.1eed8eff8d898p-29,
+      -0x1.93974a8c07c9dp-37, 0x1.ae7f3e733b81fp-45, -0x1.6827863b97d97p-53,
+      0x1.e542ba4020225p-62, -0x1.0ce396db7f853p-70};
+  constexpr std::array<double, 8> sin_tail{
+      0x1.71de3a556c734p-19, -0x1.ae64567f544e4p-26, 0x1.6124613a86d09p-33,
+      -0x1.ae7f3e733b81fp-41, 0x1.952c77030ad4ap-49, -0x1.2f49b46814157p-57,
+      0x1.71b8ef6dcf572p-66, -0x1.761b41316381ap-75};
+  const auto horner = [](double v, const std::array<double, 8>& c) {
+    double acc = c[7];
+    for (int i = 6; i >= 0; --i) acc = c[i] + v * acc;
+    return acc;
+  };
+  // The outer steps in double-double, on the exact coefficients +-1/k! as pairs.
+  D a = u * D{horner(u.hi, cos_tail), 0.0} + D{-0x1.6c16c16c16c17p-10, 0x1.f49f49f49f49fp-65};
+  a = u * a + D{0x1.5555555555555p-5, 0x1.5555555555555p-59};
+  a = u * a + D{-0.5, 0.0};
+  const D cosine = u * a + D{1.0, 0.0};
+  D b = u * D{horner(u.hi, sin_tail), 0.0} + D{-0x1.a01a01a01a01ap-13, -0x1.a01a01a01a01ap-73};
+  b = u * b + D{0x1.1111111111111p-7, 0x1.1111111111111p-63};
+  b = u * b + D{-0x1.5555555555555p-3, -0x1.5555555555555p-57};
+  b = u * b + D{1.0, 0.0};
+  const D sine = r * b;
+  const double cosh_ = cosine.hi, cosl_ = cosine.lo, sinh_ = sine.hi, sinl_ = sine.lo;
   // e^{i k pi/2}: quarter turns, exact.
   // Selected by weights 0 and 1 (exact: 1 a + 0 b = a), all in double arithmetic: gcc 12 did not
   // vectorise this loop with the selects written as conditionals on doubles, and an integer
@@ -434,7 +449,7 @@ inline void cos_sin_long(long double x, long double& c, long double& s) {
   // q = k mod 4; cos takes the signs +, -, -, + and sin +, +, -, - over q = 0..3.
   // floor(m / 4) and floor(m / 2) of small integers m >= 0 as round(m / 4 - 3/8), round(m / 2 -
   // 1/4): the rounding shift again (std::floor kept gcc from vectorising).
-  const auto round = [](double x) { return (x + round_shift) - round_shift; };
+  const auto round = [](double v) { return (v + round_shift) - round_shift; };
   const double q = k - 4 * round(k * 0.25 - 0.375);
   const double q1 = q + 1 - 4 * round((q + 1) * 0.25 - 0.375);  // (q + 1) mod 4
   const double half = round(q * 0.5 - 0.25);                    // floor(q / 2)
@@ -721,55 +736,8 @@ struct DoubleDoubleHead {
 // ---- the head's impulse in double-double, 8 modes per SIMD vector ----
 // Replaces kick_head's x87 loop (~12 % of a homogeneous run at n = 1000, whose head is 8
 // modes) with the same arithmetic on pairs hi + lo of doubles: every step to ~2^-100 instead of
-// long double's 2^-64, the amplitudes rounded back to long double once per impact.
-template <class T>
-struct DD {  // hi + lo, |lo| <= ulp(hi) / 2 (T: double or Vec8)
-  T hi, lo;
-};
-template <class T>
-[[gnu::always_inline]] inline T fms(T a, T b, T c) {  // a b - c with one rounding
-  if constexpr (std::is_same_v<T, double>) {
-    return std::fma(a, b, -c);
-  } else {
-#if defined(__AVX512F__)
-    return reinterpret_cast<T>(_mm512_fmsub_pd(
-        reinterpret_cast<__m512d>(a), reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(c)));
-#else
-    T r;
-    for (int k = 0; k < 8; ++k) r[k] = std::fma(a[k], b[k], -c[k]);
-    return r;
-#endif
-  }
-}
-template <class T>
-[[gnu::always_inline]] inline DD<T> quick_sum(T a, T b) {  // |a| >= |b|
-  const T s = a + b;
-  return {s, b - (s - a)};
-}
-template <class T>
-[[gnu::always_inline]] inline DD<T> exact_product(T a, T b) {
-  const T p = a * b;
-  return {p, fms(a, b, p)};
-}
-template <class T>
-[[gnu::always_inline]] inline DD<T> operator*(DD<T> a, DD<T> b) {  // a.lo b.lo dropped
-  const DD<T> p = exact_product(a.hi, b.hi);
-  return quick_sum(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-template <class T>
-[[gnu::always_inline]] inline DD<T> operator+(DD<T> a, DD<T> b) {
-  const T s = a.hi + b.hi, bb = s - a.hi;
-  const T e = (a.hi - (s - bb)) + (b.hi - bb);  // a.hi + b.hi = s + e exactly
-  return quick_sum(s, e + (a.lo + b.lo));
-}
-template <class T>
-[[gnu::always_inline]] inline DD<T> operator-(DD<T> a) {
-  return {-a.hi, -a.lo};
-}
-template <class T>
-[[gnu::always_inline]] inline DD<T> operator-(DD<T> a, DD<T> b) {
-  return a + (-b);
-}
+// long double's 2^-64; the amplitudes stay pairs between impacts (ModalState keeps their
+// long-double rounding for everything else).
 
 // One vector of head modes: kick_rotate's impulse (the same series and order: anchor phase
 // first, then 1 + (cm1 - i ds)) and the four long-double sums' terms.
