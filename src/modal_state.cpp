@@ -54,12 +54,6 @@ constexpr std::array<long double, model_order + 2> inverse_factorials() {
 }
 constexpr std::array<long double, model_order + 2> inverse_factorial = inverse_factorials();
 
-// A long double as hi + lo doubles (exact: 64 bits of mantissa fit in two 53).
-void split_wide(long double x, double& hi, double& lo) {
-  hi = static_cast<double>(x);
-  lo = static_cast<double>(x - static_cast<long double>(hi));
-}
-
 // The head's fast-path impulse in SIMD double-double (kick_head_dd) where the CPU has FMA,
 // else in x87 long double (kick_head).
 #if defined(__FMA__)
@@ -219,8 +213,8 @@ void ModalState<Real>::take_anchor(Real tau_b) {
   for (std::size_t j = 0; j < head_; ++j) {
     const Wide c = head_anchor_.b_cos[j] + head_anchor_.b_cos_lo[j];
     const Wide s = head_anchor_.b_sin[j] + head_anchor_.b_sin_lo[j];
-    split_phase(c, anchor_.b_cos[j], anchor_.b_cos_lo[j]);
-    split_phase(s, anchor_.b_sin[j], anchor_.b_sin_lo[j]);
+    split_wide(c, anchor_.b_cos[j], anchor_.b_cos_lo[j]);
+    split_wide(s, anchor_.b_sin[j], anchor_.b_sin_lo[j]);
   }
 }
 
@@ -239,8 +233,9 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     const Real delta = tau - anchor_.tau_b;
     const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
     const KickModel<Real> tail = kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n);
-    // The head: its impulse and the sums that need long double (y, y' at the impact and at
-    // tau_B) in long double, its other terms from its amplitudes rounded to double.
+    // The head: its impulse and the sums that need more than double (y, y' at the impact and
+    // at tau_B) in double-double (or x87 long double), its other terms from its amplitudes
+    // rounded to double.
     std::array<Wide, 4> head_wide;
     if constexpr (double_double_head<Real>) {
       DoubleDoubleHead& d = head_dd_;

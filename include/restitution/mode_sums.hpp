@@ -292,11 +292,12 @@ struct KickModel {
   std::array<Real, model_order + 1> at_0{}, at_b{};
 };
 
-// A long-double phase stored as hi + lo (the anchor's representation).
-template <class Real>
-inline void split_phase(long double x, Real& hi, AnchorLow<Real>& lo) {
-  hi = static_cast<Real>(x);
-  lo = static_cast<AnchorLow<Real>>(x - static_cast<long double>(hi));
+// A long double as hi + lo (the anchor's phases: lo a float for double; the double-double
+// head: lo a double, which holds it exactly, 64 bits of mantissa in two 53).
+template <class Hi, class Lo>
+inline void split_wide(long double x, Hi& hi, Lo& lo) {
+  hi = static_cast<Hi>(x);
+  lo = static_cast<Lo>(x - static_cast<long double>(hi));
 }
 
 template <class Real>
@@ -519,8 +520,8 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
         c = std::cos(wj * tb);
         s = std::sin(wj * tb);
       }
-      split_phase(c, bc[j], bcl[j]);
-      split_phase(s, bs[j], bsl[j]);
+      split_wide(c, bc[j], bcl[j]);
+      split_wide(s, bs[j], bsl[j]);
     }
     return std::array<Real, 1>{};
   });
