@@ -55,9 +55,10 @@ TEST(FastPath, MissesNoImpactOnStiffCushions) {
 
 // Held back: eta of homogeneous(10^4) from the whole mapping in long double (`restitution hard
 // --n 10000 --precision extended`, 83 s here; 0.9986125376601694 at velocity 1.5). Rescaling the
-// approach speed changes every rounding but not eta: measured errors of the fast path -1.4e-13
-// (velocity 1), 2.3e-14 (0.7), 1.2e-14 (1.5). With anchors rotated into place by a series (an
-// earlier version) the errors were -3.1e-13 and -1.2e-13 at 1 and 1.5: one-signed, coherent.
+// approach speed changes every rounding but not eta: measured errors of the fast path -5.4e-14
+// (velocity 1), 7.1e-14 (0.7), 1.0e-13 (1.5); with the x87 anchor series and head -1.4e-13,
+// 2.3e-14, 1.2e-14. With anchors rotated into place by a series (an earlier version) the
+// errors were -3.1e-13 and -1.2e-13 at 1 and 1.5: one-signed, coherent.
 TEST(FastPath, MatchesTheLongDoubleEtaAtTenThousand) {
   const double held_back = 0.9986125376601792;
   const Chain c = homogeneous(10000);
