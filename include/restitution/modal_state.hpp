@@ -114,7 +114,7 @@ class ModalState {
   bool fast_ = true;
   bool anchored_ = false;     // anchor phases valid for tau_B
   Anchor<Real> anchor_;       // tail
-  Anchor<Wide> head_anchor_;  // head
+  Anchor<Wide> head_anchor_;  // head (only where the CPU lacks FMA: else the double anchor serves)
   bool models_ = false;       // the models describe the current flight
   Model model_0_, model_b_;
   Wide top_bound_ = 0;                // B_{K+1} of the current amplitudes
