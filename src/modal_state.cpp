@@ -74,7 +74,11 @@ ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, doubl
   // In long double everything already is wide: no separate head.
   if (extended_modes == automatic_extended_modes)
     extended_modes = default_extended_modes(spectrum.size());
-  head_ = std::is_same_v<Real, Wide> ? 0 : std::min(extended_modes, internal);
+  // Whole SIMD vectors (default_extended_modes): the tail then starts on a vector boundary.
+  const std::size_t head = std::min(extended_modes, internal);
+  head_ = std::is_same_v<Real, Wide>
+              ? 0
+              : std::min(internal, (head + vec_lanes - 1) / vec_lanes * vec_lanes);
   init_modes(modes_, spectrum, internal, chain.masses.front());
   init_at_rest(amp_, phases_, internal);
   init_modes(head_modes_, spectrum, head_, chain.masses.front());
@@ -183,6 +187,7 @@ Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
   ++passes_;
   const std::size_t n = modes_.size();
   if (!accurate) return make_jet(widen<Wide>(mode_sums(modes_, amp_, tau, 0, n).derivative), tau);
+  sync_head();
   std::array<Wide, 4> sums =
       widen<Wide>(mode_sums_accurate(modes_, amp_, tau, phases_, head_, n).derivative);
   const std::array<Wide, 4> head =
@@ -247,10 +252,7 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
         head_dd_valid_ = true;
       }
       head_wide = kick_head_dd(d, anchor_, delta, 2 * first_mass_ * static_cast<Wide>(speed));
-      for (std::size_t j = 0; j < head_; ++j) {
-        head_amp_.re[j] = static_cast<Wide>(d.re_hi[j]) + d.re_lo[j];
-        head_amp_.im[j] = static_cast<Wide>(d.im_hi[j]) + d.im_lo[j];
-      }
+      head_amp_stale_ = true;  // rounded to long double only when read (sync_head)
     } else {
       head_wide = kick_head(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
                             2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
@@ -278,6 +280,7 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     // times a short series in the small rest delta; if they are stale or delta is not small,
     // fresh accurate phases are computed at tau itself.
     Real delta = tau - phases_.tau;
+    sync_head();
     if (!(std::abs(modes_.omega_max * delta) <= static_cast<Real>(kick_series_limit))) {
       jet(tau, true);
       delta = 0;
@@ -299,10 +302,27 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
 
 template <class Real>
 void ModalState<Real>::mirror_head() {  // the fast passes read the head from amp_
+  if constexpr (double_double_head<Real>) {
+    if (head_amp_stale_) {  // hi is the double nearest hi + lo
+      std::copy_n(head_dd_.re_hi.data(), head_, amp_.re.data());
+      std::copy_n(head_dd_.im_hi.data(), head_, amp_.im.data());
+      return;
+    }
+  }
   for (std::size_t j = 0; j < head_; ++j) {
     amp_.re[j] = static_cast<Real>(head_amp_.re[j]);
     amp_.im[j] = static_cast<Real>(head_amp_.im[j]);
   }
+}
+
+template <class Real>
+void ModalState<Real>::sync_head() const {
+  if (!head_amp_stale_) return;
+  for (std::size_t j = 0; j < head_; ++j) {
+    head_amp_.re[j] = static_cast<Wide>(head_dd_.re_hi[j]) + head_dd_.re_lo[j];
+    head_amp_.im[j] = static_cast<Wide>(head_dd_.im_hi[j]) + head_dd_.im_lo[j];
+  }
+  head_amp_stale_ = false;
 }
 
 template <class Real>
@@ -363,6 +383,7 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
 template <class Real>
 double ModalState<Real>::amplitude_re(std::size_t j) const noexcept {
   if (j == 0) return 0.0;
+  sync_head();
   return j - 1 < head_ ? static_cast<double>(head_amp_.re[j - 1])
                        : static_cast<double>(amp_.re[j - 1]);
 }
@@ -370,6 +391,7 @@ double ModalState<Real>::amplitude_re(std::size_t j) const noexcept {
 template <class Real>
 double ModalState<Real>::amplitude_im(std::size_t j) const noexcept {
   if (j == 0) return 0.0;
+  sync_head();
   return j - 1 < head_ ? static_cast<double>(head_amp_.im[j - 1])
                        : static_cast<double>(amp_.im[j - 1]);
 }
@@ -377,6 +399,7 @@ double ModalState<Real>::amplitude_im(std::size_t j) const noexcept {
 template <class Real>
 double ModalState<Real>::mode_energy(std::size_t j) const noexcept {
   if (j == 0) return static_cast<double>(total_mass_ * cm_velocity_ * cm_velocity_ / 2);
+  sync_head();
   const Wide re = j - 1 < head_ ? head_amp_.re[j - 1] : amp_.re[j - 1];
   const Wide im = j - 1 < head_ ? head_amp_.im[j - 1] : amp_.im[j - 1];
   return static_cast<double>((re * re + im * im) / 2);
@@ -384,6 +407,7 @@ double ModalState<Real>::mode_energy(std::size_t j) const noexcept {
 
 template <class Real>
 double ModalState<Real>::internal_energy() const noexcept {
+  sync_head();
   Wide sum = 0;
   for (std::size_t j = 1; j < size(); ++j) {
     const Wide re = j - 1 < head_ ? head_amp_.re[j - 1] : amp_.re[j - 1];

@@ -73,15 +73,21 @@ class ModalState {
   // terms in y_1 are O(n) (the chain is compressed by ~n/2 a) while y_1 itself is ~0 at an
   // impact, so their rounding (eps n per impact) is what limits eta. Carrying them in long
   // double (and the rest in double) removes that term; the tail modes' terms decay like 1/j^2.
-  // The head grows with n, as the cancellation it removes does: none below n = 256, then
-  // clamp(n / 128, 8, 64) modes. Measured fast-path eta errors against the long-double
-  // reference: n = 300, no head 3.8e-13, 8 modes 3e-15; n = 1000, none 1.9e-12, 8 modes 4e-14;
-  // n = 10^4, 64 modes ~1e-13 (plain double there: 6e-12). The fast path's impulse on the head
-  // runs in SIMD double-double where the CPU has FMA (kick_head_dd; x87 cost ~12 % of a run at
-  // n = 1000), its amplitudes stored back in long double: n = 1000 5e-14, n = 10^4 5e-14.
+  // The head grows with n, as the cancellation it removes does: none below n = 256, then n / 128
+  // modes (at least 8, at most 2048), in whole SIMD vectors (the constructor rounds any head up
+  // to a multiple of 8, so the tail's pass starts on a vector boundary: a head of 781 at n = 10^5
+  // cost 3.4 s, one of 768 1.4 s). The tail's largest terms, ~n / head^2 each and n / head in
+  // all, then stay the same size as n grows: what is left of them, summed in double, recurs
+  // impact after impact on a plateau. Measured at n = 10^5, fast path: head 64 (the old cap)
+  // 6.6e-12 from the converged eta, 256 5.5e-13, 768 7e-14, 1024 and 4096 within 1e-14 of each
+  // other; the reference path with 768 agrees with the fast one to 4.5e-14 (with 64: 6.7e-12).
+  // Earlier measurements against the long-double run: n = 300, no head 3.8e-13, 8 modes 3e-15;
+  // n = 1000, none 1.9e-12, 8 modes 4e-14; n = 10^4, 64 modes ~1e-13 (plain double: 6e-12).
+  // The fast path's impulse on the head runs in SIMD double-double where the CPU has FMA
+  // (kick_head_dd; x87 cost ~12 % of a run at n = 1000).
   static constexpr std::size_t automatic_extended_modes = static_cast<std::size_t>(-1);
   static std::size_t default_extended_modes(std::size_t n) {
-    return n < 256 ? 0 : std::min<std::size_t>(64, std::max<std::size_t>(8, n / 128));
+    return n < 256 ? 0 : std::min<std::size_t>(2048, std::max<std::size_t>(8, n / 128));
   }
 
  private:
@@ -100,10 +106,13 @@ class ModalState {
   std::size_t head_ = 0;    // internal modes [0, head_) are carried in Wide
   ModeArrays<Wide> head_modes_;
   // The head in double-double for the fast path's impulse (kick_head_dd, where the CPU has FMA):
-  // its amplitudes are the master copy while head_dd_valid_, head_amp_ their long-double rounding.
+  // its amplitudes are the master copy while head_dd_valid_, head_amp_ their long-double
+  // rounding, refreshed only when read (sync_head: head_amp_stale_ says it is behind; the x87
+  // conversions of every head mode at every impact cost ~0.4 s at n = 10^5).
   DoubleDoubleHead head_dd_;
   bool head_dd_valid_ = true;
-  Amplitudes<Wide> head_amp_;
+  mutable bool head_amp_stale_ = false;
+  mutable Amplitudes<Wide> head_amp_;
   Phases<Wide> head_phases_;
   Wide cm_position_ = 0, cm_velocity_ = 0;
   Wide total_mass_ = 0, first_mass_ = 0;
@@ -126,6 +135,7 @@ class ModalState {
   void take_anchor(Real tau_b);
   Flight<Real> finish_impact(Real tau, Real speed, const std::array<Wide, 4>& sums);
   void mirror_head();
+  void sync_head() const;
 };
 
 extern template class ModalState<double>;
