@@ -99,8 +99,8 @@ class HardCommand : public Command {
     app_->add_flag(
         "--reference", reference_,
         "Use the reference search (about 6 passes over the modes per impact) instead of the "
-        "fast path (anchored phases and Taylor models, about 1); same eta to ~1e-13 up to n ~ 10^4, "
-        "~1e-12 at 3 10^4, ~6e-12 at 10^5 (README, Accuracy)");
+        "fast path (anchored phases and Taylor models, about 1); same eta to ~1e-13 for "
+        "n = 10^3..10^5 (README, Accuracy)");
     app_->add_option(
             "--max-impacts", max_impacts_,
             "Stop after this many impacts (default 100 n + 1000); the result is then not final")
