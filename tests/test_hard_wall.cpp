@@ -135,6 +135,22 @@ TEST(HardWall, ExtendedHeadMattersAtLargeN) {
       << "headed " << headed << " plain " << plain << " reference " << truth;
 }
 
+// The head grows as n / 128 (8 to 2048 modes) and is carried in whole SIMD vectors, so that the
+// tail's pass starts on a vector boundary (at n = 10^5 a head of 781 modes cost 3.4 s, 784 1.4 s):
+// asking for 13 modes gives 16, bit for bit.
+TEST(HardWall, HeadGrowsWithNInWholeVectors) {
+  EXPECT_EQ(ModalState<double>::default_extended_modes(255), 0u);
+  EXPECT_EQ(ModalState<double>::default_extended_modes(1000), 8u);
+  EXPECT_EQ(ModalState<double>::default_extended_modes(100000), 781u);
+  EXPECT_EQ(ModalState<double>::default_extended_modes(10000000), 2048u);
+  const Chain c = homogeneous(600, 1.0);
+  const Spectrum s = spectrum(c);
+  HardWallOptions thirteen, sixteen;
+  thirteen.extended_modes = 13;
+  sixteen.extended_modes = 16;
+  EXPECT_EQ(run_hard_wall(c, s, thirteen).eta, run_hard_wall(c, s, sixteen).eta);
+}
+
 TEST(HardWall, GeneralSpectrumGivesTheSameEta) {
   const Chain c = homogeneous(500, 1.0);
   const HardWallResult a = run_hard_wall(c, closed_form_spectrum(c));
