@@ -107,8 +107,9 @@ class ModalState {
   ModeArrays<Wide> head_modes_;
   // The head in double-double for the fast path's impulse (kick_head_dd, where the CPU has FMA):
   // its amplitudes are the master copy while head_dd_valid_, head_amp_ their long-double
-  // rounding, refreshed only when read (sync_head: head_amp_stale_ says it is behind; the x87
-  // conversions of every head mode at every impact cost ~0.4 s at n = 10^5).
+  // rounding, refreshed only when read (sync_head: head_amp_stale_ says it is behind). Doing the
+  // x87 conversions at every impact put ModalState::impact at 1.7 % of a one-thread profile at
+  // n = 10^5 with a 781-mode head.
   DoubleDoubleHead head_dd_;
   bool head_dd_valid_ = true;
   mutable bool head_amp_stale_ = false;
