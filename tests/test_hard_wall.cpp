@@ -136,7 +136,7 @@ TEST(HardWall, ExtendedHeadMattersAtLargeN) {
 }
 
 // The head grows as n / 128 (8 to 2048 modes) and is carried in whole SIMD vectors, so that the
-// tail's pass starts on a vector boundary (at n = 10^5 a head of 781 modes cost 3.4 s, 784 1.4 s):
+// tail's pass starts on a vector boundary (at n = 10^5 a head of 781 modes cost 3.4 s, 768 1.4 s):
 // asking for 13 modes gives 16, bit for bit.
 TEST(HardWall, HeadGrowsWithNInWholeVectors) {
   EXPECT_EQ(ModalState<double>::default_extended_modes(255), 0u);
