@@ -40,6 +40,11 @@ void init_at_rest(Amplitudes<T>& a, Phases<T>& p, std::size_t count) {
   p.tau = 0;
 }
 
+// Modes in whole SIMD vectors: the head's size, and the double-double head's padding.
+constexpr std::size_t whole_vectors(std::size_t modes) {
+  return (modes + vec_lanes - 1) / vec_lanes * vec_lanes;
+}
+
 constexpr long double factorial(int k) {
   long double f = 1;
   for (int i = 2; i <= k; ++i) f *= i;
@@ -76,16 +81,14 @@ ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, doubl
     extended_modes = default_extended_modes(spectrum.size());
   // Whole SIMD vectors (default_extended_modes): the tail then starts on a vector boundary.
   const std::size_t head = std::min(extended_modes, internal);
-  head_ = std::is_same_v<Real, Wide>
-              ? 0
-              : std::min(internal, (head + vec_lanes - 1) / vec_lanes * vec_lanes);
+  head_ = std::is_same_v<Real, Wide> ? 0 : std::min(internal, whole_vectors(head));
   init_modes(modes_, spectrum, internal, chain.masses.front());
   init_at_rest(amp_, phases_, internal);
   init_modes(head_modes_, spectrum, head_, chain.masses.front());
   init_at_rest(head_amp_, head_phases_, head_);
   if constexpr (double_double_head<Real>) {
     DoubleDoubleHead& d = head_dd_;
-    const std::size_t padded = (head_ + vec_lanes - 1) / vec_lanes * vec_lanes;
+    const std::size_t padded = whole_vectors(head_);
     for (auto* v : {&d.w, &d.hw_hi, &d.hw_lo, &d.h_hi, &d.h_lo, &d.re_hi, &d.re_lo, &d.im_hi,
                     &d.im_lo})
       v->assign(padded, 0.0);
