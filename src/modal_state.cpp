@@ -293,6 +293,7 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
         rotate_and_kick(head_modes_, head_amp_, head_phases_, static_cast<Wide>(delta),
                         static_cast<Wide>(speed), 0, head_);
     head_dd_valid_ = false;
+    mirror_head();
     ++passes_;
     for (int k = 0; k < 4; ++k) {
       sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];
@@ -331,7 +332,6 @@ void ModalState<Real>::sync_head() const {
 template <class Real>
 Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
                                              const std::array<Wide, 4>& sums) {
-  mirror_head();
   phases_.tau = std::numeric_limits<Real>::quiet_NaN();  // the reference time moved
   head_phases_.tau = std::numeric_limits<Wide>::quiet_NaN();
   cm_position_ += cm_velocity_ * static_cast<Wide>(tau);
