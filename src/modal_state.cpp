@@ -121,7 +121,7 @@ Jet<Real> ModalState<Real>::make_jet(const std::array<Wide, 4>& sums, Wide tau) 
 // predicted return) where it is as accurate as a pass; for search steps whichever model is
 // nearer, within half the predicted interval of its centre.
 template <class Real>
-bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out) const {
+bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& chose_0) const {
   const Wide t = tau;
   const Wide db = t - model_b_.center, da = t - model_0_.center;
   const Wide radius = model_b_.center / 2;  // model 0 covers [0, tau_B / 2], B the rest
@@ -132,6 +132,8 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out) const 
     m = &model_b_;
     d = db;
   } else if (!accurate && std::abs(da) <= radius) {
+    chose_0 = true;
+    if (!model_0_full_) return false;  // its k >= 4 not summed yet (jet completes them)
     m = &model_0_;
     d = da;
   } else {
@@ -183,8 +185,14 @@ template <class Real>
 Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
   if (fast_ && models_) {
     Jet<Real> j;
-    if (model_jet(tau, accurate, j)) {
-      return j;
+    bool chose_0 = false;
+    if (model_jet(tau, accurate, j, chose_0)) return j;
+    if (chose_0) {
+      model_0_used_ = true;
+      if (!model_0_full_) {
+        complete_model_0();
+        if (model_jet(tau, accurate, j, chose_0)) return j;
+      }
     }
   }
   ++passes_;
@@ -240,7 +248,14 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     if (!near) take_anchor(tau);
     const Real delta = tau - anchor_.tau_b;
     const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
-    const KickModel<Real> tail = kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n);
+    // Model 0 in full only if the last flight used it (on a homogeneous chain's plateau the
+    // first step from an impact already lands in model B's half, and model 0's five sums cost
+    // ~6 % of a run at n = 1000); else complete_model_0 sums its k >= 4 when a search wants it.
+    const bool with_0 = model_0_used_;
+    model_0_used_ = false;
+    model_0_full_ = with_0;
+    const KickModel<Real> tail =
+        kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n, true, with_0);
     // The head: its impulse and the sums that need more than double (y, y' at the impact and
     // at tau_B) in double-double (or x87 long double), its other terms from its amplitudes
     // rounded to double.
@@ -262,7 +277,7 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     }
     mirror_head();
     const KickModel<Real> head =
-        kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, 0, head_, false);
+        kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, 0, head_, false, with_0);
     ++passes_;
     for (int k = 0; k < 4; ++k) {
       sums[k] = static_cast<Wide>(tail.derivative[k]) +
@@ -305,6 +320,26 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
 }
 
 template <class Real>
+void ModalState<Real>::scale_model(Model& m) {
+  for (int k = 0; k <= model_order; ++k) {
+    m.scaled[k] = m.coeff[k] * inverse_factorial[k];
+    if (k + 1 <= model_order) m.scaled_d1[k] = m.coeff[k + 1] * inverse_factorial[k];
+    if (k + 2 <= model_order) m.scaled_d2[k] = m.coeff[k + 2] * inverse_factorial[k];
+  }
+}
+
+// Model 0's k >= 4 from the amplitudes (one pass: the fused one left them out). amp_ holds the
+// head rounded to double, as the fused pass reads it for these terms.
+template <class Real>
+void ModalState<Real>::complete_model_0() {
+  ++passes_;
+  const auto rest = model_0_sums(modes_, amp_, 0, modes_.size());
+  for (int k = 4; k <= model_order; ++k) model_0_.coeff[k] = static_cast<Wide>(rest[k - 4]);
+  scale_model(model_0_);
+  model_0_full_ = true;
+}
+
+template <class Real>
 void ModalState<Real>::mirror_head() {  // the fast passes read the head from amp_
   if constexpr (double_double_head<Real>) {
     if (head_amp_stale_) {  // hi is the double nearest hi + lo
@@ -342,11 +377,7 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
     for (Model* m : {&model_0_, &model_b_}) {
       m->coeff[0] += cm_position_ + cm_velocity_ * m->center;
       m->coeff[1] += cm_velocity_;
-      for (int k = 0; k <= model_order; ++k) {
-        m->scaled[k] = m->coeff[k] * inverse_factorial[k];
-        if (k + 1 <= model_order) m->scaled_d1[k] = m->coeff[k + 1] * inverse_factorial[k];
-        if (k + 2 <= model_order) m->scaled_d2[k] = m->coeff[k + 2] * inverse_factorial[k];
-      }
+      scale_model(*m);
     }
     // Model B stands in for an accurate pass where the remainders of y and of y' (which gives
     // the impact speed) are below what such a pass actually errs by: one ulp of the double tail's

@@ -37,6 +37,9 @@ template void anchor_pass<double>(const ModeArrays<double>&, Anchor<double>&, do
                                   std::size_t);
 template KickModel<double> kick_and_model<double>(const ModeArrays<double>&, Amplitudes<double>&,
                                                   const Anchor<double>&, double, double,
-                                                  std::size_t, std::size_t, bool);
+                                                  std::size_t, std::size_t, bool, bool);
+template std::array<double, model_order - 3> model_0_sums<double>(const ModeArrays<double>&,
+                                                                   const Amplitudes<double>&,
+                                                                   std::size_t, std::size_t);
 
 }  // namespace restitution

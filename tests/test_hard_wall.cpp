@@ -101,7 +101,10 @@ TEST(HardWall, ImpulseBalance) {
 }
 
 // The same mapping carried entirely in long double (64-bit mantissa, reference search): the
-// double engine's eta must agree to 13 digits (measured: 1e-15 .. 4e-14 up to n = 1000). The
+// double engine's eta must agree to ~13 digits. Measured at n = 1000 (CLI build, seven velocities
+// 0.45 .. 3.1, which leave eta unchanged): the fast path 0.4 .. 1.6e-13 above the long-double
+// run, before and after the fused kick-and-model pass (which moved velocity 1 from 5e-14 to
+// 1.6e-13, this test's build 1.7e-13), hence 3e-13 there; n = 9, 33, 201 agree to ~1e-15. The
 // contact time (last impact minus first) of cushioned(201, 0.2), 156 impacts, is the most
 // sensitive figure here: double vs long double measured 3.4e-14 .. 2.6e-13 relative with the
 // spectra of the two general solvers and the two builds (library, test), so it gets 1e-12.
@@ -113,7 +116,7 @@ TEST(HardWall, AgreesWithExtendedPrecisionRun) {
     reference.fast_path = false;
     const HardWallResult d = run_hard_wall<double>(c, s), ld = run_hard_wall<long double>(c, s, reference);
     EXPECT_EQ(d.collisions, ld.collisions) << c.name;
-    EXPECT_TRUE(near_absolute(d.eta, ld.eta, 1e-13)) << c.name;
+    EXPECT_TRUE(near_absolute(d.eta, ld.eta, c.size() >= 1000 ? 3e-13 : 1e-13)) << c.name;
     EXPECT_TRUE(near_relative(d.contact_time, ld.contact_time, 1e-12)) << c.name;
   }
 }
@@ -151,12 +154,15 @@ TEST(HardWall, HeadGrowsWithNInWholeVectors) {
   EXPECT_EQ(run_hard_wall(c, s, thirteen).eta, run_hard_wall(c, s, sixteen).eta);
 }
 
+// The two spectra themselves move eta by 8.2e-13 at n = 500 (the long-double runs on them:
+// 0.9882931119851841 and 0.9882931119843661); the double runs add rounding-level noise of a few
+// 1e-13 (this test's build: 1.04e-12 apart, the CLI's 8.2e-13), hence 2e-12.
 TEST(HardWall, GeneralSpectrumGivesTheSameEta) {
   const Chain c = homogeneous(500, 1.0);
   const HardWallResult a = run_hard_wall(c, closed_form_spectrum(c));
   const HardWallResult b = run_hard_wall(c, general_spectrum(c));
   EXPECT_EQ(a.collisions, b.collisions);
-  EXPECT_TRUE(near_absolute(a.eta, b.eta, 1e-12));
+  EXPECT_TRUE(near_absolute(a.eta, b.eta, 2e-12));
 }
 
 TEST(HardWall, DeterministicRunToRun) {

@@ -127,12 +127,17 @@ class ModalState {
   Anchor<Wide> head_anchor_;  // head (only where the CPU lacks FMA: else the double anchor serves)
   bool models_ = false;       // the models describe the current flight
   Model model_0_, model_b_;
+  bool model_0_full_ = false;  // model 0's k >= 4 summed (else only k < 4: complete_model_0)
+  bool model_0_used_ = false;  // a search step of this flight used model 0
   Wide top_bound_ = 0;                // B_{K+1} of the current amplitudes
   std::array<Wide, 2> tail_bound_{};  // B_0, B_1 of the double tail alone (its rounding scale)
   Wide model_b_reach_ = 0;            // |d| within which model B is as accurate as a pass
 
   Jet<Real> make_jet(const std::array<Wide, 4>& sums, Wide tau) const;
-  bool model_jet(Real tau, bool accurate, Jet<Real>& out) const;
+  // chose_0: model 0 was the one to use (false is then returned if its k >= 4 are missing).
+  bool model_jet(Real tau, bool accurate, Jet<Real>& out, bool& chose_0) const;
+  void complete_model_0();
+  static void scale_model(Model& m);
   void take_anchor(Real tau_b);
   Flight<Real> finish_impact(Real tau, Real speed, const std::array<Wide, 4>& sums);
   void mirror_head();

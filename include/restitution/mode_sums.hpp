@@ -592,6 +592,7 @@ struct KickTerms {                 // the fused pass's sums over modes, one accu
   T b0{}, b1{}, b2{}, b3{};        // B_0..B_3
   T top{};                         // B_{K+1}
   T a4{}, a5{}, a6{}, a7{}, a8{};  // model 0's k = 4..8, before the signs s_k
+  T m0{}, m1{}, m2{}, m3{}, m4{}, m5{}, m6{}, m7{}, m8{};  // model B's k = 0..8, before s_k
 };
 
 // One mode (or 8 lanes of modes) of the impulse, C <- C e^{-i omega (tau_B + delta)} + i
@@ -626,8 +627,9 @@ inline void kick_rotate(T w, T h, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta,
 }
 
 // The impulse of one mode (or 8 lanes) and its terms in the sums; with apply_kick false, C is
-// taken as already kicked (the long-double head, kick_head) and only the terms are summed.
-template <bool apply_kick, class S, class T>
+// taken as already kicked (the long-double head, kick_head) and only the terms are summed; with
+// model_0 false, model 0's k = 4..8 are left out (model_0_sums gives them if a search wants them).
+template <bool apply_kick, bool model_0, class S, class T>
 inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta, S kick_per_h,
                       KickTerms<T>& a) {
   if constexpr (apply_kick) kick_rotate(w, h, bc, bs, cl, sl, cr, ci, delta, kick_per_h);
@@ -644,53 +646,31 @@ inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S de
   a.s1 += h * im;
   a.s2 -= p2 * re;
   a.s3 -= p3 * im;
-  a.a4 += p4 * re;
-  a.a5 += p5 * im;
-  a.a6 += p6 * re;
-  a.a7 += p7 * im;
-  a.a8 += p8 * re;
+  if constexpr (model_0) {
+    a.a4 += p4 * re;
+    a.a5 += p5 * im;
+    a.a6 += p6 * re;
+    a.a7 += p7 * im;
+    a.a8 += p8 * re;
+  }
   a.b0 += hw * mag;
   a.b1 += h * mag;
   a.b2 += p2 * mag;
   a.b3 += p3 * mag;
   a.top += p8 * w * mag;  // h omega^8 |C|
-}
-
-// Model B's Taylor coefficients y^(k) (k = 0..model_order, before the signs s_k) at tau_B of the
-// amplitudes (re, im) over one block: u = (h/omega) C e^{-i omega tau_B}, p = h omega^(k-1).
-template <class Real>
-inline std::array<Real, model_order + 1> model_block(
-    std::size_t first, std::size_t last, const Real* __restrict w, const Real* __restrict hw,
-    const Real* __restrict cr, const Real* __restrict ci, const Real* __restrict bc,
-    const Real* __restrict bs, const AnchorLow<Real>* __restrict bcl,
-    const AnchorLow<Real>* __restrict bsl) {
-  Real m0 = 0, m1 = 0, m2 = 0, m3 = 0, m4 = 0, m5 = 0, m6 = 0, m7 = 0, m8 = 0;
-#pragma omp simd reduction(+ : m0, m1, m2, m3, m4, m5, m6, m7, m8)
-  for (std::size_t j = first; j < last; ++j) {
-    const Real re = cr[j], im = ci[j], wj = w[j];
-    const Real cl = bcl[j], sl = bsl[j];
-    const Real rb = (re * bc[j] + im * bs[j]) + (re * cl + im * sl);
-    const Real ib = (im * bc[j] - re * bs[j]) + (im * cl - re * sl);
-    Real p = hw[j];
-    m0 += p * rb;
-    p *= wj;
-    m1 += p * ib;
-    p *= wj;
-    m2 += p * rb;
-    p *= wj;
-    m3 += p * ib;
-    p *= wj;
-    m4 += p * rb;
-    p *= wj;
-    m5 += p * ib;
-    p *= wj;
-    m6 += p * rb;
-    p *= wj;
-    m7 += p * ib;
-    p *= wj;
-    m8 += p * rb;
-  }
-  return {m0, m1, m2, m3, m4, m5, m6, m7, m8};
+  // Model B: y^(k) at tau_B from C e^{-i omega tau_B} (the anchor phase applied as kick_rotate
+  // applies it), on the same weights p_k (p_0 = h / omega, p_1 = h).
+  const T rb = (re * bc + im * bs) + (re * cl + im * sl);
+  const T ib = (im * bc - re * bs) + (im * cl - re * sl);
+  a.m0 += hw * rb;
+  a.m1 += h * ib;
+  a.m2 += p2 * rb;
+  a.m3 += p3 * ib;
+  a.m4 += p4 * rb;
+  a.m5 += p5 * ib;
+  a.m6 += p6 * rb;
+  a.m7 += p7 * ib;
+  a.m8 += p8 * rb;
 }
 
 // The sign s_k of the k-th derivative of Re[u e^{-i omega tau}] in terms of omega^k (a, b):
@@ -807,7 +787,7 @@ inline std::array<long double, 4> kick_head_dd(DoubleDoubleHead& head, const Anc
 template <class Real>
 KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
                                const Anchor<Real>& anchor, Real delta, Real kick_per_h,
-                               std::size_t begin, std::size_t end, bool apply_kick = true) {
+                               std::size_t begin, std::size_t end, bool apply_kick, bool model_0) {
   using Low = AnchorLow<Real>;
   constexpr int K = model_order;
   // sums at 0 (model 0's k < 4), B_0..B_3, B_{K+1}, model 0's k = 4..K, model B
@@ -822,28 +802,34 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   Real* const cr_ = c.re.data();
   Real* const ci_ = c.im.data();
   const auto body = [=](std::size_t first, std::size_t last) {
-    const Real* __restrict w = w_;
-    const Real* __restrict hw = hw_;
-    const Real* __restrict bc = bc_;
-    const Real* __restrict bs = bs_;
-    const Low* __restrict bcl = bcl_;
-    const Low* __restrict bsl = bsl_;
-    Real* __restrict cr = cr_;
-    Real* __restrict ci = ci_;
-    // Two loops over the block (it stays in L1): the impulse with its sums, bounds and model 0,
-    // then model B. One loop would carry 24 accumulators and spill registers. h is formed as
+    // One loop: the impulse, its sums and bounds, model B (reading the anchor already loaded for
+    // the impulse, on the same powers p_k) and, if asked, model 0's k >= 4. It was two (model B
+    // in a second loop over the block, re-reading C, omega and the anchor); fused, with model 0
+    // left out, a homogeneous n = 1000 run took 2.84 ms against 3.18 ms (best of 96, one
+    // thread); with model 0 in, 5 more accumulators spill registers (3.03 ms). h is formed as
     // (h / omega) omega, within an ulp of the stored h: one array fewer to stream (the pass is
-    // bandwidth-bound at large n; measured 6% faster at n = 10^5).
+    // bandwidth-bound at large n; measured 6% faster at n = 10^5). The pointers are restrict
+    // locals of `terms`: captured by reference, gcc reloaded them through the closure at every
+    // iteration.
     KickTerms<Real> a;
-    const auto terms = [&](auto kick) {  // kick: std::bool_constant<apply_kick>
-      constexpr bool do_kick = decltype(kick)::value;
+    // kick, with_0: std::bool_constant<apply_kick>, std::bool_constant<model_0>
+    const auto terms = [=, &a](auto kick, auto with_0) {
+      constexpr bool do_kick = decltype(kick)::value, do_0 = decltype(with_0)::value;
+      const Real* __restrict w = w_;
+      const Real* __restrict hw = hw_;
+      const Real* __restrict bc = bc_;
+      const Real* __restrict bs = bs_;
+      const Low* __restrict bcl = bcl_;
+      const Low* __restrict bsl = bsl_;
+      Real* __restrict cr = cr_;
+      Real* __restrict ci = ci_;
       std::size_t j = first;
       if constexpr (std::is_same_v<Real, double>) {
         KickTerms<Vec8> v;
         for (; j + vec_lanes <= last; j += vec_lanes) {
           Vec8 re = load8(cr + j), im = load8(ci + j);
           const Vec8 wv = load8(w + j), hwv = load8(hw + j);
-          kick_step<do_kick, double>(wv, hwv * wv, hwv, load8(bc + j), load8(bs + j),
+          kick_step<do_kick, do_0, double>(wv, hwv * wv, hwv, load8(bc + j), load8(bs + j),
                                      load8(bcl + j), load8(bsl + j), re, im, delta, kick_per_h, v);
           if constexpr (do_kick) {
             store8(cr + j, re);
@@ -852,24 +838,28 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
         }
         a = {lane_sum(v.s0), lane_sum(v.s1), lane_sum(v.s2), lane_sum(v.s3), lane_sum(v.b0),
              lane_sum(v.b1), lane_sum(v.b2), lane_sum(v.b3), lane_sum(v.top), lane_sum(v.a4),
-             lane_sum(v.a5), lane_sum(v.a6), lane_sum(v.a7), lane_sum(v.a8)};
+             lane_sum(v.a5), lane_sum(v.a6), lane_sum(v.a7), lane_sum(v.a8), lane_sum(v.m0),
+             lane_sum(v.m1), lane_sum(v.m2), lane_sum(v.m3), lane_sum(v.m4), lane_sum(v.m5),
+             lane_sum(v.m6), lane_sum(v.m7), lane_sum(v.m8)};
       }
       for (; j < last; ++j) {  // the rest of the block (all of it in long double)
-        kick_step<do_kick, Real>(w[j], hw[j] * w[j], hw[j], bc[j], bs[j],
+        kick_step<do_kick, do_0, Real>(w[j], hw[j] * w[j], hw[j], bc[j], bs[j],
                                  static_cast<Real>(bcl[j]), static_cast<Real>(bsl[j]), cr[j], ci[j],
                                  delta, kick_per_h, a);
       }
     };
-    if (apply_kick) {
-      terms(std::true_type{});
+    if (apply_kick && model_0) {
+      terms(std::true_type{}, std::true_type{});
+    } else if (apply_kick) {
+      terms(std::true_type{}, std::false_type{});
+    } else if (model_0) {
+      terms(std::false_type{}, std::true_type{});
     } else {
-      terms(std::false_type{});
+      terms(std::false_type{}, std::false_type{});
     }
-    std::array<Real, N> out{a.s0, a.s1, a.s2, a.s3, a.b0, a.b1, a.b2, a.b3, a.top,
-                            a.a4, a.a5, a.a6, a.a7, a.a8};
-    const auto m = model_block<Real>(first, last, w, hw, cr, ci, bc, bs, bcl, bsl);
-    for (std::size_t k = 0; k < m.size(); ++k) out[at_b + k] = m[k];
-    return out;
+    return std::array<Real, N>{a.s0, a.s1, a.s2, a.s3, a.b0, a.b1, a.b2, a.b3, a.top, a.a4, a.a5,
+                               a.a6, a.a7, a.a8, a.m0, a.m1, a.m2, a.m3, a.m4, a.m5, a.m6, a.m7,
+                               a.m8};
   };
   const std::array<Real, N> t = block_sum<std::array<Real, N>>(begin, end, body);
   KickModel<Real> out;
@@ -881,6 +871,42 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   out.top_bound = t[8];
   for (int k = 4; k <= K; ++k) out.at_0[k] = derivative_sign<Real>(k) * t[at_0_rest + k - 4];
   for (int k = 0; k <= K; ++k) out.at_b[k] = derivative_sign<Real>(k) * t[at_b + k];
+  return out;
+}
+
+// Model 0's y^(k), k = 4..K, of the amplitudes (after an impact, tau = 0), with their signs s_k:
+// what kick_and_model leaves out with model_0 false, summed as it would (block_sum, fixed order).
+template <class Real>
+std::array<Real, model_order - 3> model_0_sums(const ModeArrays<Real>& modes,
+                                               const Amplitudes<Real>& c, std::size_t begin,
+                                               std::size_t end) {
+  constexpr int K = model_order;
+  using Part = std::array<Real, K - 3>;
+  const Real* const w_ = modes.omega.data();
+  const Real* const hw_ = modes.h_omega.data();
+  const Real* const cr_ = c.re.data();
+  const Real* const ci_ = c.im.data();
+  const auto body = [=](std::size_t first, std::size_t last) {
+    const Real* __restrict w = w_;
+    const Real* __restrict hw = hw_;
+    const Real* __restrict cr = cr_;
+    const Real* __restrict ci = ci_;
+    Real a4 = 0, a5 = 0, a6 = 0, a7 = 0, a8 = 0;
+#pragma omp simd reduction(+ : a4, a5, a6, a7, a8)
+    for (std::size_t j = first; j < last; ++j) {
+      // The weights p_k = h omega^(k-1) formed as kick_step forms them.
+      const Real wj = w[j], w2 = wj * wj, p2 = hw[j] * wj * wj, p3 = p2 * wj;
+      const Real p4 = p2 * w2, p5 = p3 * w2, p6 = p4 * w2, p7 = p5 * w2, p8 = p6 * w2;
+      a4 += p4 * cr[j];
+      a5 += p5 * ci[j];
+      a6 += p6 * cr[j];
+      a7 += p7 * ci[j];
+      a8 += p8 * cr[j];
+    }
+    return Part{a4, a5, a6, a7, a8};
+  };
+  Part out = block_sum<Part>(begin, end, body);
+  for (int k = 4; k <= K; ++k) out[k - 4] *= derivative_sign<Real>(k);
   return out;
 }
 
@@ -902,7 +928,10 @@ extern template void anchor_pass<double>(const ModeArrays<double>&, Anchor<doubl
 extern template KickModel<double> kick_and_model<double>(const ModeArrays<double>&,
                                                          Amplitudes<double>&, const Anchor<double>&,
                                                          double, double, std::size_t, std::size_t,
-                                                         bool);
+                                                         bool, bool);
+extern template std::array<double, model_order - 3> model_0_sums<double>(const ModeArrays<double>&,
+                                                                          const Amplitudes<double>&,
+                                                                          std::size_t, std::size_t);
 #endif
 
 }  // namespace restitution
