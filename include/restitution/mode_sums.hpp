@@ -658,10 +658,15 @@ inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S de
   a.b2 += p2 * mag;
   a.b3 += p3 * mag;
   a.top += p8 * w * mag;  // h omega^8 |C|
-  // Model B: y^(k) at tau_B from C e^{-i omega tau_B} (the anchor phase applied as kick_rotate
-  // applies it), on the same weights p_k (p_0 = h / omega, p_1 = h).
-  const T rb = (re * bc + im * bs) + (re * cl + im * sl);
-  const T ib = (im * bc - re * bs) + (im * cl - re * sl);
+  // Model B: y^(k) at tau_B from C e^{-i omega tau_B}, on the same weights p_k (p_0 = h / omega,
+  // p_1 = h). The anchor's high half suffices here: its error (half an ulp of the phase) is what
+  // an accurate pass's own sin/cos err by (<= 1 ulp), and model B stands in for such a pass. The
+  // impulse needs the low half (kick_rotate: there the error would recur at every impact).
+  // Measured: n = 1000 2.66 ms vs 2.82 ms (best of 96); eta from the long-double run at seven
+  // velocities 0.5 .. 1.6e-13 (with the low half 0.4 .. 1.6e-13), n = 10^4 and 3 10^4 from the
+  // reference path 6.5e-14, 0.2e-14, 2.4e-13, 2.4e-13 (with it 6.1e-14, 2.7e-14, 2.6e-13, 1.5e-13).
+  const T rb = re * bc + im * bs;
+  const T ib = im * bc - re * bs;
   a.m0 += hw * rb;
   a.m1 += h * ib;
   a.m2 += p2 * rb;
