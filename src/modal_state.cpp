@@ -127,7 +127,7 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
   const Wide radius = model_b_.center / 2;  // model 0 covers [0, tau_B / 2], B the rest
   const Model* m = nullptr;
   Wide d = 0;
-  if (std::abs(db) <= model_b_reach_ ||
+  if (within_reach(std::abs(db)) ||
       (!accurate && std::abs(db) <= std::abs(da) && std::abs(db) <= radius)) {
     m = &model_b_;
     d = db;
@@ -244,7 +244,7 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     // too, on a plateau); else take a new one at this interval, the prediction for the next.
     const bool near =
         anchored_ && models_ &&
-        std::abs(static_cast<Wide>(tau) - static_cast<Wide>(anchor_.tau_b)) <= model_b_reach_ / 2;
+        within_reach(2 * std::abs(static_cast<Wide>(tau) - static_cast<Wide>(anchor_.tau_b)));
     if (!near) take_anchor(tau);
     const Real delta = tau - anchor_.tau_b;
     const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
@@ -319,6 +319,17 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
   return finish_impact(tau, speed, sums);
 }
 
+// Whether model B is as accurate as a pass at distance r from its centre: r <= the series limit,
+// B_{K+1} r^(K+1) / (K+1)! <= eps B_0 and B_{K+1} r^K / K! <= eps B_1 (finish_impact).
+template <class Real>
+bool ModalState<Real>::within_reach(Wide r) const {
+  if (!(r <= reach_limit_)) return false;
+  Wide r8 = r * r;
+  r8 *= r8;
+  r8 *= r8;
+  return r8 <= reach_pow_[1] && r8 * r <= reach_pow_[0];
+}
+
 template <class Real>
 void ModalState<Real>::scale_model(Model& m) {
   for (int k = 0; k <= model_order; ++k) {
@@ -377,7 +388,7 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
     for (Model* m : {&model_0_, &model_b_}) {
       m->coeff[0] += cm_position_ + cm_velocity_ * m->center;
       m->coeff[1] += cm_velocity_;
-      scale_model(*m);
+      if (m != &model_0_ || model_0_full_) scale_model(*m);  // else complete_model_0 does it
     }
     // Model B stands in for an accurate pass where the remainders of y and of y' (which gives
     // the impact speed) are below what such a pass actually errs by: one ulp of the double tail's
@@ -385,20 +396,16 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
     // 512-ulp band of first_return.hpp, or an ulp of the O(n) c.m. terms, would be far looser:
     // at n = 10^4 that looser reach cost eta 1e-13. The next impact's series also needs
     // |omega_max delta| <= anchor_series_limit.
+    // (The reach is kept as these bounds on r^(K+1) and r^K, compared in within_reach: two
+    // 9th and 8th roots per impact cost more than the comparisons.)
     constexpr int K = model_order;
     const Wide eps = static_cast<Wide>(std::numeric_limits<Real>::epsilon());
-    Wide reach = static_cast<Wide>(anchor_series_limit) / static_cast<Wide>(modes_.omega_max);
+    reach_limit_ = static_cast<Wide>(anchor_series_limit) / static_cast<Wide>(modes_.omega_max);
+    reach_pow_[0] = reach_pow_[1] = std::numeric_limits<Wide>::infinity();
     if (top_bound_ > 0) {
-      reach = std::min(
-          reach, static_cast<Wide>(std::pow(
-                     static_cast<double>(factorial(K + 1) * eps * tail_bound_[0] / top_bound_),
-                     1.0 / (K + 1))));  // (double pow suffices for a reach)
-      reach = std::min(
-          reach,
-          static_cast<Wide>(std::pow(
-              static_cast<double>(factorial(K) * eps * tail_bound_[1] / top_bound_), 1.0 / K)));
+      reach_pow_[0] = factorial(K + 1) * eps * tail_bound_[0] / top_bound_;
+      reach_pow_[1] = factorial(K) * eps * tail_bound_[1] / top_bound_;
     }
-    model_b_reach_ = reach;
   }
   Flight<Real> f;
   f.start = make_jet(sums, 0);

@@ -226,10 +226,10 @@ Return<Real> first_return(JetAt&& jet_at, const Jet<Real>& start, const ReturnBo
             delta = 2 * jet.y / (-jet.dy + speed);
           }
         }
-        // Trust the quadratic only where the neglected cubic term is below rounding; farther
-        // out, a band step (certifying y_1 > -2 eps_0) moves closer first.
-        const Real trust = std::cbrt(6 * e0 / third);
-        if (delta >= 0 && speed > 0 && delta <= trust) {
+        // Trust the quadratic only where the neglected cubic term is below rounding (delta <=
+        // cbrt(6 e0 / B_3), compared as cubes); farther out, a band step (certifying y_1 >
+        // -2 eps_0) moves closer first.
+        if (delta >= 0 && speed > 0 && third * (delta * delta * delta) <= 6 * e0) {
           if (!accurate) {  // decide again from the accurate jet at the same point
             jet = jet_at(tau, true);
             accurate = true;

@@ -131,12 +131,16 @@ class ModalState {
   bool model_0_used_ = false;  // a search step of this flight used model 0
   Wide top_bound_ = 0;                // B_{K+1} of the current amplitudes
   std::array<Wide, 2> tail_bound_{};  // B_0, B_1 of the double tail alone (its rounding scale)
-  Wide model_b_reach_ = 0;            // |d| within which model B is as accurate as a pass
+  // Model B is as accurate as a pass within r <= reach_limit_ where r^(K+1) <= reach_pow_[0]
+  // and r^K <= reach_pow_[1] (within_reach).
+  Wide reach_limit_ = 0;
+  std::array<Wide, 2> reach_pow_{};
 
   Jet<Real> make_jet(const std::array<Wide, 4>& sums, Wide tau) const;
   // chose_0: model 0 was the one to use (false is then returned if its k >= 4 are missing).
   bool model_jet(Real tau, bool accurate, Jet<Real>& out, bool& chose_0) const;
   void complete_model_0();
+  bool within_reach(Wide r) const;
   static void scale_model(Model& m);
   void take_anchor(Real tau_b);
   Flight<Real> finish_impact(Real tau, Real speed, const std::array<Wide, 4>& sums);
