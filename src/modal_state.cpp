@@ -139,6 +139,7 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
   } else {
     return false;
   }
+  if (!accurate) return search_jet(*m, static_cast<Real>(d), tau, out);
   constexpr int K = model_order;
   // Horner in d for the value and the first two derivatives, on coefficients already divided by
   // the factorials (finish_impact): y = sum_k coeff[k] d^k / k!, y' = sum_k coeff[k+1] d^k / k!.
@@ -161,22 +162,58 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
       static_cast<Real>(std::abs(cm_position_) + std::abs(cm_velocity_ * t) + bound_[0] * growth);
   out.scale1 = static_cast<Real>(std::abs(cm_velocity_) + bound_[1] * growth);
   out.scale2 = static_cast<Real>(bound_[2] * growth);
+  return true;
+}
+
+// A search step's jet from a model, in Real: Horner on the coefficients rounded to Real, its
+// rounding (at most 2K + 2 roundings of terms whose magnitudes sum to at most the scale below,
+// plus 2 |V| r for the c.m. part of y) added to the certified errors; e^x bounded by its series
+// to x^3 / 6 and 1.25 x^4 / 24 for x <= 1. In long double (x87) and with std::exp this took
+// ~60 ns of the ~180 ns of a search step at n = 1000.
+template <class Real>
+bool ModalState<Real>::search_jet(const Model& m, Real d, Real t, Jet<Real>& out) const {
+  constexpr int K = model_order;
+  Real y = m.fast[K], dy = m.fast_d1[K - 1], d2y = m.fast_d2[K - 2];
+  for (int k = K - 1; k >= 0; --k) y = y * d + m.fast[k];
+  for (int k = K - 2; k >= 0; --k) dy = dy * d + m.fast_d1[k];
+  for (int k = K - 3; k >= 0; --k) d2y = d2y * d + m.fast_d2[k];
+  const Real r = std::abs(d);
+  Real rk = 1;
+  for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
+  const Real top = static_cast<Real>(top_bound_);
+  out.y = y;
+  out.dy = dy;
+  out.d2y = d2y;
+  out.err2 = top * rk * static_cast<Real>(inverse_factorial[K - 1]);
+  out.err1 = top * rk * r * static_cast<Real>(inverse_factorial[K]);
+  out.err0 = top * rk * r * r * static_cast<Real>(inverse_factorial[K + 1]);
+  // Rounding of the coefficients: eps * B_k each; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
+  const Real x = static_cast<Real>(modes_.omega_max) * r;
+  const Real growth =
+      x <= 1 ? 1 + x * (1 + x * (Real(0.5) + x * (Real(1) / 6 + x * (Real(1.25) / 24))))
+             : std::exp(x);
+  const Real pos = static_cast<Real>(cm_position_), vel = static_cast<Real>(cm_velocity_);
+  out.scale0 = std::abs(pos) + std::abs(vel * t) + static_cast<Real>(bound_[0]) * growth;
+  out.scale1 = std::abs(vel) + static_cast<Real>(bound_[1]) * growth;
+  out.scale2 = static_cast<Real>(bound_[2]) * growth;
+  const Real horner = (2 * K + 2) * std::numeric_limits<Real>::epsilon();
+  out.err0 += horner * (out.scale0 + 2 * std::abs(vel) * r);
+  out.err1 += horner * out.scale1;
+  out.err2 += horner * out.scale2;
   // A model is only worth its evaluation where its remainder is small against what it certifies;
   // near a return (y -> 0) only the accurate model B or a real pass decides.
-  if (!accurate) {
-    if (!(out.err0 <= 0.25 * std::abs(out.y) && out.err1 <= 0.25 * std::abs(out.dy) + out.err0))
-      return false;
-    // Its rounding term too, where the growth makes it more than twice a real pass's: first_return
-    // takes y within that term of 0 for the wall's rounding band and certifies only y > -2 e_0
-    // there. With omega_max r ~ 27 (cushioned(1001, 0.01), 0.06 after an impact) the term was
-    // 1.1 against y = 0.02, and the search stepped over the next impact (fast path 101100
-    // impacts, the reference path 791). Near the models' centres, where the returns are
-    // decided, growth ~ 1 and nothing changes.
-    if (growth > 2) {
-      const Real band = std::numeric_limits<Real>::epsilon() * static_cast<Real>(rounding_band);
-      const Real e0 = band * out.scale0 + out.err0, e1 = band * out.scale1 + out.err1;
-      if (!(e0 <= 0.25 * std::abs(out.y) && e1 <= 0.25 * std::abs(out.dy) + e0)) return false;
-    }
+  if (!(out.err0 <= 0.25 * std::abs(out.y) && out.err1 <= 0.25 * std::abs(out.dy) + out.err0))
+    return false;
+  // Its rounding term too, where the growth makes it more than twice a real pass's: first_return
+  // takes y within that term of 0 for the wall's rounding band and certifies only y > -2 e_0
+  // there. With omega_max r ~ 27 (cushioned(1001, 0.01), 0.06 after an impact) the term was
+  // 1.1 against y = 0.02, and the search stepped over the next impact (fast path 101100
+  // impacts, the reference path 791). Near the models' centres, where the returns are
+  // decided, growth ~ 1 and nothing changes.
+  if (growth > 2) {
+    const Real band = std::numeric_limits<Real>::epsilon() * static_cast<Real>(rounding_band);
+    const Real e0 = band * out.scale0 + out.err0, e1 = band * out.scale1 + out.err1;
+    if (!(e0 <= 0.25 * std::abs(out.y) && e1 <= 0.25 * std::abs(out.dy) + e0)) return false;
   }
   return true;
 }
@@ -336,6 +373,11 @@ void ModalState<Real>::scale_model(Model& m) {
     m.scaled[k] = m.coeff[k] * inverse_factorial[k];
     if (k + 1 <= model_order) m.scaled_d1[k] = m.coeff[k + 1] * inverse_factorial[k];
     if (k + 2 <= model_order) m.scaled_d2[k] = m.coeff[k + 2] * inverse_factorial[k];
+  }
+  for (int k = 0; k <= model_order; ++k) {
+    m.fast[k] = static_cast<Real>(m.scaled[k]);
+    m.fast_d1[k] = static_cast<Real>(m.scaled_d1[k]);
+    m.fast_d2[k] = static_cast<Real>(m.scaled_d2[k]);
   }
 }
 

@@ -97,6 +97,7 @@ class ModalState {
     std::array<Wide, model_order + 1> coeff{};
     // coeff[k] / k!, coeff[k + 1] / k!, coeff[k + 2] / k!: Horner sums for y, y', y''
     std::array<Wide, model_order + 1> scaled{}, scaled_d1{}, scaled_d2{};
+    std::array<Real, model_order + 1> fast{}, fast_d1{}, fast_d2{};  // those rounded to Real
   };
 
   std::vector<double> omega_;
@@ -139,6 +140,7 @@ class ModalState {
   Jet<Real> make_jet(const std::array<Wide, 4>& sums, Wide tau) const;
   // chose_0: model 0 was the one to use (false is then returned if its k >= 4 are missing).
   bool model_jet(Real tau, bool accurate, Jet<Real>& out, bool& chose_0) const;
+  bool search_jet(const Model& m, Real d, Real t, Jet<Real>& out) const;
   void complete_model_0();
   bool within_reach(Wide r) const;
   static void scale_model(Model& m);
