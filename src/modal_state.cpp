@@ -59,6 +59,20 @@ constexpr std::array<long double, model_order + 2> inverse_factorials() {
 }
 constexpr std::array<long double, model_order + 2> inverse_factorial = inverse_factorials();
 
+// y, y', y'' of sum_k c_k d^k / k! (k = 0..K) by Horner on the factors d / k: y = c_0 + (d / 1)
+// (c_1 + (d / 2)(c_2 + ...)), y' the same on c_1.., y'' on c_2..: no coefficients divided by
+// factorials to keep per model (that rescaling took ~3.5 % of a run at n = 1000, in x87).
+template <class T, class Coeff>
+inline void taylor_jet(const Coeff& c, T d, T& y, T& dy, T& d2y) {
+  constexpr int K = model_order;
+  std::array<T, K + 1> f{};
+  for (int k = 1; k <= K; ++k) f[k] = d * (T(1) / T(k));
+  y = dy = d2y = static_cast<T>(c[K]);
+  for (int k = K - 1; k >= 0; --k) y = static_cast<T>(c[k]) + f[k + 1] * y;
+  for (int k = K - 1; k >= 1; --k) dy = static_cast<T>(c[k]) + f[k] * dy;
+  for (int k = K - 1; k >= 2; --k) d2y = static_cast<T>(c[k]) + f[k - 1] * d2y;
+}
+
 // The head's fast-path impulse in SIMD double-double (kick_head_dd) where the CPU has FMA,
 // else in x87 long double (kick_head).
 #if defined(__FMA__)
@@ -141,12 +155,8 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
   }
   if (!accurate) return search_jet(*m, static_cast<Real>(d), tau, out);
   constexpr int K = model_order;
-  // Horner in d for the value and the first two derivatives, on coefficients already divided by
-  // the factorials (finish_impact): y = sum_k coeff[k] d^k / k!, y' = sum_k coeff[k+1] d^k / k!.
-  Wide y = m->scaled[K], dy = m->scaled_d1[K - 1], d2y = m->scaled_d2[K - 2];
-  for (int k = K - 1; k >= 0; --k) y = y * d + m->scaled[k];
-  for (int k = K - 2; k >= 0; --k) dy = dy * d + m->scaled_d1[k];
-  for (int k = K - 3; k >= 0; --k) d2y = d2y * d + m->scaled_d2[k];
+  Wide y, dy, d2y;
+  taylor_jet(m->coeff, d, y, dy, d2y);
   const Wide r = std::abs(d);
   Wide rk = 1;
   for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
@@ -166,17 +176,15 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
 }
 
 // A search step's jet from a model, in Real: Horner on the coefficients rounded to Real, its
-// rounding (at most 2K + 2 roundings of terms whose magnitudes sum to at most the scale below,
+// rounding (at most 3K + 3 roundings of terms whose magnitudes sum to at most the scale below,
 // plus 2 |V| r for the c.m. part of y) added to the certified errors; e^x bounded by its series
 // to x^3 / 6 and 1.25 x^4 / 24 for x <= 1. In long double (x87) and with std::exp this took
 // ~60 ns of the ~180 ns of a search step at n = 1000.
 template <class Real>
 bool ModalState<Real>::search_jet(const Model& m, Real d, Real t, Jet<Real>& out) const {
   constexpr int K = model_order;
-  Real y = m.fast[K], dy = m.fast_d1[K - 1], d2y = m.fast_d2[K - 2];
-  for (int k = K - 1; k >= 0; --k) y = y * d + m.fast[k];
-  for (int k = K - 2; k >= 0; --k) dy = dy * d + m.fast_d1[k];
-  for (int k = K - 3; k >= 0; --k) d2y = d2y * d + m.fast_d2[k];
+  Real y, dy, d2y;
+  taylor_jet(m.fast, d, y, dy, d2y);
   const Real r = std::abs(d);
   Real rk = 1;
   for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
@@ -196,7 +204,8 @@ bool ModalState<Real>::search_jet(const Model& m, Real d, Real t, Jet<Real>& out
   out.scale0 = std::abs(pos) + std::abs(vel * t) + static_cast<Real>(bound_[0]) * growth;
   out.scale1 = std::abs(vel) + static_cast<Real>(bound_[1]) * growth;
   out.scale2 = static_cast<Real>(bound_[2]) * growth;
-  const Real horner = (2 * K + 2) * std::numeric_limits<Real>::epsilon();
+  // (Per term: the coefficient's rounding, two per Horner step, and the factors d / k.)
+  const Real horner = (3 * K + 3) * std::numeric_limits<Real>::epsilon();
   out.err0 += horner * (out.scale0 + 2 * std::abs(vel) * r);
   out.err1 += horner * out.scale1;
   out.err2 += horner * out.scale2;
@@ -368,17 +377,8 @@ bool ModalState<Real>::within_reach(Wide r) const {
 }
 
 template <class Real>
-void ModalState<Real>::scale_model(Model& m) {
-  for (int k = 0; k <= model_order; ++k) {
-    m.scaled[k] = m.coeff[k] * inverse_factorial[k];
-    if (k + 1 <= model_order) m.scaled_d1[k] = m.coeff[k + 1] * inverse_factorial[k];
-    if (k + 2 <= model_order) m.scaled_d2[k] = m.coeff[k + 2] * inverse_factorial[k];
-  }
-  for (int k = 0; k <= model_order; ++k) {
-    m.fast[k] = static_cast<Real>(m.scaled[k]);
-    m.fast_d1[k] = static_cast<Real>(m.scaled_d1[k]);
-    m.fast_d2[k] = static_cast<Real>(m.scaled_d2[k]);
-  }
+void ModalState<Real>::round_model(Model& m) {
+  for (int k = 0; k <= model_order; ++k) m.fast[k] = static_cast<Real>(m.coeff[k]);
 }
 
 // Model 0's k >= 4 from the amplitudes (one pass: the fused one left them out). amp_ holds the
@@ -388,7 +388,7 @@ void ModalState<Real>::complete_model_0() {
   ++passes_;
   const auto rest = model_0_sums(modes_, amp_, 0, modes_.size());
   for (int k = 4; k <= model_order; ++k) model_0_.coeff[k] = static_cast<Wide>(rest[k - 4]);
-  scale_model(model_0_);
+  round_model(model_0_);
   model_0_full_ = true;
 }
 
@@ -430,7 +430,7 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
     for (Model* m : {&model_0_, &model_b_}) {
       m->coeff[0] += cm_position_ + cm_velocity_ * m->center;
       m->coeff[1] += cm_velocity_;
-      if (m != &model_0_ || model_0_full_) scale_model(*m);  // else complete_model_0 does it
+      if (m != &model_0_ || model_0_full_) round_model(*m);  // else complete_model_0 does it
     }
     // Model B stands in for an accurate pass where the remainders of y and of y' (which gives
     // the impact speed) are below what such a pass actually errs by: one ulp of the double tail's

@@ -95,9 +95,7 @@ class ModalState {
   struct Model {  // y_1(center + d) = sum_k coeff[k] d^k / k! + remainder
     Wide center = 0;
     std::array<Wide, model_order + 1> coeff{};
-    // coeff[k] / k!, coeff[k + 1] / k!, coeff[k + 2] / k!: Horner sums for y, y', y''
-    std::array<Wide, model_order + 1> scaled{}, scaled_d1{}, scaled_d2{};
-    std::array<Real, model_order + 1> fast{}, fast_d1{}, fast_d2{};  // those rounded to Real
+    std::array<Real, model_order + 1> fast{};  // coeff rounded to Real (search steps)
   };
 
   std::vector<double> omega_;
@@ -143,7 +141,7 @@ class ModalState {
   bool search_jet(const Model& m, Real d, Real t, Jet<Real>& out) const;
   void complete_model_0();
   bool within_reach(Wide r) const;
-  static void scale_model(Model& m);
+  static void round_model(Model& m);
   void take_anchor(Real tau_b);
   Flight<Real> finish_impact(Real tau, Real speed, const std::array<Wide, 4>& sums);
   void mirror_head();
