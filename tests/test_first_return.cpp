@@ -102,6 +102,22 @@ TEST(FirstPositiveRoot, MatchesBruteForce) {
   EXPECT_LT(first_positive_root(1.0, -1.0, 0.0, 0.0), 1.0);
 }
 
+// The search's own cube root against the library's, over the range it handles itself and past
+// it (zero, subnormal, huge, infinite and NaN arguments go to std::cbrt).
+TEST(FirstReturn, CubeRootMatchesCbrt) {
+  std::mt19937_64 gen(5);
+  std::uniform_real_distribution<double> exponent(-300.0, 300.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double x = std::pow(10.0, exponent(gen)) * (i % 2 ? -1.0 : 1.0);
+    EXPECT_TRUE(near_relative(cube_root(x), std::cbrt(x), 2e-15)) << x;
+  }
+  for (const double x : {0.0, -0.0, 1e-310, -4e-320, 1e305, -1e308, 8.0, -27.0})
+    EXPECT_TRUE(near_relative(cube_root(x), std::cbrt(x), 2e-15)) << x;
+  EXPECT_EQ(cube_root(std::numeric_limits<double>::infinity()),
+            std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(cube_root(std::numeric_limits<double>::quiet_NaN())));
+}
+
 TEST(FirstReturn, SinusoidReturnsAfterHalfPeriod) {
   // y = (v/w) sin(w t): leaves at speed v, back at pi/w with speed v.
   Signal s;

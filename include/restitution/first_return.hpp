@@ -22,7 +22,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace restitution {
 
@@ -59,6 +62,32 @@ struct ReturnBounds {
 // (mode_block terms), the pairwise combination and the few-ulp sin/cos (mode_sums.hpp).
 inline constexpr double rounding_band = 512.0;
 
+// x^(1/3) for the root search's guesses and scales. For double in [1e-300, 1e300] in magnitude:
+// the exponent divided by 3 in the bits (within ~6 %), two Halley steps (each cubes the relative
+// error) and a Newton step, within 1e-15 of std::cbrt (measured over 10^6 arguments 1e-290 ..
+// 1e290: 6.6e-16), half its cost: glibc's cbrt, with its frexp and scalbn calls, took ~4 % of a
+// homogeneous run at n = 1000. Elsewhere std::cbrt.
+template <class Real>
+inline Real cube_root(Real x) {
+  const Real a = std::abs(x);
+  if constexpr (std::is_same_v<Real, double>) {
+    if (a >= 1e-300 && a <= 1e300) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &a, sizeof a);
+      bits = bits / 3 + 0x2A9F789300000000ULL;
+      double t;
+      std::memcpy(&t, &bits, sizeof t);
+      for (int k = 0; k < 2; ++k) {
+        const double t3 = t * t * t;
+        t *= (t3 + 2 * a) / (2 * t3 + a);
+      }
+      t -= (t * t * t - a) / (3 * t * t);
+      return std::copysign(t, x);
+    }
+  }
+  return std::cbrt(x);
+}
+
 // The smallest positive real root of c0 + c1 d + c2 d^2/2 - c3 d^3/6 in closed form (Cardano, or
 // the trigonometric form for three real roots), or NaN. Only a first guess for
 // first_positive_root, which checks it: near double roots or for tiny c3 it may be inaccurate.
@@ -89,14 +118,18 @@ Real cubic_root_guess(Real c0, Real c1, Real c2, Real c3) {
   const Real p = b - a * a / 3, q = 2 * a * a * a / 27 - a * b / 3 + c, shift = -a / 3;
   const Real disc = q * q / 4 + p * p * p / 27;
   if (disc > 0) {
-    const Real u = std::cbrt(-q / 2 - std::copysign(std::sqrt(disc), q));
+    const Real u = cube_root(-q / 2 - std::copysign(std::sqrt(disc), q));
     if (u != 0) take(u - p / (3 * u) + shift);
   } else if (p < 0) {
     const Real r = std::sqrt(-p / 3);
     const Real arg = std::clamp(3 * q / (2 * p) / r, Real(-1), Real(1));
-    const Real phi = std::acos(arg) / 3;
-    for (int k = 0; k < 3; ++k)
-      take(2 * r * std::cos(phi - Real(2.0943951023931954923L) * static_cast<Real>(k)) + shift);
+    // The three roots 2 r cos(phi - 2 pi k / 3) + shift, from cos and sin of phi alone:
+    // cos(phi -+ 2 pi / 3) = -cos(phi) / 2 +- (sqrt(3) / 2) sin(phi) (two cos calls fewer).
+    const Real phi = std::acos(arg) / 3, c = std::cos(phi), s = std::sin(phi);
+    const Real half_root3 = Real(0.86602540378443864676L);
+    take(2 * r * c + shift);
+    take(2 * r * (-c / 2 + half_root3 * s) + shift);
+    take(2 * r * (-c / 2 - half_root3 * s) + shift);
   } else {
     take(shift);  // p = q = 0: a triple root
   }
@@ -140,7 +173,7 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
       if (!falls) return inf;
       // Start from the cubic's own scale (where its c3 term alone would cancel c0), not from 0.
       const Real scale =
-          c3 > 0 ? std::cbrt(6 * c0 / c3) : c0 / std::max(std::abs(c1), Real(1e-300));
+          c3 > 0 ? cube_root(6 * c0 / c3) : c0 / std::max(std::abs(c1), Real(1e-300));
       Real step = std::max({lo, scale, Real(1e-300)});
       hi = lo + step;
       while (f(hi) > 0) {
