@@ -19,14 +19,12 @@ void init_modes(ModeArrays<T>& m, const Spectrum& spectrum, std::size_t count, d
   m.omega.resize(count);
   m.h.resize(count);
   m.h_omega.resize(count);
-  m.kick.resize(count);
   for (std::size_t j = 0; j < count; ++j) {
     const T w = static_cast<T>(spectrum.omega[j + 1]);
     const T g = static_cast<T>(spectrum.g[j + 1]);
     m.omega[j] = w;
     m.h[j] = g / root_m1;
     m.h_omega[j] = g / root_m1 / w;
-    m.kick[j] = 2 * root_m1 * g;
   }
   m.omega_max = count > 0 ? static_cast<T>(spectrum.omega.back()) : T(0);
 }
@@ -88,7 +86,7 @@ constexpr bool double_double_head = false;
 template <class Real>
 ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, double velocity,
                              std::size_t extended_modes, bool fast_path)
-    : omega_(spectrum.omega), fast_(fast_path) {
+    : omega_(&spectrum.omega), fast_(fast_path) {
   const std::size_t internal = spectrum.size() - 1;
   // In long double everything already is wide: no separate head.
   if (extended_modes == automatic_extended_modes)
@@ -349,10 +347,11 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
       jet(tau, true);
       delta = 0;
     }
-    const KickSums<Real> tail = rotate_and_kick(modes_, amp_, phases_, delta, speed, head_, n);
+    const KickSums<Real> tail = rotate_and_kick(modes_, amp_, phases_, delta,
+                                                2 * static_cast<Real>(first_mass_) * speed, head_, n);
     const KickSums<Wide> head =
         rotate_and_kick(head_modes_, head_amp_, head_phases_, static_cast<Wide>(delta),
-                        static_cast<Wide>(speed), 0, head_);
+                        2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
     head_dd_valid_ = false;
     mirror_head();
     ++passes_;

@@ -22,7 +22,6 @@ ModeArrays<double> mode_arrays(const std::vector<double>& omega, const std::vect
     m.omega.push_back(omega[j]);
     m.h.push_back(g[j] / root_m1);
     m.h_omega.push_back(g[j] / root_m1 / omega[j]);
-    m.kick.push_back(0.0);
   }
   m.omega_max = m.omega.empty() ? 0.0 : m.omega.back();
   return m;

@@ -10,6 +10,7 @@
 // (mass weighted: factors sqrt(m_1) as in modal_state.hpp). The first root is found by
 // first_return.hpp, which cannot step over a root; the run ends when a bound proves that no
 // further impact is possible. eta = K_a / K_b = V_after^2 / v_c^2 (Eq. 1).
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -102,6 +103,12 @@ HardWallResult run_hard_wall(const Chain& chain, const Spectrum& spectrum,
   ModalState<Real> state(chain, spectrum, opt.velocity, opt.extended_modes, opt.fast_path);
   const double energy_start = state.total_energy();
   HardWallResult result;
+  // Room for a typical run (f ~ 0.87 n impacts on a homogeneous chain): growing by doubling
+  // would touch twice the pages, and a fresh page costs ~10 us on the test machine's VM. Pages
+  // reserved but never written are never touched.
+  const std::size_t expected = std::min<std::size_t>(opt.max_impacts, chain.size() + 64);
+  result.impact_times.reserve(expected);
+  result.impact_speeds.reserve(expected);
   observer.on_start(state);
 
   long double time = 0;  // t_p, accumulated in extended precision (only records use it)

@@ -57,8 +57,9 @@ class ModalState {
   Flight<Real> impact(Real tau, Real speed);
 
   std::size_t passes() const noexcept { return passes_; }  // passes over all modes so far
-  std::size_t size() const noexcept { return omega_.size(); }
-  const std::vector<double>& omega() const noexcept { return omega_; }  // omega_j, j = 0 is c.m.
+  std::size_t size() const noexcept { return omega_->size(); }
+  // omega_j, j = 0 is c.m.: the spectrum's own (it must outlive the state, as in run_hard_wall).
+  const std::vector<double>& omega() const noexcept { return *omega_; }
   double cm_position() const noexcept { return static_cast<double>(cm_position_); }  // Y (a)
   double cm_velocity() const noexcept { return static_cast<double>(cm_velocity_); }  // V (a/t0)
   double total_mass() const noexcept { return static_cast<double>(total_mass_); }
@@ -98,7 +99,7 @@ class ModalState {
     std::array<Real, model_order + 1> fast{};  // coeff rounded to Real (search steps)
   };
 
-  std::vector<double> omega_;
+  const std::vector<double>* omega_;
   ModeArrays<Real> modes_;  // every internal mode: fast passes, and the tail
   Amplitudes<Real> amp_;    // every internal amplitude; the head entries mirror head_amp_
   Phases<Real> phases_;     // tail phases from the last accurate pass; tau = NaN when stale

@@ -61,7 +61,6 @@ struct ModeArrays {           // constants of the internal modes j >= 2 (index 0
   aligned_vector<Real> omega;    // omega_j
   aligned_vector<Real> h;        // g_j / sqrt(m_1)
   aligned_vector<Real> h_omega;  // h_j / omega_j
-  aligned_vector<Real> kick;     // 2 sqrt(m_1) g_j
   Real omega_max = 0;
 
   std::size_t size() const noexcept { return omega.size(); }
@@ -201,16 +200,16 @@ ModeSums<Real> mode_sums_accurate(const ModeArrays<Real>& modes, const Amplitude
   return jet_sums<true>(modes, c, tau, &phases, begin, end);
 }
 
-// The impulse: C_j <- C_j e^{-i omega_j (phases.tau + delta)} + i speed kick_j over [begin, end),
-// with the sums and bounds of the result; no transcendental function.
+// The impulse: C_j <- C_j e^{-i omega_j (phases.tau + delta)} + i kick_per_h h_j over [begin, end)
+// (kick_per_h = 2 m_1 v: the impulse 2 sqrt(m_1) g_j v is 2 m_1 v h_j), with the sums and bounds
+// of the result; no transcendental function.
 template <class Real>
 KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& c,
-                               const Phases<Real>& phases, Real delta, Real speed,
+                               const Phases<Real>& phases, Real delta, Real kick_per_h,
                                std::size_t begin, std::size_t end) {
   const Real* const w_ = modes.omega.data();
   const Real* const h_ = modes.h.data();
   const Real* const hw_ = modes.h_omega.data();
-  const Real* const kick_ = modes.kick.data();
   const Real* const pc_ = phases.cos.data();
   const Real* const ps_ = phases.sin.data();
   Real* const cr_ = c.re.data();
@@ -219,7 +218,6 @@ KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& 
     const Real* __restrict w = w_;
     const Real* __restrict h = h_;
     const Real* __restrict hw = hw_;
-    const Real* __restrict kick = kick_;
     const Real* __restrict pc = pc_;
     const Real* __restrict ps = ps_;
     Real* __restrict cr = cr_;
@@ -232,7 +230,7 @@ KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& 
       const Real cs = pc[j] * dc - ps[j] * ds;
       const Real sn = ps[j] * dc + pc[j] * ds;
       const Real re = cr[j] * cs + ci[j] * sn;
-      const Real im = ci[j] * cs - cr[j] * sn + speed * kick[j];
+      const Real im = ci[j] * cs - cr[j] * sn + kick_per_h * h[j];
       cr[j] = re;
       ci[j] = im;
       const Real how = h[j] * w[j];
