@@ -156,7 +156,23 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
   } else if (c2 != 0) {
     crit[ncrit++] = -c1 / c2;
   }
-  const Real guess = cubic_root_guess(c0, c1, c2, c3);
+  // The guess. Moving in (c1 < 0) with the linear root x = c0 / |c1| where the curvature terms
+  // change f by little (theta below), two Halley steps from x (each cubes the relative error,
+  // ~theta^2 / 2 at x: 0.05 -> ~1e-9 -> ~1e-27) are closer than the closed form, whose last
+  // step u - p / (3u) + shift cancels when the root is small against the cubic's own scale,
+  // and cost a third of it (cbrt, sqrt and five divisions). Most steps of a search approach a
+  // return this way: 2 of 3 at n = 1000.
+  Real guess;
+  const Real x_lin = c1 < 0 ? c0 / -c1 : Real(0);
+  if (c1 < 0 && (std::abs(c2) + c3 * x_lin) * x_lin < Real(0.05) * -c1) {
+    guess = x_lin;
+    for (int step = 0; step < 2; ++step) {
+      const Real fx = f(guess), d1 = c1 + guess * (c2 - c3 * guess / 2), d2 = c2 - c3 * guess;
+      guess -= 2 * fx * d1 / (2 * d1 * d1 - fx * d2);
+    }
+  } else {
+    guess = cubic_root_guess(c0, c1, c2, c3);
+  }
   Real lo = 0;
   for (int k = 0; k <= ncrit; ++k) {
     Real hi;
