@@ -5,7 +5,8 @@ Runs build/restitution as a child process per case and reports, for the homogene
 wall time (best of --repeat runs, whole process: spectrum + dynamics + start-up), the engine's own
 dynamics time, ns per (impact x mode), passes over the modes per impact, and peak resident memory
 of the child (its own VmHWM, reported in its JSON); then the peers (bench/peer_scipy.py,
-bench/peer_lammps.py, our own Euler-Cromer) on the same chain, and the general spectrum solver
+bench/peer_lammps.py, our own Euler-Cromer) on the same chain, against both a fresh CLI process's
+eta and the per-eta time of 20 in one process (build/python's module), and the general spectrum solver
 against the closed form. Run with Debian's /usr/bin/python3 (the scipy peer needs numpy, scipy).
 """
 import argparse
@@ -64,6 +65,28 @@ def threads_identical(exe, n):
           f"vs {two['timing']['dynamics_s']:.3f} s")
 
 
+def warm_etas(exe, n, count=20):
+    """Per-eta time in one process (a sweep, a notebook): `count` etas of the same chain through
+    the Python module built beside the CLI, spectrum included, best and median. The CLI row is a
+    fresh process's first eta, which on this VM also pays ~1 ms of first touches (page faults
+    cost ~10 us each here, code included)."""
+    module_dir = os.path.join(os.path.dirname(os.path.abspath(exe)), "python")
+    if module_dir not in sys.path:
+        sys.path.insert(0, module_dir)
+    try:
+        import restitution as rs
+    except ImportError as e:
+        return None, str(e)
+    chain = rs.homogeneous(n)
+    times, eta = [], None
+    for _ in range(count):
+        start = time.perf_counter()
+        eta = rs.hard_wall(chain).eta
+        times.append(time.perf_counter() - start)
+    times.sort()
+    return (times[0], times[len(times) // 2], eta), None
+
+
 def peer(script, args):
     out = subprocess.run([sys.executable, script, *args], capture_output=True, text=True)
     if out.returncode != 0:
@@ -86,6 +109,12 @@ def peers(exe, n, lammps_n):
         rows.append((f"normal modes, {threads} thread(s)",
                      nm["timing"]["spectrum_s"] + nm["timing"]["dynamics_s"], nm["eta"]))
     nm_s = rows[0][1]
+    warm, why = warm_etas(exe, n)
+    if warm:
+        rows.append(("normal modes, warm (best of 20)", warm[0], warm[2]))
+        rows.append(("normal modes, warm (median of 20)", warm[1], warm[2]))
+    else:
+        print(f"  (warm normal-mode timing skipped: {why})")
     ec = run_case(exe, ["--threads", "1", "md", *chain, "--integrator", "euler-cromer"])
     rows.append(("Euler-Cromer dt = 0.001 (ours)", ec["timing"]["md_s"], ec["eta"]))
     t_end = f"{ext['contact_time'] + 10:.6f}"
@@ -94,12 +123,14 @@ def peers(exe, n, lammps_n):
         rows.append(("scipy solve_ivp DOP853 rtol 1e-10", sp["seconds"], sp["eta"]))
     else:
         print(f"  (scipy peer skipped: {why})")
-    print(f"  {'method':<36} {'seconds':>10} {'x normal modes':>15} {'eta':>19} {'eta error':>10}")
+    print(f"  {'method':<36} {'seconds':>10} {'x normal modes':>15} {'x warm':>7} {'eta':>19} "
+          f"{'eta error':>10}")
     for name, sec, eta in rows:
-        print(f"  {name:<36} {sec:>10.4f} {ratio(sec, nm_s):>15.0f} {eta:>19.15f} "
+        warm_ratio = f"{ratio(sec, warm[0]):>7.0f}" if warm else f"{'':>7}"
+        print(f"  {name:<36} {sec:>10.4f} {ratio(sec, nm_s):>15.0f} {warm_ratio} {eta:>19.15f} "
               f"{abs(eta - truth):>10.1e}")
-    print("  (x normal modes: against the single-thread normal-mode time; targets >= 300 for "
-          "Euler-Cromer, >= 1000 for scipy)")
+    print("  (x normal modes: against the single-thread CLI run, a fresh process's first eta; "
+          "x warm: against the best warm eta; targets >= 300 for Euler-Cromer, >= 1000 for scipy)")
 
     if not shutil.which("lmp"):
         print("\n(LAMMPS peer skipped: no `lmp` on PATH; Debian package lammps)")
