@@ -125,11 +125,11 @@ Real cubic_root_guess(Real c0, Real c1, Real c2, Real c3) {
     const Real arg = std::clamp(3 * q / (2 * p) / r, Real(-1), Real(1));
     // The three roots 2 r cos(phi - 2 pi k / 3) + shift, from cos and sin of phi alone:
     // cos(phi -+ 2 pi / 3) = -cos(phi) / 2 +- (sqrt(3) / 2) sin(phi) (two cos calls fewer).
-    const Real phi = std::acos(arg) / 3, c = std::cos(phi), s = std::sin(phi);
+    const Real phi = std::acos(arg) / 3, cos_phi = std::cos(phi), sin_phi = std::sin(phi);
     const Real half_root3 = Real(0.86602540378443864676L);
-    take(2 * r * c + shift);
-    take(2 * r * (-c / 2 + half_root3 * s) + shift);
-    take(2 * r * (-c / 2 - half_root3 * s) + shift);
+    take(2 * r * cos_phi + shift);
+    take(2 * r * (-cos_phi / 2 + half_root3 * sin_phi) + shift);
+    take(2 * r * (-cos_phi / 2 - half_root3 * sin_phi) + shift);
   } else {
     take(shift);  // p = q = 0: a triple root
   }

@@ -815,8 +815,10 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
     // locals of `terms`: captured by reference, gcc reloaded them through the closure at every
     // iteration.
     KickTerms<Real> a;
-    // kick, with_0: std::bool_constant<apply_kick>, std::bool_constant<model_0>
-    const auto terms = [=, &a](auto kick, auto with_0) {
+    // kick, with_0: std::bool_constant<apply_kick>, std::bool_constant<model_0>. Inlined into
+    // the block's body: called, it left its sums in memory as scalars for the caller to reload
+    // as vectors (a store-forwarding stall: ~4 % of a run at n = 1000 in the caller).
+    const auto terms = [=, &a](auto kick, auto with_0) __attribute__((always_inline)) {
       constexpr bool do_kick = decltype(kick)::value, do_0 = decltype(with_0)::value;
       const Real* __restrict w = w_;
       const Real* __restrict hw = hw_;
