@@ -143,6 +143,7 @@ template <class Real>
 Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
   const Real inf = std::numeric_limits<Real>::infinity();
   auto f = [&](Real d) { return c0 + d * (c1 + d * (c2 / 2 - c3 * d / 6)); };
+  auto df = [&](Real d) { return c1 + d * (c2 - c3 * d / 2); };
   // Critical points: roots of c1 + c2 d - c3 d^2 / 2. Between them f is monotone.
   Real crit[2];
   int ncrit = 0;
@@ -167,7 +168,7 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
   if (c1 < 0 && (std::abs(c2) + c3 * x_lin) * x_lin < Real(0.05) * -c1) {
     guess = x_lin;
     for (int step = 0; step < 2; ++step) {
-      const Real fx = f(guess), d1 = c1 + guess * (c2 - c3 * guess / 2), d2 = c2 - c3 * guess;
+      const Real fx = f(guess), d1 = df(guess), d2 = c2 - c3 * guess;
       guess -= 2 * fx * d1 / (2 * d1 * d1 - fx * d2);
     }
   } else {
@@ -202,7 +203,6 @@ Real first_positive_root(Real c0, Real c1, Real c2, Real c3) {
     // (any lo is a safe step): Newton from the better end, bisection when it leaves the bracket
     // or creeps; done when the bracket, or a Newton step from lo (which lands at the root to
     // second order), is below 1e-12 of the step.
-    auto df = [&](Real d) { return c1 + d * (c2 - c3 * d / 2); };
     Real flo = f(lo), fhi = f(hi);
     const auto narrow = [&](Real x, Real fx) {  // x inside the bracket replaces one of its ends
       if (fx > 0) {
