@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "restitution/accurate_trig.hpp"
 #include "restitution/errors.hpp"
 #include "sturm_laguerre.hpp"
 
@@ -194,11 +195,38 @@ Spectrum closed_form_spectrum(const Chain& chain) {
   s.g.resize(n);
   s.omega[0] = 0.0;
   s.g[0] = 1.0 / std::sqrt(dn);
+  const double weight = std::sqrt(2.0 / dn);
+#if defined(__FMA__)
+  // omega_q = scale sin x_q, g_q = sqrt(2/n) cos x_q, x_q = (pi/2)(q/n), without libm: q/n as a
+  // double-double (its remainder q - t n is exact by FMA), times pi/2 as a double-double, then
+  // cos_sin_dd (~1e-21), and one rounding of each product. So omega_q and g_q are correctly
+  // rounded up to the roundings of scale and sqrt(2/n): measured <= 1.02 and 1.24 ulp at
+  // n = 10^5 (tests/test_spectrum.cpp). The earlier libm version took cos of the rounded angle,
+  // which near the top of the band (cos x_q -> 0) put g_q off by up to 612 ulp at n = 1000 and
+  // 74000 ulp (8e-12) at n = 10^5. In SIMD lanes, and no first call into libm (whose pages
+  // cost ~11 us each at first touch on the test VM).
+  constexpr DD<double> half_pi{0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54};
+  double* const omega = s.omega.data();
+  double* const g = s.g.data();
+#pragma omp simd
+  for (std::size_t q = 1; q < n; ++q) {
+    const double qd = static_cast<double>(q);
+    const double t = qd / dn;
+    const DD<double> x = half_pi * DD<double>{t, -fms(t, dn, qd) / dn};
+    double ch, cl, sh, sl;
+    cos_sin_dd(x, ch, cl, sh, sl);
+    omega[q] = std::fma(scale, sh, scale * sl);
+    g[q] = std::fma(weight, ch, weight * cl);
+  }
+#else
+  // cos x_q as sin(pi/2 - x_q), the complementary angle formed exactly from n - q.
   for (std::size_t q = 1; q < n; ++q) {
     const double angle = std::numbers::pi * static_cast<double>(q) / (2.0 * dn);
+    const double complement = std::numbers::pi * static_cast<double>(n - q) / (2.0 * dn);
     s.omega[q] = scale * std::sin(angle);
-    s.g[q] = std::sqrt(2.0 / dn) * std::cos(angle);
+    s.g[q] = weight * std::sin(complement);
   }
+#endif
   return s;
 }
 

@@ -54,13 +54,16 @@ TEST(FastPath, MissesNoImpactOnStiffCushions) {
 }
 
 // Held back: eta of homogeneous(10^4) from the whole mapping in long double (`restitution hard
-// --n 10000 --precision extended`, 83 s here; 0.9986125376601694 at velocity 1.5). Rescaling the
-// approach speed changes every rounding but not eta: measured errors of the fast path -5.4e-14
-// (velocity 1), 7.1e-14 (0.7), 1.0e-13 (1.5); with the x87 anchor series and head -1.4e-13,
-// 2.3e-14, 1.2e-14. With anchors rotated into place by a series (an earlier version) the
-// errors were -3.1e-13 and -1.2e-13 at 1 and 1.5: one-signed, coherent.
+// --n 10000 --precision extended`, 95 s here; 0.998612537660373 at velocity 1.5), on the
+// correctly rounded closed-form spectrum. Rescaling the approach speed changes every rounding but
+// not eta: measured errors of the fast path 1.0e-13 (velocity 1), 8.0e-14 (0.7), 7.7e-14 (1.5).
+// The earlier libm spectrum, whose g_j were off by up to ~10^3 ulp near the top of the band,
+// moved this eta by -1.9e-13 (held back then: 0.9986125376601792; fast path -5.4e-14, 7.1e-14,
+// 1.0e-13 from it). With the x87 anchor series and head -1.4e-13, 2.3e-14, 1.2e-14 (old
+// spectrum). With anchors rotated into place by a series (an earlier version) the errors were
+// -3.1e-13 and -1.2e-13 at 1 and 1.5: one-signed, coherent.
 TEST(FastPath, MatchesTheLongDoubleEtaAtTenThousand) {
-  const double held_back = 0.9986125376601792;
+  const double held_back = 0.9986125376603687;
   const Chain c = homogeneous(10000);
   const Spectrum s = spectrum(c);
   for (const double v : {1.0, 0.7, 1.5}) {

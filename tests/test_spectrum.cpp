@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "restitution/errors.hpp"
+#include "restitution/mode_sums.hpp"
 #include "restitution/spectrum.hpp"
 #include "support.hpp"
 
@@ -22,6 +23,37 @@ TEST(Spectrum, ClosedFormTwoParticles) {
   EXPECT_TRUE(near_relative(s.omega[1], std::sqrt(6.0), 1e-15));  // omega = sqrt(2k)
   EXPECT_TRUE(near_relative(s.g[0], std::sqrt(0.5), 1e-15));
   EXPECT_TRUE(near_relative(s.g[1], std::sqrt(0.5), 1e-15));
+}
+
+// The closed form in double-double (spectrum.cpp): omega_j and g_j within ~1 ulp of the values
+// in long double, where sin and cos of (pi/2)(q/n) are accurate to ~1e-19 (g_j as the sine of
+// the complementary angle: the cosine near pi/2 would lose digits). The old libm formula, which
+// rounded the angle first, was off by up to 612 ulp in g_j at n = 1000 and 74000 ulp (8e-12) at
+// n = 10^5, at the top of the band where g_j is small.
+TEST(Spectrum, ClosedFormIsCorrectlyRoundedToAnUlp) {
+  if (!anchor_phases_double_double()) GTEST_SKIP() << "library built without FMA: libm formula";
+  for (const std::size_t n : {3, 1000, 1001, 4096}) {
+    for (const double k : {1.0, 2.5}) {
+      const Spectrum s = closed_form_spectrum(homogeneous(n, k));
+      double worst_omega = 0, worst_g = 0;
+      for (std::size_t q = 1; q < n; ++q) {
+        const long double quarter = std::numbers::pi_v<long double> / 2;
+        const long double w = 2 * std::sqrt(static_cast<long double>(k)) *
+                              std::sin(quarter * (static_cast<long double>(q) / n));
+        const long double g = std::sqrt(2.0L / n) *
+                              std::sin(quarter * (static_cast<long double>(n - q) / n));
+        const auto ulps = [](double x, long double ref) {
+          const double r = static_cast<double>(ref);
+          return static_cast<double>(std::abs(x - ref) / (std::nextafter(r, 2 * r) - r));
+        };
+        worst_omega = std::max(worst_omega, ulps(s.omega[q], w));
+        worst_g = std::max(worst_g, ulps(s.g[q], g));
+      }
+      // omega: sin correctly rounded, times the rounded 2 sqrt(k); g: sqrt(2/n) rounds twice.
+      EXPECT_LT(worst_omega, k == 1.0 ? 0.51 : 1.1) << n << " " << k;
+      EXPECT_LT(worst_g, 1.5) << n << " " << k;
+    }
+  }
 }
 
 TEST(Spectrum, ClosedFormRejectsInhomogeneousChains) {
