@@ -17,13 +17,11 @@ template <class T>
 void init_modes(ModeArrays<T>& m, const Spectrum& spectrum, std::size_t count, double first_mass) {
   const T root_m1 = std::sqrt(static_cast<T>(first_mass));
   m.omega.resize(count);
-  m.h.resize(count);
   m.h_omega.resize(count);
   for (std::size_t j = 0; j < count; ++j) {
     const T w = static_cast<T>(spectrum.omega[j + 1]);
     const T g = static_cast<T>(spectrum.g[j + 1]);
     m.omega[j] = w;
-    m.h[j] = g / root_m1;
     m.h_omega[j] = g / root_m1 / w;
   }
   m.omega_max = count > 0 ? static_cast<T>(spectrum.omega.back()) : T(0);

@@ -20,7 +20,6 @@ ModeArrays<double> mode_arrays(const std::vector<double>& omega, const std::vect
   const double root_m1 = std::sqrt(first_mass);
   for (std::size_t j = first; j < omega.size(); ++j) {
     m.omega.push_back(omega[j]);
-    m.h.push_back(g[j] / root_m1);
     m.h_omega.push_back(g[j] / root_m1 / omega[j]);
   }
   m.omega_max = m.omega.empty() ? 0.0 : m.omega.back();

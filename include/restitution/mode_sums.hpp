@@ -61,8 +61,10 @@ inline constexpr std::size_t parallel_blocks = 48;
 template <class Real>
 struct ModeArrays {           // constants of the internal modes j >= 2 (index 0 is mode 2)
   aligned_vector<Real> omega;    // omega_j
-  aligned_vector<Real> h;        // g_j / sqrt(m_1)
-  aligned_vector<Real> h_omega;  // h_j / omega_j
+  // h_j / omega_j, h_j = g_j / sqrt(m_1). Every pass forms h_j as h_omega_j omega_j (one array,
+  // 8 bytes a mode, less to stream and to fault in; within 1.5 ulp of g_j / sqrt(m_1), and the
+  // same h_j in the impulse and in the sums, so the mapping stays consistent).
+  aligned_vector<Real> h_omega;
   Real omega_max = 0;
 
   std::size_t size() const noexcept { return omega.size(); }
@@ -179,7 +181,6 @@ ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c
                         Phases<Real>* phases, std::size_t begin, std::size_t end) {
   const bool small = tau >= 0 && modes.omega_max * tau < Real(0x1p24);
   const Real* const w_ = modes.omega.data();
-  const Real* const h_ = modes.h.data();
   const Real* const hw_ = modes.h_omega.data();
   const Real* const cr_ = c.re.data();
   const Real* const ci_ = c.im.data();
@@ -188,7 +189,6 @@ ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c
   const auto body = [=](std::size_t first, std::size_t last) {
     // Local restrict copies: through the closure gcc would reload every pointer after a store.
     const Real* __restrict w = w_;
-    const Real* __restrict h = h_;
     const Real* __restrict hw = hw_;
     const Real* __restrict cr = cr_;
     const Real* __restrict ci = ci_;
@@ -207,9 +207,9 @@ ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c
         cs = std::cos(w[j] * tau);
       }
       const Real re = cr[j] * cs + ci[j] * sn, im = ci[j] * cs - cr[j] * sn;
-      const Real how = h[j] * w[j];
+      const Real h = hw[j] * w[j], how = h * w[j];
       s0 += hw[j] * re;
-      s1 += h[j] * im;
+      s1 += h * im;
       s2 -= how * re;
       s3 -= how * w[j] * im;
     }
@@ -245,7 +245,6 @@ KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& 
                                const Phases<Real>& phases, Real delta, Real kick_per_h,
                                std::size_t begin, std::size_t end) {
   const Real* const w_ = modes.omega.data();
-  const Real* const h_ = modes.h.data();
   const Real* const hw_ = modes.h_omega.data();
   const Real* const pc_ = phases.cos.data();
   const Real* const ps_ = phases.sin.data();
@@ -253,7 +252,6 @@ KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   Real* const ci_ = c.im.data();
   const auto body = [=](std::size_t first, std::size_t last) {
     const Real* __restrict w = w_;
-    const Real* __restrict h = h_;
     const Real* __restrict hw = hw_;
     const Real* __restrict pc = pc_;
     const Real* __restrict ps = ps_;
@@ -266,19 +264,19 @@ KickSums<Real> rotate_and_kick(const ModeArrays<Real>& modes, Amplitudes<Real>& 
       small_angle(w[j] * delta, dc, ds);
       const Real cs = pc[j] * dc - ps[j] * ds;
       const Real sn = ps[j] * dc + pc[j] * ds;
+      const Real h = hw[j] * w[j], how = h * w[j];
       const Real re = cr[j] * cs + ci[j] * sn;
-      const Real im = ci[j] * cs - cr[j] * sn + kick_per_h * h[j];
+      const Real im = ci[j] * cs - cr[j] * sn + kick_per_h * h;
       cr[j] = re;
       ci[j] = im;
-      const Real how = h[j] * w[j];
       const Real mag2 = re * re + im * im;
       const Real mag = std::sqrt(mag2);
       s0 += hw[j] * re;
-      s1 += h[j] * im;
+      s1 += h * im;
       s2 -= how * re;
       s3 -= how * w[j] * im;
       b0 += hw[j] * mag;
-      b1 += h[j] * mag;
+      b1 += h * mag;
       b2 += how * mag;
       b3 += how * w[j] * mag;
       e += mag2 / 2;
