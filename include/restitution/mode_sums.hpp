@@ -443,6 +443,29 @@ template <class V>
 inline double lane_sum(V v) {  // pairwise, fixed order
   return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
 }
+// The lane sums of 8 vectors at once: lane i of the result is v[i]'s, added in the fixed order
+// ((x0 + x4) + (x2 + x6)) + ((x1 + x5) + (x3 + x7)), by three levels of two shuffles and one
+// add (21 instructions for all 8; lane_sum takes ~14 for one). The fused pass ends each block
+// of 256 modes with 23 sums: one at a time they were ~10 % of its instructions.
+template <class V>  // (the result by reference: a 64-byte vector returned by value would change
+                    // the ABI of translation units built without AVX-512 that include this)
+[[gnu::always_inline]] inline void lane_sums8(const std::array<V, 8>& v, V& sums) {
+  using Index = long long __attribute__((vector_size(64)));
+  std::array<V, 4> s;
+  for (int i = 0; i < 4; ++i) {  // halves: [a0+a4 .. a3+a7, b0+b4 .. b3+b7]
+    const V a = v[2 * i], b = v[2 * i + 1];
+    s[i] = __builtin_shuffle(a, b, Index{0, 1, 2, 3, 8, 9, 10, 11}) +
+           __builtin_shuffle(a, b, Index{4, 5, 6, 7, 12, 13, 14, 15});
+  }
+  std::array<V, 2> t;
+  for (int i = 0; i < 2; ++i) {  // quarters: pairs of lanes, four vectors' worth
+    const V a = s[2 * i], b = s[2 * i + 1];
+    t[i] = __builtin_shuffle(a, b, Index{0, 1, 4, 5, 8, 9, 12, 13}) +
+           __builtin_shuffle(a, b, Index{2, 3, 6, 7, 10, 11, 14, 15});
+  }
+  sums = __builtin_shuffle(t[0], t[1], Index{0, 2, 4, 6, 8, 10, 12, 14}) +
+         __builtin_shuffle(t[0], t[1], Index{1, 3, 5, 7, 9, 11, 13, 15});
+}
 template <class T>
 inline T abs_of(T x) {
   // For vectors, clear the sign bits: one `and` (a compare and blend cost three instructions).
@@ -721,11 +744,12 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
             store8(ci + j, im);
           }
         }
-        a = {lane_sum(v.s0), lane_sum(v.s1), lane_sum(v.s2), lane_sum(v.s3), lane_sum(v.b0),
-             lane_sum(v.b1), lane_sum(v.b2), lane_sum(v.b3), lane_sum(v.top), lane_sum(v.a4),
-             lane_sum(v.a5), lane_sum(v.a6), lane_sum(v.a7), lane_sum(v.a8), lane_sum(v.m0),
-             lane_sum(v.m1), lane_sum(v.m2), lane_sum(v.m3), lane_sum(v.m4), lane_sum(v.m5),
-             lane_sum(v.m6), lane_sum(v.m7), lane_sum(v.m8)};
+        Vec8 g0, g1, g2;
+        lane_sums8<Vec8>({v.s0, v.s1, v.s2, v.s3, v.b0, v.b1, v.b2, v.b3}, g0);
+        lane_sums8<Vec8>({v.top, v.a4, v.a5, v.a6, v.a7, v.a8, v.m0, v.m1}, g1);
+        lane_sums8<Vec8>({v.m2, v.m3, v.m4, v.m5, v.m6, v.m7, v.m8, Vec8{}}, g2);
+        a = {g0[0], g0[1], g0[2], g0[3], g0[4], g0[5], g0[6], g0[7], g1[0], g1[1], g1[2], g1[3],
+             g1[4], g1[5], g1[6], g1[7], g2[0], g2[1], g2[2], g2[3], g2[4], g2[5], g2[6]};
       }
       for (; j < last; ++j) {  // the rest of the block (all of it in long double)
         kick_step<do_kick, do_0, Real>(w[j], hw[j] * w[j], hw[j], bc[j], bs[j],
