@@ -744,6 +744,38 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
             store8(ci + j, im);
           }
         }
+        if (j < last) {
+          // The block's last (< 8) modes as one vector padded with zero modes (omega = h = 0,
+          // C = 0 and a zero anchor: every term and the impulse are exactly 0). In the scalar
+          // loop below, the 7 left over at n = 1000 cost ~2.5 % of a run.
+          const std::size_t m = last - j;
+          alignas(64) double wt[vec_lanes]{}, hwt[vec_lanes]{}, bct[vec_lanes]{},
+              bst[vec_lanes]{}, crt[vec_lanes]{}, cit[vec_lanes]{};
+          alignas(32) Low clt[vec_lanes]{}, slt[vec_lanes]{};
+          for (std::size_t k = 0; k < m; ++k) {
+            wt[k] = w[j + k];
+            hwt[k] = hw[j + k];
+            bct[k] = bc[j + k];
+            bst[k] = bs[j + k];
+            clt[k] = bcl[j + k];
+            slt[k] = bsl[j + k];
+            crt[k] = cr[j + k];
+            cit[k] = ci[j + k];
+          }
+          Vec8 re = load8(crt), im = load8(cit);
+          const Vec8 wv = load8(wt), hwv = load8(hwt);
+          kick_step<do_kick, do_0, double>(wv, hwv * wv, hwv, load8(bct), load8(bst), load8(clt),
+                                           load8(slt), re, im, delta, kick_per_h, v);
+          if constexpr (do_kick) {
+            store8(crt, re);
+            store8(cit, im);
+            for (std::size_t k = 0; k < m; ++k) {
+              cr[j + k] = crt[k];
+              ci[j + k] = cit[k];
+            }
+          }
+          j = last;
+        }
         Vec8 g0, g1, g2;
         lane_sums8<Vec8>({v.s0, v.s1, v.s2, v.s3, v.b0, v.b1, v.b2, v.b3}, g0);
         lane_sums8<Vec8>({v.top, v.a4, v.a5, v.a6, v.a7, v.a8, v.m0, v.m1}, g1);
@@ -751,7 +783,7 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
         a = {g0[0], g0[1], g0[2], g0[3], g0[4], g0[5], g0[6], g0[7], g1[0], g1[1], g1[2], g1[3],
              g1[4], g1[5], g1[6], g1[7], g2[0], g2[1], g2[2], g2[3], g2[4], g2[5], g2[6]};
       }
-      for (; j < last; ++j) {  // the rest of the block (all of it in long double)
+      for (; j < last; ++j) {  // (long double: the whole block)
         kick_step<do_kick, do_0, Real>(w[j], hw[j] * w[j], hw[j], bc[j], bs[j],
                                  static_cast<Real>(bcl[j]), static_cast<Real>(bsl[j]), cr[j], ci[j],
                                  delta, kick_per_h, a);
