@@ -162,8 +162,11 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
   out.err2 = static_cast<Real>(top_bound_ * rk * inverse_factorial[K - 1]);
   out.err1 = static_cast<Real>(top_bound_ * rk * r * inverse_factorial[K]);
   out.err0 = static_cast<Real>(top_bound_ * rk * r * r * inverse_factorial[K + 1]);
-  // Rounding: the coefficients carry eps * B_k; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
-  const Wide growth = std::exp(static_cast<double>(modes_.omega_max * r));
+  // Rounding: the coefficients carry eps * B_k; sum_k B_k r^k / k! <= B_0 e^{omega_max r}, e^x
+  // bounded as in search_jet for x <= 1 (no libm call per impact).
+  const double x = static_cast<double>(modes_.omega_max * r);
+  const Wide growth =
+      x <= 1 ? 1 + x * (1 + x * (0.5 + x * (1.0 / 6 + x * (1.25 / 24)))) : std::exp(x);
   out.scale0 =
       static_cast<Real>(std::abs(cm_position_) + std::abs(cm_velocity_ * t) + bound_[0] * growth);
   out.scale1 = static_cast<Real>(std::abs(cm_velocity_) + bound_[1] * growth);

@@ -96,16 +96,22 @@ struct KickSums {
 // Largest |omega_j delta| for which rotate_and_kick's series is used (truncation < 3e-21).
 inline constexpr double kick_series_limit = 0.01;
 
-// Pairwise sum of per-block partial results, in a fixed order.
+// Pairwise sum of per-block partial results, in a fixed order: the first half's sum plus the
+// second half's, recursively, left in parts[0] (in place: returning each half's array by value
+// copied it at every level, ~2 % of a run at n = 1000).
 template <class T>
-T pairwise_sum(const T* parts, std::size_t count) {
-  if (count == 0) return T{};
-  if (count == 1) return parts[0];
+void pairwise_sum_in_place(T* parts, std::size_t count) {
+  if (count <= 1) return;
   const std::size_t half = count / 2;
-  T left = pairwise_sum(parts, half);
-  const T right = pairwise_sum(parts + half, count - half);
-  for (std::size_t k = 0; k < left.size(); ++k) left[k] += right[k];
-  return left;
+  pairwise_sum_in_place(parts, half);
+  pairwise_sum_in_place(parts + half, count - half);
+  for (std::size_t k = 0; k < parts[0].size(); ++k) parts[0][k] += parts[half][k];
+}
+template <class T>
+T pairwise_sum(T* parts, std::size_t count) {  // (overwrites the parts)
+  if (count == 0) return T{};
+  pairwise_sum_in_place(parts, count);
+  return parts[0];
 }
 
 inline std::size_t mode_blocks(std::size_t begin, std::size_t end) {
