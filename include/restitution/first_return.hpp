@@ -311,8 +311,12 @@ Return<Real> first_return(JetAt&& jet_at, const Jet<Real>& start, const ReturnBo
       return result;
     }
     tau += step;
-    jet = jet_at(tau, false);
-    accurate = false;
+    // Where the step lands within the wall's rounding band (moving in, and the bounds' spread
+    // beyond their constant part, 2 e1 d + e2 d^2 + third d^3 / 3, below e0), only an accurate jet
+    // can decide there: ask for it at once rather than for a fast one and then, at the same point,
+    // the accurate one (the same decision, one evaluation fewer per impact). Elsewhere a fast one.
+    accurate = jet.dy < 0 && (2 * e1 + (e2 + third * step / 3) * step) * step <= e0;
+    jet = jet_at(tau, accurate);
     ++result.passes;
   }
 }

@@ -32,7 +32,7 @@ struct HardWallOptions {
   // The lowest internal modes carried in long double with the c.m. (modal_state.hpp).
   std::size_t extended_modes = ModalState<double>::automatic_extended_modes;
   // Anchored phases and Taylor models: one pass per plateau impact (modal_state.hpp); false: the
-  // reference search, ~6 passes per impact. Both give the same eta to ~1e-13 for n = 10^3..10^5
+  // reference search, ~5 passes per impact. Both give the same eta to ~1e-13 for n = 10^3..10^5
   // (README, Accuracy).
   bool fast_path = true;
 };

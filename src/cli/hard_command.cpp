@@ -98,7 +98,7 @@ class HardCommand : public Command {
         ->check(CLI::IsMember({"double", "extended"}));
     app_->add_flag(
         "--reference", reference_,
-        "Use the reference search (about 6 passes over the modes per impact) instead of the "
+        "Use the reference search (about 5 passes over the modes per impact) instead of the "
         "fast path (anchored phases and Taylor models, about 1); same eta to ~1e-13 for "
         "n = 10^3..10^5 (README, Accuracy)");
     app_->add_option(
