@@ -41,6 +41,24 @@ constexpr std::size_t whole_vectors(std::size_t modes) {
   return (modes + vec_lanes - 1) / vec_lanes * vec_lanes;
 }
 
+// An upper bound of e^x for x >= 0 (a rounding scale's growth factor, ModalState::search_jet and
+// model_jet), without libm: the series to x^3 / 6 and 1.25 x^4 / 24, an upper bound for x <= 1,
+// on x / 2^k <= 1, squared k times: measured over 0 <= x <= 700 (steps of 0.001) never below
+// e^x, and above it by 0.02 % at x = 1, 0.14 % at 8, 1.6 % at 27, 18 % at 300.
+// libm's exp was the homogeneous run's only use of it, and its first call faults in three pages
+// of libm (~11-15 us each on the test VM).
+template <class T>
+inline T exp_upper(T x) {
+  int halvings = 0;
+  while (x > 1 && halvings < 64) {
+    x *= T(0.5);
+    ++halvings;
+  }
+  T e = 1 + x * (1 + x * (T(0.5) + x * (T(1) / 6 + x * (T(1.25) / 24))));
+  while (halvings-- > 0) e *= e;
+  return e;
+}
+
 constexpr long double factorial(int k) {
   long double f = 1;
   for (int i = 2; i <= k; ++i) f *= i;
@@ -162,11 +180,8 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
   out.err2 = static_cast<Real>(top_bound_ * rk * inverse_factorial[K - 1]);
   out.err1 = static_cast<Real>(top_bound_ * rk * r * inverse_factorial[K]);
   out.err0 = static_cast<Real>(top_bound_ * rk * r * r * inverse_factorial[K + 1]);
-  // Rounding: the coefficients carry eps * B_k; sum_k B_k r^k / k! <= B_0 e^{omega_max r}, e^x
-  // bounded as in search_jet for x <= 1 (no libm call per impact).
-  const double x = static_cast<double>(modes_.omega_max * r);
-  const Wide growth =
-      x <= 1 ? 1 + x * (1 + x * (0.5 + x * (1.0 / 6 + x * (1.25 / 24)))) : std::exp(x);
+  // Rounding: the coefficients carry eps * B_k; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
+  const Wide growth = exp_upper(static_cast<double>(modes_.omega_max * r));
   out.scale0 =
       static_cast<Real>(std::abs(cm_position_) + std::abs(cm_velocity_ * t) + bound_[0] * growth);
   out.scale1 = static_cast<Real>(std::abs(cm_velocity_) + bound_[1] * growth);
@@ -176,9 +191,9 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
 
 // A search step's jet from a model, in Real: Horner on the coefficients rounded to Real, its
 // rounding (at most 3K + 3 roundings of terms whose magnitudes sum to at most the scale below,
-// plus 2 |V| r for the c.m. part of y) added to the certified errors; e^x bounded by its series
-// to x^3 / 6 and 1.25 x^4 / 24 for x <= 1. In long double (x87) and with std::exp this took
-// ~60 ns of the ~180 ns of a search step at n = 1000.
+// plus 2 |V| r for the c.m. part of y) added to the certified errors; e^x bounded by exp_upper.
+// In long double (x87) and with std::exp this took ~60 ns of the ~180 ns of a search step at
+// n = 1000.
 template <class Real>
 bool ModalState<Real>::search_jet(const Model& m, Real d, Real t, Jet<Real>& out) const {
   constexpr int K = model_order;
@@ -195,10 +210,7 @@ bool ModalState<Real>::search_jet(const Model& m, Real d, Real t, Jet<Real>& out
   out.err1 = top * rk * r * static_cast<Real>(inverse_factorial[K]);
   out.err0 = top * rk * r * r * static_cast<Real>(inverse_factorial[K + 1]);
   // Rounding of the coefficients: eps * B_k each; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
-  const Real x = static_cast<Real>(modes_.omega_max) * r;
-  const Real growth =
-      x <= 1 ? 1 + x * (1 + x * (Real(0.5) + x * (Real(1) / 6 + x * (Real(1.25) / 24))))
-             : std::exp(x);
+  const Real growth = exp_upper(static_cast<Real>(modes_.omega_max) * r);
   const Real pos = static_cast<Real>(cm_position_), vel = static_cast<Real>(cm_velocity_);
   out.scale0 = std::abs(pos) + std::abs(vel * t) + static_cast<Real>(bound_[0]) * growth;
   out.scale1 = std::abs(vel) + static_cast<Real>(bound_[1]) * growth;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -116,6 +117,25 @@ TEST(FirstReturn, CubeRootMatchesCbrt) {
   EXPECT_EQ(cube_root(std::numeric_limits<double>::infinity()),
             std::numeric_limits<double>::infinity());
   EXPECT_TRUE(std::isnan(cube_root(std::numeric_limits<double>::quiet_NaN())));
+}
+
+TEST(FirstReturn, CosSinOfAThirdOfAnArccosMatchLibm) {
+  double worst = 0;
+  const auto check = [&](double a) {
+    double c, s;
+    cos_sin_third_acos(a, c, s);
+    const double phi = std::acos(a) / 3;
+    worst = std::max({worst, std::abs(c - std::cos(phi)), std::abs(s - std::sin(phi))});
+  };
+  for (int i = 0; i <= 200000; ++i) check(-1.0 + i * 1e-5);
+  for (double e = 1e-16; e < 1e-2; e *= 1.5) {  // near the ends, where sqrt(1 - a^2) is steep
+    check(-1.0 + e);
+    check(1.0 - e);
+  }
+  EXPECT_LT(worst, 1e-15);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", worst);
+  RecordProperty("worst", text);
 }
 
 TEST(FirstReturn, SinusoidReturnsAfterHalfPeriod) {

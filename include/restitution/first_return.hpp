@@ -88,6 +88,33 @@ inline Real cube_root(Real x) {
   return std::cbrt(x);
 }
 
+// cos and sin of phi = acos(a) / 3 for a in [-1, 1] (phi in [0, pi/3]) without libm: e^{i phi}
+// is the cube root of z = a + i sqrt(1 - a^2) nearest the real axis, found by Halley's iteration
+// w <- w (w^3 + 2 z) / (2 w^3 + z) (each step cubes the error) from cos phi ~ the parabola through
+// a = -1, 0, 1 (within 0.08; after one step 6e-4, two 2.3e-10): three steps, within 5.6e-16 of
+// libm's cos(acos(a) / 3) and sin (tests/test_first_return.cpp).
+// Why: the three-root guess is this function's only use of acos, cos and sin in a run, and their
+// first calls fault in five pages of libm (~11-15 us each on the test VM).
+template <class Real>
+inline void cos_sin_third_acos(Real a, Real& c, Real& s) {
+  const Real zr = a, zi = std::sqrt(std::max(Real(0), (1 - a) * (1 + a)));
+  Real wr = Real(0.86602540378443864676L) + a * (Real(0.25) - a * Real(0.11602540378443864676L));
+  Real wi = std::sqrt(std::max(Real(0), (1 - wr) * (1 + wr)));
+  for (int step = 0; step < 3; ++step) {
+    const Real w2r = wr * wr - wi * wi, w2i = 2 * wr * wi;
+    const Real w3r = w2r * wr - w2i * wi, w3i = w2r * wi + w2i * wr;
+    const Real nr = w3r + 2 * zr, ni = w3i + 2 * zi;  // w^3 + 2 z
+    const Real dr = 2 * w3r + zr, di = 2 * w3i + zi;  // 2 w^3 + z
+    const Real inv = 1 / (dr * dr + di * di);
+    const Real qr = (nr * dr + ni * di) * inv, qi = (ni * dr - nr * di) * inv;
+    const Real r = wr * qr - wi * qi;
+    wi = wr * qi + wi * qr;
+    wr = r;
+  }
+  c = wr;
+  s = wi;
+}
+
 // The smallest positive real root of c0 + c1 d + c2 d^2/2 - c3 d^3/6 in closed form (Cardano, or
 // the trigonometric form for three real roots), or NaN. Only a first guess for
 // first_positive_root, which checks it: near double roots or for tiny c3 it may be inaccurate.
@@ -125,7 +152,8 @@ Real cubic_root_guess(Real c0, Real c1, Real c2, Real c3) {
     const Real arg = std::clamp(3 * q / (2 * p) / r, Real(-1), Real(1));
     // The three roots 2 r cos(phi - 2 pi k / 3) + shift, from cos and sin of phi alone:
     // cos(phi -+ 2 pi / 3) = -cos(phi) / 2 +- (sqrt(3) / 2) sin(phi) (two cos calls fewer).
-    const Real phi = std::acos(arg) / 3, cos_phi = std::cos(phi), sin_phi = std::sin(phi);
+    Real cos_phi, sin_phi;  // of phi = acos(arg) / 3
+    cos_sin_third_acos(arg, cos_phi, sin_phi);
     const Real half_root3 = Real(0.86602540378443864676L);
     take(2 * r * cos_phi + shift);
     take(2 * r * (-cos_phi / 2 + half_root3 * sin_phi) + shift);

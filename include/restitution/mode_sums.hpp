@@ -51,6 +51,7 @@
 namespace restitution {
 
 inline constexpr std::size_t mode_block = 256;
+inline constexpr std::size_t vec_lanes = 8;  // doubles per SIMD vector in the explicit loops
 // Passes over at least this many blocks (12288 modes) run their blocks on OpenMP threads. Below,
 // the fork costs more than the second core gives: measured on the 2-core test machine (whose two
 // cores share much of one core's throughput: two single-threaded runs side by side each slow by
@@ -173,6 +174,12 @@ inline void accurate_phases(const Real* __restrict w, Real tau, Real* __restrict
     }
   }
 #endif
+  if constexpr (std::is_same_v<Real, long double>) {
+    if (small) {  // the x87 series (glibc's sinl and cosl reduce any argument beyond pi/4 slowly)
+      for (std::size_t j = first; j < last; ++j) cos_sin_long(w[j] * tau, pc[j], ps[j]);
+      return;
+    }
+  }
   for (std::size_t j = first; j < last; ++j) {
     ps[j] = std::sin(w[j] * tau);
     pc[j] = std::cos(w[j] * tau);
@@ -183,43 +190,69 @@ inline void accurate_phases(const Real* __restrict w, Real tau, Real* __restrict
 // first and stored for rotate_and_kick (the accurate pass, accurate_phases); without, sin and
 // cos are computed in the loop, which vectorises with libmvec (the fast pass).
 template <bool keep_phases, class Real>
+inline std::array<Real, 4> jet_terms(const Real* __restrict w, const Real* __restrict hw,
+                                     const Real* __restrict cr, const Real* __restrict ci,
+                                     const Real* __restrict pc, const Real* __restrict ps,
+                                     Real tau, std::size_t first, std::size_t last) {
+  Real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3)
+  for (std::size_t j = first; j < last; ++j) {
+    Real sn, cs;
+    if constexpr (keep_phases) {
+      cs = pc[j];
+      sn = ps[j];
+    } else {
+      sn = std::sin(w[j] * tau);
+      cs = std::cos(w[j] * tau);
+    }
+    const Real re = cr[j] * cs + ci[j] * sn, im = ci[j] * cs - cr[j] * sn;
+    const Real h = hw[j] * w[j], how = h * w[j];
+    s0 += hw[j] * re;
+    s1 += h * im;
+    s2 -= how * re;
+    s3 -= how * w[j] * im;
+  }
+  return {s0, s1, s2, s3};
+}
+
+template <bool keep_phases, class Real>
 ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c, Real tau,
                         Phases<Real>* phases, std::size_t begin, std::size_t end) {
   const bool small = tau >= 0 && modes.omega_max * tau < Real(0x1p24);
-  const Real* const w_ = modes.omega.data();
-  const Real* const hw_ = modes.h_omega.data();
-  const Real* const cr_ = c.re.data();
-  const Real* const ci_ = c.im.data();
-  Real* const pc_ = keep_phases ? phases->cos.data() : nullptr;
-  Real* const ps_ = keep_phases ? phases->sin.data() : nullptr;
+  const Real* const w = modes.omega.data();
+  const Real* const hw = modes.h_omega.data();
+  const Real* const cr = c.re.data();
+  const Real* const ci = c.im.data();
+  Real* const pc = keep_phases ? phases->cos.data() : nullptr;
+  Real* const ps = keep_phases ? phases->sin.data() : nullptr;
   const auto body = [=](std::size_t first, std::size_t last) {
-    // Local restrict copies: through the closure gcc would reload every pointer after a store.
-    const Real* __restrict w = w_;
-    const Real* __restrict hw = hw_;
-    const Real* __restrict cr = cr_;
-    const Real* __restrict ci = ci_;
-    Real* __restrict pc = pc_;
-    Real* __restrict ps = ps_;
-    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    if constexpr (keep_phases) accurate_phases(w, tau, pc, ps, first, last, small);
-#pragma omp simd reduction(+ : s0, s1, s2, s3)
-    for (std::size_t j = first; j < last; ++j) {
-      Real sn, cs;
-      if constexpr (keep_phases) {
-        cs = pc[j];
-        sn = ps[j];
-      } else {
-        sn = std::sin(w[j] * tau);
-        cs = std::cos(w[j] * tau);
+    if constexpr (keep_phases) {
+      accurate_phases(w, tau, pc, ps, first, last, small);
+      return jet_terms<true, Real>(w, hw, cr, ci, pc, ps, tau, first, last);
+    } else if constexpr (std::is_same_v<Real, double>) {
+      // Whole vectors, then the block's last (< 8) modes as one vector padded with zero modes
+      // (omega = 0, C = 0: every term exactly 0). Left to gcc's scalar epilogue they called
+      // libm's scalar sin and cos, whose first calls fault in ~5 pages of libm (~11-15 us each
+      // on the test VM) for the 7 modes left over at n = 1000.
+      const std::size_t whole = first + (last - first) / vec_lanes * vec_lanes;
+      std::array<Real, 4> sum =
+          jet_terms<false, Real>(w, hw, cr, ci, nullptr, nullptr, tau, first, whole);
+      if (whole < last) {
+        alignas(64) Real wt[vec_lanes]{}, hwt[vec_lanes]{}, crt[vec_lanes]{}, cit[vec_lanes]{};
+        for (std::size_t k = 0; k < last - whole; ++k) {
+          wt[k] = w[whole + k];
+          hwt[k] = hw[whole + k];
+          crt[k] = cr[whole + k];
+          cit[k] = ci[whole + k];
+        }
+        const std::array<Real, 4> rest =
+            jet_terms<false, Real>(wt, hwt, crt, cit, nullptr, nullptr, tau, 0, vec_lanes);
+        for (int k = 0; k < 4; ++k) sum[k] += rest[k];
       }
-      const Real re = cr[j] * cs + ci[j] * sn, im = ci[j] * cs - cr[j] * sn;
-      const Real h = hw[j] * w[j], how = h * w[j];
-      s0 += hw[j] * re;
-      s1 += h * im;
-      s2 -= how * re;
-      s3 -= how * w[j] * im;
+      return sum;
+    } else {
+      return jet_terms<false, Real>(w, hw, cr, ci, nullptr, nullptr, tau, first, last);
     }
-    return std::array<Real, 4>{s0, s1, s2, s3};
   };
   return ModeSums<Real>{block_sum<std::array<Real, 4>>(begin, end, body)};
 }
@@ -419,7 +452,6 @@ void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b
 // The arithmetic per mode is the scalar path's (`kick_step` serves both).
 using Vec8 = double __attribute__((vector_size(64)));
 using Vec8f = float __attribute__((vector_size(32)));
-inline constexpr std::size_t vec_lanes = 8;
 
 // (Templates, so that translation units built without AVX-512, which include this header but use
 // no vector code, emit none of it: a Vec8 in a function signature changes the ABI there.)
