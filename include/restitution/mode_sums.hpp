@@ -153,9 +153,10 @@ inline void small_angle(Real x, Real& cs, Real& sn) {
 
 // The accurate pass's phases cos, sin of omega_j tau over [first, last). For double where FMA
 // is available: cos_sin_dd, whose product omega_j tau is exact, rounded once, in SIMD lanes (for
-// 0 <= omega_j tau < 2^24, checked by the caller: `small`); else libm on the rounded product
-// (<= 1 ulp, plus the product's rounding: up to 4e-16 of phase at omega tau ~ 6). Measured at
-// n = 1000: the scalar libm calls were ~3.7 % of a homogeneous run.
+// 0 <= omega_j tau < 2^24, checked by the caller: `small`); for long double (the head, and
+// extended runs) the x87 series cos_sin_long there; else libm on the rounded product (<= 1 ulp,
+// plus the product's rounding: up to 4e-16 of phase at omega tau ~ 6). Measured at n = 1000:
+// the scalar libm calls were ~3.7 % of a homogeneous run.
 template <class Real>
 inline void accurate_phases(const Real* __restrict w, Real tau, Real* __restrict pc,
                             Real* __restrict ps, std::size_t first, std::size_t last,
