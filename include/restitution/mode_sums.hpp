@@ -187,9 +187,8 @@ inline void accurate_phases(const Real* __restrict w, Real tau, Real* __restrict
   }
 }
 
-// The jet sums at tau over the modes [begin, end). With keep_phases the phases are computed
-// first and stored for rotate_and_kick (the accurate pass, accurate_phases); without, sin and
-// cos are computed in the loop, which vectorises with libmvec (the fast pass).
+// The terms of the jet sums over [first, last): from the kept phases, or (the fast pass) with sin
+// and cos in the loop, which vectorises with libmvec.
 template <bool keep_phases, class Real>
 inline std::array<Real, 4> jet_terms(const Real* __restrict w, const Real* __restrict hw,
                                      const Real* __restrict cr, const Real* __restrict ci,
@@ -216,6 +215,9 @@ inline std::array<Real, 4> jet_terms(const Real* __restrict w, const Real* __res
   return {s0, s1, s2, s3};
 }
 
+// The jet sums at tau over the modes [begin, end). With keep_phases the phases are computed
+// first and stored for rotate_and_kick (the accurate pass, accurate_phases); without, the fast
+// pass.
 template <bool keep_phases, class Real>
 ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c, Real tau,
                         Phases<Real>* phases, std::size_t begin, std::size_t end) {
