@@ -168,25 +168,34 @@ bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& 
     return false;
   }
   if (!accurate) return search_jet(*m, static_cast<Real>(d), tau, out);
-  constexpr int K = model_order;
   Wide y, dy, d2y;
   taylor_jet(m->coeff, d, y, dy, d2y);
-  const Wide r = std::abs(d);
-  Wide rk = 1;
-  for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
   out.y = static_cast<Real>(y);
   out.dy = static_cast<Real>(dy);
   out.d2y = static_cast<Real>(d2y);
-  out.err2 = static_cast<Real>(top_bound_ * rk * inverse_factorial[K - 1]);
-  out.err1 = static_cast<Real>(top_bound_ * rk * r * inverse_factorial[K]);
-  out.err0 = static_cast<Real>(top_bound_ * rk * r * r * inverse_factorial[K + 1]);
-  // Rounding: the coefficients carry eps * B_k; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
-  const Wide growth = exp_upper(static_cast<double>(modes_.omega_max * r));
-  out.scale0 =
-      static_cast<Real>(std::abs(cm_position_) + std::abs(cm_velocity_ * t) + bound_[0] * growth);
-  out.scale1 = static_cast<Real>(std::abs(cm_velocity_) + bound_[1] * growth);
-  out.scale2 = static_cast<Real>(bound_[2] * growth);
+  remainders(static_cast<Real>(std::abs(d)), tau, out);
   return true;
+}
+
+// A model's certified remainders at distance r from its centre (B_{K+1} r^(K+1-k) / (K+1-k)!
+// for y^(k), k = 0..2) and the rounding scales at tau; the coefficients carry eps B_k each and
+// sum_k B_k r^k / k! <= B_0 e^{omega_max r}. Bounds, computed in Real (to a few ulps of
+// themselves). Returns the growth e^{omega_max r}.
+template <class Real>
+Real ModalState<Real>::remainders(Real r, Real t, Jet<Real>& out) const {
+  constexpr int K = model_order;
+  Real rk = 1;
+  for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
+  const Real top = static_cast<Real>(top_bound_);
+  out.err2 = top * rk * static_cast<Real>(inverse_factorial[K - 1]);
+  out.err1 = top * rk * r * static_cast<Real>(inverse_factorial[K]);
+  out.err0 = top * rk * r * r * static_cast<Real>(inverse_factorial[K + 1]);
+  const Real growth = exp_upper(static_cast<Real>(modes_.omega_max) * r);
+  const Real pos = static_cast<Real>(cm_position_), vel = static_cast<Real>(cm_velocity_);
+  out.scale0 = std::abs(pos) + std::abs(vel * t) + static_cast<Real>(bound_[0]) * growth;
+  out.scale1 = std::abs(vel) + static_cast<Real>(bound_[1]) * growth;
+  out.scale2 = static_cast<Real>(bound_[2]) * growth;
+  return growth;
 }
 
 // A search step's jet from a model, in Real: Horner on the coefficients rounded to Real, its
@@ -200,21 +209,11 @@ bool ModalState<Real>::search_jet(const Model& m, Real d, Real t, Jet<Real>& out
   Real y, dy, d2y;
   taylor_jet(m.fast, d, y, dy, d2y);
   const Real r = std::abs(d);
-  Real rk = 1;
-  for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
-  const Real top = static_cast<Real>(top_bound_);
   out.y = y;
   out.dy = dy;
   out.d2y = d2y;
-  out.err2 = top * rk * static_cast<Real>(inverse_factorial[K - 1]);
-  out.err1 = top * rk * r * static_cast<Real>(inverse_factorial[K]);
-  out.err0 = top * rk * r * r * static_cast<Real>(inverse_factorial[K + 1]);
-  // Rounding of the coefficients: eps * B_k each; sum_k B_k r^k / k! <= B_0 e^{omega_max r}.
-  const Real growth = exp_upper(static_cast<Real>(modes_.omega_max) * r);
-  const Real pos = static_cast<Real>(cm_position_), vel = static_cast<Real>(cm_velocity_);
-  out.scale0 = std::abs(pos) + std::abs(vel * t) + static_cast<Real>(bound_[0]) * growth;
-  out.scale1 = std::abs(vel) + static_cast<Real>(bound_[1]) * growth;
-  out.scale2 = static_cast<Real>(bound_[2]) * growth;
+  const Real growth = remainders(r, t, out);
+  const Real vel = static_cast<Real>(cm_velocity_);
   // (Per term: the coefficient's rounding, two per Horner step, and the factors d / k.)
   const Real horner = (3 * K + 3) * std::numeric_limits<Real>::epsilon();
   out.err0 += horner * (out.scale0 + 2 * std::abs(vel) * r);

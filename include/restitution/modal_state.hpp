@@ -140,6 +140,7 @@ class ModalState {
   // chose_0: model 0 was the one to use (false is then returned if its k >= 4 are missing).
   bool model_jet(Real tau, bool accurate, Jet<Real>& out, bool& chose_0) const;
   bool search_jet(const Model& m, Real d, Real t, Jet<Real>& out) const;
+  Real remainders(Real r, Real t, Jet<Real>& out) const;
   void complete_model_0();
   bool within_reach(Wide r) const;
   static void round_model(Model& m);
