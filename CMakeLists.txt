@@ -34,22 +34,28 @@ include(GNUInstallDirs)
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 configure_file(cmake/paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/paths.hpp @ONLY)
 
-# ---- the library: physics, numerics, io ----
+# ---- the library: the public face (include/restitution/, one .cpp each in src/) and the
+# engine room (src/engine/: kernels, never installed) ----
 add_library(restitution_core
+  src/errors.cpp
+  src/version.cpp
   src/chain.cpp
+  src/chain_file.cpp
   src/spectrum.cpp
-  src/sturm_laguerre.cpp
-  src/mode_sums_simd.cpp
-  src/modal_state.cpp
   src/hard_wall.cpp
-  src/md.cpp
-  src/wall_modes.cpp
   src/soft_wall.cpp
+  src/md.cpp
   src/exact.cpp
   src/perturbation.cpp
-  src/observers.cpp
+  src/recorders.cpp
+  src/schema.cpp
   src/io.cpp
   src/stats.cpp
+  src/engine/sturm_laguerre.cpp
+  src/engine/mode_sums_simd.cpp
+  src/engine/modal_state.cpp
+  src/engine/modes_engine.cpp
+  src/engine/wall_modes.cpp
 )
 add_library(restitution::core ALIAS restitution_core)
 set_target_properties(restitution_core PROPERTIES EXPORT_NAME core OUTPUT_NAME restitution
@@ -58,11 +64,13 @@ target_include_directories(restitution_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
+target_include_directories(restitution_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(restitution_core PRIVATE ${RESTITUTION_WARNINGS})
 # The mode loops carry `omp simd` reductions and run their blocks on OpenMP threads for large n.
 target_link_libraries(restitution_core PUBLIC OpenMP::OpenMP_CXX)
-target_link_libraries(restitution_core PRIVATE PkgConfig::LAPACKE nlohmann_json::nlohmann_json
-                      PUBLIC m mvec)
+# nlohmann_json is PUBLIC: io.hpp, an installed header, returns its type.
+target_link_libraries(restitution_core PRIVATE PkgConfig::LAPACKE
+                      PUBLIC nlohmann_json::nlohmann_json m mvec)
 
 # The fast sums over modes are vectorised with glibc's libmvec sin/cos (declared `omp declare
 # simd` in the source); -fno-builtin-* keeps gcc from fusing them into scalar sincos calls.
@@ -73,7 +81,20 @@ if(RESTITUTION_NATIVE)
   set(RESTITUTION_ARCH_FLAGS -march=native)
 endif()
 target_compile_options(restitution_core PRIVATE ${RESTITUTION_ARCH_FLAGS})
-set_source_files_properties(src/mode_sums_simd.cpp PROPERTIES COMPILE_OPTIONS "${RESTITUTION_SIMD_FLAGS}")
+set_source_files_properties(src/engine/mode_sums_simd.cpp PROPERTIES COMPILE_OPTIONS "${RESTITUTION_SIMD_FLAGS}")
+
+# ---- `restitution reproduce`'s module: the paper's claims, one file per section ----
+add_library(restitution_reproduce STATIC
+  src/reproduce/claims.cpp
+  src/reproduce/section2_md.cpp
+  src/reproduce/section3_homogeneous.cpp
+  src/reproduce/section4_cushioned.cpp
+  src/reproduce/section5_soft_wall.cpp
+  src/reproduce/reproduce.cpp
+)
+target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_ARCH_FLAGS})
+target_include_directories(restitution_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(restitution_reproduce PUBLIC restitution::core fmt::fmt)
 
 # ---- the command-line tool: build/restitution ----
 add_executable(restitution
@@ -84,19 +105,26 @@ add_executable(restitution
   src/cli/md_command.cpp
   src/cli/soft_command.cpp
   src/cli/spectrum_command.cpp
-  src/cli/reproduce.cpp
   src/cli/reproduce_command.cpp
+  src/cli/schema_command.cpp
 )
 target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_ARCH_FLAGS})
 target_include_directories(restitution PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
-target_link_libraries(restitution PRIVATE restitution::core CLI11::CLI11 fmt::fmt
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(restitution PRIVATE restitution::core restitution_reproduce CLI11::CLI11
+                      fmt::fmt)
 set_target_properties(restitution PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # ---- the Python module `restitution` (pybind11), in build/python ----
 # pybind11 uses the Python3 found above (Debian's /usr/bin/python3 with numpy).
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(restitution_python python/restitution_module.cpp)
+pybind11_add_module(restitution_python
+  python/module.cpp
+  python/bind_chain.cpp
+  python/bind_spectrum.cpp
+  python/bind_hard_wall.cpp
+  python/bind_soft_wall.cpp
+  python/bind_md.cpp
+)
 set_target_properties(restitution_python PROPERTIES OUTPUT_NAME restitution
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(restitution_python PRIVATE restitution::core)
@@ -118,6 +146,7 @@ install(TARGETS restitution_core EXPORT restitutionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS restitution RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES scripts/plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/restitution)
+# The public face only: src/engine/ is the engine room and stays out of the installed tree.
 install(DIRECTORY include/restitution DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/restitution/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/restitution)

@@ -1,7 +1,6 @@
 #include "restitution/chain.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -10,12 +9,6 @@
 
 namespace restitution {
 namespace {
-
-std::string format_number(double x) {  // the shortest text that reads back as x
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
-  return std::string(buffer, end);
-}
 
 void require_size(std::size_t n) {
   if (n < 2) throw InputError("n", "a chain needs at least 2 particles, got " + std::to_string(n));
@@ -53,24 +46,17 @@ void validate(const Chain& chain) {
   }
   auto check_positive = [](const std::vector<double>& values, const char* field) {
     for (std::size_t i = 0; i < values.size(); ++i) {
-      if (!std::isfinite(values[i]) || values[i] <= 0.0) {
-        throw InputError(std::string(field) + "[" + std::to_string(i) + "]",
-                         "must be positive and finite, got " + format_number(values[i]));
-      }
+      require_positive(values[i], std::string(field) + "[" + std::to_string(i) + "]");
     }
   };
   check_positive(chain.masses, "masses");
   check_positive(chain.springs, "springs");
-  if (!std::isfinite(chain.spacing) || chain.spacing <= 0.0) {
-    throw InputError("spacing", "must be positive and finite, got " + format_number(chain.spacing));
-  }
+  require_positive(chain.spacing, "spacing");
 }
 
 Chain homogeneous(std::size_t n, double k) {
   require_size(n);
-  if (!std::isfinite(k) || k <= 0.0) {
-    throw InputError("k", "must be positive and finite, got " + format_number(k));
-  }
+  require_positive(k, "k");
   Chain chain;
   chain.masses.assign(n, 1.0);
   chain.springs.assign(n - 1, k);

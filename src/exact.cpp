@@ -13,21 +13,22 @@ ExactResult exact_eta(const Chain& chain, WallKind wall, double zeta, double vel
     case WallKind::hard: {
       HardWallOptions o;
       o.velocity = velocity;
-      const HardWallResult r = run_hard_wall(chain, free, o);
-      out = {r.eta, r.collisions, "hard wall, normal-mode mapping"};
+      const HardWallResult r = hard_wall(chain, free, o);
+      out = {r.eta, r.collisions, r.stop_reason, "hard wall, normal-mode mapping"};
       break;
     }
     case WallKind::soft: {
       SoftWallOptions o;
       o.zeta = zeta;
       o.velocity = velocity;
-      const SoftWallResult r = run_soft_wall(chain, free, o);
-      out = {r.eta, r.contacts, "one-sided soft wall, piecewise normal modes"};
+      const SoftWallResult r = soft_wall(chain, free, o);
+      out = {r.eta, r.collisions, r.stop_reason, "one-sided soft wall, piecewise normal modes"};
       break;
     }
     case WallKind::well: {
-      const WellResult r = run_harmonic_well(chain, free, zeta);
-      out = {r.eta, 0, "harmonic well, exact modes of K', half period of the lowest mode"};
+      const WellResult r = harmonic_well(chain, free, zeta);
+      out = {r.eta, 0, r.stop_reason,
+             "harmonic well, exact modes of K', half period of the lowest mode"};
       break;
     }
   }

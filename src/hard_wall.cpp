@@ -4,42 +4,22 @@
 #include <cmath>
 #include <string>
 
+#include <omp.h>
+
+#include "engine/hard_wall_engines.hpp"
+#include "engine/mode_blocks.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/stats.hpp"
 
 namespace restitution {
-
-const char* to_string(StopReason reason) noexcept {
-  switch (reason) {
-    case StopReason::receded:
-      return "receded";
-    case StopReason::max_impacts:
-      return "max_impacts";
-    case StopReason::horizon:
-      return "horizon";
-  }
-  return "unknown";
-}
-
-namespace detail {
+namespace engine {
 
 HardWallOptions resolved(const HardWallOptions& options, std::size_t n) {
   HardWallOptions out = options;
   if (out.max_impacts == 0) out.max_impacts = 100 * n + 1000;
   if (out.max_passes == 0) out.max_passes = 1000000;
+  if (out.engine == HardWallEngine::automatic) out.engine = HardWallEngine::modes;
   return out;
-}
-
-void check_inputs(const Chain& chain, const Spectrum& spectrum, const HardWallOptions& options) {
-  validate(chain);
-  if (spectrum.size() != chain.size() || spectrum.g.size() != chain.size()) {
-    throw InputError("spectrum", "has " + std::to_string(spectrum.size()) +
-                                     " modes for a chain of " + std::to_string(chain.size()) +
-                                     " particles");
-  }
-  if (!std::isfinite(options.velocity) || options.velocity <= 0.0) {
-    throw InputError("velocity", "must be positive and finite");
-  }
 }
 
 void finish(HardWallResult& result, const Chain& chain, double velocity, double energy_start,
@@ -53,7 +33,7 @@ void finish(HardWallResult& result, const Chain& chain, double velocity, double 
   result.inelasticity = internal_energy / energy_start;
   result.energy_error = std::abs(energy_end - energy_start) / energy_start;
   // (Sized once and moved into median, whose freed buffer the speeds' copy then reuses: fresh
-  // pages cost ~10 us each on the test machine's VM, a few % of an n = 1000 run.)
+  // pages are the expensive part of a small run.)
   std::vector<double> intervals(result.impact_times.size() - 1);
   for (std::size_t p = 1; p < result.impact_times.size(); ++p) {
     intervals[p - 1] = result.impact_times[p] - result.impact_times[p - 1];
@@ -64,5 +44,25 @@ void finish(HardWallResult& result, const Chain& chain, double velocity, double 
   result.kappa = result.plateau_speed / velocity;
 }
 
-}  // namespace detail
+}  // namespace engine
+
+HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
+                         const HardWallOptions& options, Observer* observer) {
+  validate(chain);
+  if (spectrum.size() != chain.size() || spectrum.g.size() != chain.size()) {
+    throw InputError("spectrum", "has " + std::to_string(spectrum.size()) +
+                                     " modes for a chain of " + std::to_string(chain.size()) +
+                                     " particles");
+  }
+  require_positive(options.velocity, "velocity");
+  const HardWallOptions opt = engine::resolved(options, chain.size());
+  return opt.precision == Precision::extended
+             ? engine::modes_engine<long double>(chain, spectrum, opt, observer)
+             : engine::modes_engine<double>(chain, spectrum, opt, observer);
+}
+
+int hard_wall_threads(std::size_t n) {
+  return engine::mode_blocks(0, n) >= engine::parallel_blocks ? omp_get_max_threads() : 1;
+}
+
 }  // namespace restitution

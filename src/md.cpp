@@ -4,50 +4,11 @@
 #include <cmath>
 #include <string>
 
+#include "engine/md_integration.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/spectrum.hpp"
 
 namespace restitution {
-
-const char* to_string(Integrator integrator) noexcept {
-  return integrator == Integrator::euler_cromer ? "euler-cromer" : "velocity-verlet";
-}
-
-const char* to_string(ImpactRule rule) noexcept {
-  switch (rule) {
-    case ImpactRule::automatic:
-      return "automatic";
-    case ImpactRule::located:
-      return "located";
-    case ImpactRule::step_end:
-      return "step-end";
-  }
-  return "unknown";
-}
-
-const char* to_string(WallKind wall) noexcept {
-  switch (wall) {
-    case WallKind::hard:
-      return "hard";
-    case WallKind::soft:
-      return "soft";
-    case WallKind::well:
-      return "well";
-  }
-  return "unknown";
-}
-
-const char* to_string(MdStop stop) noexcept {
-  switch (stop) {
-    case MdStop::receded:
-      return "receded";
-    case MdStop::duration:
-      return "duration";
-    case MdStop::horizon:
-      return "horizon";
-  }
-  return "unknown";
-}
 
 double first_particle_compliance(const Chain& chain) {
   return std::sqrt(chain.masses[0]) * first_particle_response(chain)[0];
@@ -60,11 +21,12 @@ double default_md_step(const Chain& chain, const MdOptions& options) {
   return 0.001 * std::sqrt(m_min / k_max);
 }
 
+namespace engine {
+
 MdOptions resolved(const Chain& chain, const MdOptions& options) {
   validate(chain);
   MdOptions out = options;
-  if (!std::isfinite(out.velocity) || out.velocity <= 0)
-    throw InputError("velocity", "must be positive and finite");
+  require_positive(out.velocity, "velocity");
   if (out.wall == WallKind::hard && out.zeta != 0.0) {
     throw InputError("zeta", "applies only to soft walls (wall soft or well)");
   }
@@ -72,8 +34,7 @@ MdOptions resolved(const Chain& chain, const MdOptions& options) {
     throw InputError("zeta", "a soft wall needs a positive finite stiffness zeta");
   }
   if (out.dt == 0.0) out.dt = default_md_step(chain, out);
-  if (!std::isfinite(out.dt) || out.dt <= 0.0)
-    throw InputError("dt", "must be positive and finite");
+  require_positive(out.dt, "dt");
   if (!std::isfinite(out.duration) || out.duration < 0.0)
     throw InputError("duration", "must be positive and finite");
   if (out.duration == 0.0) {
@@ -96,12 +57,14 @@ MdOptions resolved(const Chain& chain, const MdOptions& options) {
   return out;
 }
 
-MdResult run_md(const Chain& chain, const MdOptions& options, MdObserver* observer) {
-  validate(chain);
-  return run_md_with(chain, HarmonicBond{chain.springs.data()}, options, observer);
-}
+template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
+                                       Observer*);
 
-template MdResult run_md_with<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
-                                            MdObserver*);
+}  // namespace engine
+
+MdResult md(const Chain& chain, const MdOptions& options, Observer* observer) {
+  const MdOptions opt = engine::resolved(chain, options);
+  return engine::run_md(chain, engine::HarmonicBond{chain.springs.data()}, opt, observer);
+}
 
 }  // namespace restitution

@@ -1,6 +1,7 @@
 #include "restitution/perturbation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "restitution/errors.hpp"
@@ -10,7 +11,7 @@ namespace {
 void check(const Chain& chain, const Spectrum& free, double zeta) {
   validate(chain);
   if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
-  if (!(std::isfinite(zeta) && zeta > 0)) throw InputError("zeta", "must be positive and finite");
+  require_positive(zeta, "zeta");
 }
 }  // namespace
 
@@ -57,6 +58,21 @@ double perturbative_inelasticity_static(const Chain& chain, double zeta) {
 double asymptotic_inelasticity(std::size_t n, double k, double zeta) {
   const double dn = static_cast<double>(n);
   return 2.0 * zeta * zeta * dn * dn / (3.0 * std::pow(std::numbers::pi, 4) * k * k);
+}
+
+PerturbativeResult perturbation_theory(const Chain& chain, const Spectrum& free, double zeta) {
+  PerturbativeResult r;
+  r.inelasticity_perturbative = perturbative_inelasticity(chain, free, zeta);
+  r.eta_perturbative = 1.0 - r.inelasticity_perturbative;
+  r.inelasticity_asymptotic = std::numeric_limits<double>::quiet_NaN();
+  r.eta_asymptotic = std::numeric_limits<double>::quiet_NaN();
+  if (chain.homogeneous()) {
+    r.inelasticity_asymptotic =
+        asymptotic_inelasticity(chain.size(), chain.springs[0] / chain.masses[0], zeta);
+    r.eta_asymptotic = 1.0 - r.inelasticity_asymptotic;
+  }
+  r.lowest_frequency_first_order = first_order_frequencies(chain, free, zeta)[0];
+  return r;
 }
 
 }  // namespace restitution

@@ -1,30 +1,20 @@
 #include "restitution/soft_wall.hpp"
 
 #include <cmath>
+#include <complex>
+#include <span>
 #include <limits>
 #include <numbers>
 
 #include "restitution/errors.hpp"
-#include "restitution/first_return.hpp"
-#include "restitution/modal_state.hpp"
-#include "restitution/mode_sums.hpp"
-#include "restitution/wall_modes.hpp"
+#include "engine/first_return.hpp"
+#include "engine/mode_sums.hpp"
+#include "engine/wall_modes.hpp"
 
 namespace restitution {
 namespace {
 
-// Constants of one basis's oscillating modes (the free c.m. mode is kept apart as Y, V).
-ModeArrays<double> mode_arrays(const std::vector<double>& omega, const std::vector<double>& g,
-                               std::size_t first, double first_mass) {
-  ModeArrays<double> m;
-  const double root_m1 = std::sqrt(first_mass);
-  for (std::size_t j = first; j < omega.size(); ++j) {
-    m.omega.push_back(omega[j]);
-    m.h_omega.push_back(g[j] / root_m1 / omega[j]);
-  }
-  m.omega_max = m.omega.empty() ? 0.0 : m.omega.back();
-  return m;
-}
+using namespace engine;
 
 // The chain in one of its two harmonic regimes, with the switch between them.
 class PiecewiseState {
@@ -32,8 +22,9 @@ class PiecewiseState {
   PiecewiseState(const Chain& chain, const Spectrum& free, double zeta, double velocity)
       : walls_(free, zeta / chain.masses[0]),
         mass_(chain.total_mass()),
-        free_(mode_arrays(free.omega, free.g, 1, chain.masses[0])),
-        wall_(mode_arrays(walls_.spectrum().omega, walls_.spectrum().g, 0, chain.masses[0])),
+        free_(mode_arrays<double>(free.omega, free.g, 1, free.size() - 1, chain.masses[0])),
+        wall_(mode_arrays<double>(walls_.spectrum().omega, walls_.spectrum().g, 0,
+                                  walls_.spectrum().size(), chain.masses[0])),
         free_omega_(free.omega) {
     // Start in contact at t = 0: x = 0, every velocity -v_c, i.e. alpha = 0 and only the free
     // c.m. mode moving, alpha'_0 = -v_c sqrt(M).
@@ -103,6 +94,10 @@ class PiecewiseState {
     return static_cast<double>(e);
   }
   double cm_velocity() const { return cm_velocity_; }
+  double cm_position() const { return cm_position_; }
+  double total_mass() const { return mass_; }
+  const std::vector<double>& free_omega() const { return free_omega_; }
+  std::complex<double> amplitude(std::size_t k) const { return {amp_.re[k], amp_.im[k]}; }
   double entry_speed() const { return flight_.start.dy; }  // -xdot_1 at contact start
 
  private:
@@ -160,33 +155,65 @@ class PiecewiseState {
     flight_.start = make_jet(s.derivative, 0.0);
     flight_.bounds.third = bound_[3];
     flight_.bounds.tau_end = std::numeric_limits<double>::infinity();
-    if (!contact && cm_velocity_ > 0) {  // free and receding: y_1 >= Y + V tau - B_0
-      const double eps = std::numeric_limits<double>::epsilon() * rounding_band;
-      const double reach = bound_[0] * (1 + eps) + eps * std::abs(cm_position_);
-      flight_.bounds.tau_end = std::max(0.0, (reach - cm_position_) / cm_velocity_);
+    if (!contact && cm_velocity_ > 0) {  // free and receding
+      flight_.bounds.tau_end = receding_time<double>(bound_[0], cm_position_, cm_velocity_);
     }
+  }
+};
+
+// What an observer sees: the free modes at the last switch (t_ref), or in contact only the c.m.
+// and energies.
+class PiecewiseView final : public State {
+ public:
+  PiecewiseView(const PiecewiseState& state, const long double& time) : s_(state), time_(time) {}
+  double time() const noexcept override { return static_cast<double>(time_); }
+  std::size_t size() const noexcept override { return s_.size(); }
+  // In contact the c.m. is not one of the modes (those of K'): NaN.
+  double cm_position() const noexcept override { return free_or_nan(s_.cm_position()); }
+  double cm_velocity() const noexcept override { return free_or_nan(s_.cm_velocity()); }
+  double internal_energy() const noexcept override { return free_or_nan(s_.internal_energy()); }
+  std::span<const double> omega() const noexcept override {
+    return s_.in_contact() ? std::span<const double>{} : std::span<const double>(s_.free_omega());
+  }
+  std::complex<double> amplitude(std::size_t j) const noexcept override {
+    return s_.in_contact() || j == 0 ? std::complex<double>{} : s_.amplitude(j - 1);
+  }
+  double mode_energy(std::size_t j) const noexcept override {
+    if (s_.in_contact()) return 0;
+    if (j == 0) return 0.5 * s_.total_mass() * s_.cm_velocity() * s_.cm_velocity();
+    return 0.5 * std::norm(s_.amplitude(j - 1));
+  }
+
+ private:
+  const PiecewiseState& s_;
+  const long double& time_;
+  double free_or_nan(double x) const noexcept {
+    return s_.in_contact() ? std::numeric_limits<double>::quiet_NaN() : x;
   }
 };
 
 }  // namespace
 
-SoftWallResult run_soft_wall(const Chain& chain, const Spectrum& free,
-                             const SoftWallOptions& options) {
+SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
+                         Observer* observer) {
   validate(chain);
   if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
-  if (!(std::isfinite(options.zeta) && options.zeta > 0))
-    throw InputError("zeta", "must be positive and finite");
-  if (!(std::isfinite(options.velocity) && options.velocity > 0))
-    throw InputError("velocity", "must be positive and finite");
-  const std::size_t max_contacts =
-      options.max_contacts ? options.max_contacts : 100 * chain.size() + 1000;
+  require_positive(options.zeta, "zeta");
+  require_positive(options.velocity, "velocity");
+  const std::size_t max_impacts =
+      options.max_impacts ? options.max_impacts : 100 * chain.size() + 1000;
   const std::size_t max_passes = options.max_passes ? options.max_passes : 1000000;
   PiecewiseState state(chain, free, options.zeta, options.velocity);
   SoftWallResult r;
   r.n = chain.size();
   long double time = 0;
-  r.contact_starts.push_back(0.0);
-  r.entry_speeds.push_back(options.velocity);
+  const PiecewiseView view(state, time);
+  r.impact_times.push_back(0.0);
+  r.impact_speeds.push_back(options.velocity);
+  if (observer) {
+    observer->on_start(view);
+    observer->on_impact({1, 0.0, options.velocity}, view);
+  }
   while (true) {
     const Return<double> next =
         first_return<double>([&](double t, bool accurate) { return state.jet(t, accurate); },
@@ -204,30 +231,36 @@ SoftWallResult run_soft_wall(const Chain& chain, const Spectrum& free,
     if (leaving) {
       r.contact_ends.push_back(static_cast<double>(time));
     } else {
-      r.contact_starts.push_back(static_cast<double>(time));
-      r.entry_speeds.push_back(state.entry_speed());
-      if (r.contact_starts.size() >= max_contacts) {
+      r.impact_times.push_back(static_cast<double>(time));
+      r.impact_speeds.push_back(state.entry_speed());
+      if (observer) {
+        observer->on_impact({r.impact_times.size(), r.impact_times.back(), r.impact_speeds.back()},
+                            view);
+      }
+      if (r.impact_times.size() >= max_impacts) {
         r.stop_reason = StopReason::max_impacts;
         break;
       }
     }
   }
-  r.contacts = r.contact_starts.size();
-  r.contact_time = r.contact_ends.empty() ? 0.0 : r.contact_ends.back() - r.contact_starts.front();
+  r.collisions = r.impact_times.size();
+  r.contact_time = r.contact_ends.empty() ? 0.0 : r.contact_ends.back() - r.impact_times.front();
   r.cm_velocity = state.in_contact() ? 0.0 : state.cm_velocity();
   r.eta = r.cm_velocity * r.cm_velocity / (options.velocity * options.velocity);
   r.velocity_ratio = r.cm_velocity / options.velocity;
   r.inelasticity = state.in_contact() ? 1.0 : state.internal_energy() / state.energy0();
   r.energy_error = std::abs(state.energy() / state.energy0() - 1.0);
+  if (observer) observer->on_finish(view);
   return r;
 }
 
-WellResult run_harmonic_well(const Chain& chain, const Spectrum& free, double zeta) {
+WellResult harmonic_well(const Chain& chain, const Spectrum& free, double zeta) {
   validate(chain);
-  if (!(std::isfinite(zeta) && zeta > 0)) throw InputError("zeta", "must be positive and finite");
+  require_positive(zeta, "zeta");
   const WallModes walls(free, zeta / chain.masses[0]);
   const Spectrum& s = walls.spectrum();
   WellResult r;
+  r.n = chain.size();
   r.lowest_frequency = s.omega[0];
   r.half_period = std::numbers::pi / s.omega[0];
   // v = sum_j c_j^2 cos(phi_j), phi_j = omega'_j t_half; 1 - v = 2 sum c_j^2 sin^2(phi_j / 2) and

@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "restitution/accurate_trig.hpp"
+#include "engine/accurate_trig.hpp"
 #include "restitution/errors.hpp"
-#include "sturm_laguerre.hpp"
+#include "engine/sturm_laguerre.hpp"
 
 // LAPACK's twisted-factorisation kernel (auxiliary routine, exported by liblapack; no LAPACKE
 // wrapper exists). Computes z with z_r = 1 solving (L D L^T - lambda I) z = gamma_r e_r.
@@ -24,6 +24,8 @@ extern "C" void dlar1v_(const int* n, const int* b1, const int* bn, const double
 
 namespace restitution {
 namespace {
+
+using namespace engine;
 
 // The bidiagonal factor: diagonal b_i = sqrt(k_i / m_i) (b_n = 0 pads L to n x n), superdiagonal
 // c_i = sqrt(k_i / m_{i+1}). Signs do not change singular values.
@@ -141,7 +143,7 @@ Factored wall_factored(const std::vector<double>& diagonal, const std::vector<do
 }
 
 // The general solver's result as a Spectrum: omega_j = sqrt(lambda_j), g_j = |e_j[1]|.
-Spectrum from_roots(const detail::TridiagonalRoots& roots) {
+Spectrum from_roots(const engine::TridiagonalRoots& roots) {
   Spectrum s;
   s.solver = "general";
   s.omega.resize(roots.lambda.size());
@@ -253,7 +255,7 @@ Spectrum general_spectrum(const Chain& chain, const SpectrumProgress& progress) 
   // L^T L = L_u D L_u^T, D_i = b_i^2 (D_{n-1} = 0, the c.m. mode), L_u,i^2 D_i = c_i^2. Swept
   // from the far end toward particle 1 (LAPACK's progressive qd transform, as in dlar1v):
   // D-_i = c_i^2 + p_{i+1}, p_i = p_{i+1} b_i^2 / D-_i - x, gamma_1 = p_1.
-  detail::PivotRecurrence f;
+  engine::PivotRecurrence f;
   f.a.resize(n - 1);
   f.b.resize(n - 1);
   for (std::size_t t = 0; t + 1 < n; ++t) {
@@ -261,7 +263,7 @@ Spectrum general_spectrum(const Chain& chain, const SpectrumProgress& progress) 
     f.a[t] = b.superdiagonal[i] * b.superdiagonal[i];
     f.b[t] = b.diagonal[i] * b.diagonal[i];
   }
-  Spectrum s = from_roots(detail::tridiagonal_roots(f, 1, progress));
+  Spectrum s = from_roots(engine::tridiagonal_roots(f, 1, progress));
   s.omega[0] = 0.0;  // the c.m. mode, exactly
   s.g[0] = std::sqrt(chain.masses[0] / chain.total_mass());
   renormalise(s);
@@ -273,7 +275,7 @@ Spectrum general_spectrum(const Chain& chain, const SpectrumProgress& progress) 
 Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver,
                        const SpectrumProgress& progress) {
   validate(chain);
-  if (!std::isfinite(zeta) || zeta <= 0.0) throw InputError("zeta", "must be positive and finite");
+  require_positive(zeta, "zeta");
   if (solver == SpectrumSolver::closed_form)
     throw InputError("solver", "the wall spectrum has no closed form; use general or lapack");
   const std::size_t n = chain.size();
@@ -287,7 +289,7 @@ Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver,
   // In the reversed particle order L'^T L' = U U^T is L D L^T with D_p = d_{n-1-p}^2 and
   // L_p^2 D_p = e_{n-1-p}^2; particle 1 is the last index, reached by the forward (stationary
   // qd) sweep: D+_p = D_p + s_p, s_{p+1} = s_p L_p^2 D_p / D+_p - x, gamma = D_{n-1} + s_{n-1}.
-  detail::PivotRecurrence f;
+  engine::PivotRecurrence f;
   f.a.resize(n - 1);
   f.b.resize(n - 1);
   for (std::size_t t = 0; t + 1 < n; ++t) {
@@ -295,7 +297,7 @@ Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver,
     f.b[t] = sub[n - 2 - t] * sub[n - 2 - t];
   }
   f.end = diagonal[0] * diagonal[0];
-  Spectrum s = from_roots(detail::tridiagonal_roots(f, 0, progress));
+  Spectrum s = from_roots(engine::tridiagonal_roots(f, 0, progress));
   renormalise(s, 0);
   return s;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <cstddef>
 
 namespace restitution {
@@ -29,6 +30,34 @@ PowerLaw fit_power_law(const std::vector<double>& x, const std::vector<double>& 
   }
   const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
   return {std::exp((sy - slope * sx) / m), -slope};
+}
+
+std::vector<double> ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < order.size(); ++i) r[order[i]] = static_cast<double>(i);
+  return r;
+}
+
+double spearman(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::vector<double> rx = ranks(x), ry = ranks(y);
+  const double mean = 0.5 * static_cast<double>(x.size() - 1);
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (rx[i] - mean) * (ry[i] - mean);
+    sxx += (rx[i] - mean) * (rx[i] - mean);
+    syy += (ry[i] - mean) * (ry[i] - mean);
+  }
+  return sxy / std::sqrt(sxx * syy);
+}
+
+// Interior local maxima of a sampled curve: its number of humps ("oscillations from 0 and back").
+int count_local_maxima(const std::vector<double>& v) {
+  int count = 0;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) count += v[i] > v[i - 1] && v[i] >= v[i + 1];
+  return count;
 }
 
 }  // namespace restitution

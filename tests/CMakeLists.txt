@@ -1,22 +1,38 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Tests mirror the source files: test_<concern>.cpp for src/<concern>.cpp.
+# Tests mirror the headers: tests/test_<header>.cpp for include/restitution/<header>.hpp (the
+# public face), tests/engine/test_<kernel>.cpp for src/engine/<kernel>.hpp (the engine room,
+# reached through the private include path).
 add_executable(restitution_tests
   support.cpp
   test_support.cpp
+  test_errors.cpp
+  test_vocabulary.cpp
+  test_version.cpp
   test_chain.cpp
-  test_io.cpp
+  test_chain_file.cpp
   test_spectrum.cpp
-  test_first_return.cpp
+  test_observer.cpp
+  test_recorders.cpp
   test_hard_wall.cpp
-  test_md_crosscheck.cpp
-  test_md.cpp
   test_soft_wall.cpp
-  test_fast_path.cpp
-  test_observers.cpp
+  test_perturbation.cpp
+  test_md.cpp
+  test_exact.cpp
+  test_schema.cpp
+  test_io.cpp
+  test_stats.cpp
+  engine/test_accurate_trig.cpp
+  engine/test_simd.cpp
+  engine/test_first_return.cpp
+  engine/test_fast_pass.cpp
+  engine/test_modal_state.cpp
+  engine/test_wall_modes.cpp
 )
 target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS})
+target_include_directories(restitution_tests PRIVATE ${PROJECT_SOURCE_DIR}/src
+                           ${CMAKE_CURRENT_SOURCE_DIR})
 # quadmath (gcc's own, libgcc-12-dev): quad-precision references for the anchor phases.
 target_link_libraries(restitution_tests PRIVATE restitution::core GTest::gtest GTest::gtest_main
                       quadmath)
@@ -30,17 +46,32 @@ add_test(NAME cli
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>" TIMEOUT 600)
 
+# The values recorded before the layout change of issue 17, bit for bit (tests/golden).
+add_test(NAME golden
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/golden
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(golden PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>" TIMEOUT 600)
+
+# The include graph: no public header reaches the engine room, MD does not reach the modal
+# engine, every public header compiles on its own (g++ -MM / -fsyntax-only).
+add_test(NAME include_graph
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.py
+                 --compiler ${CMAKE_CXX_COMPILER} --source ${PROJECT_SOURCE_DIR}
+                 --generated ${PROJECT_BINARY_DIR}/generated)
+
 add_test(NAME example_eta_vs_n COMMAND eta_vs_n)
 set_tests_properties(example_eta_vs_n PROPERTIES PASS_REGULAR_EXPRESSION "p = 8  E_1")
 
-# Install into a scratch prefix and build examples/downstream against it with find_package.
+# Install into a scratch prefix and build examples/downstream against it with find_package: it
+# must give the CLI's eta bits (the run loop lives in the library, not in the headers).
 add_test(NAME install_and_find_package
          COMMAND ${CMAKE_COMMAND}
                  -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/downstream
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
-set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "eta = 0.9087639327"
+set_tests_properties(install_and_find_package PROPERTIES
+                     PASS_REGULAR_EXPRESSION "eta = 0.90876393274017(8|83), f = 8, installed headers: no engine"
                      TIMEOUT 300)
 
 # The Python module, from the build tree (and once installed into a scratch prefix).

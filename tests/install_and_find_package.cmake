@@ -1,11 +1,19 @@
-# cmake -P script: install the build into WORK_DIR/prefix, configure, build and run the
-# downstream example against it.
+# cmake -P script: install the build into WORK_DIR/prefix, check that the installed tree holds the
+# public face only, then configure, build and run the downstream example against it.
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
                 RESULT_VARIABLE rc OUTPUT_QUIET)
 if(rc)
   message(FATAL_ERROR "install failed")
 endif()
+set(kernels modal_state mode_sums fast_pass head simd mode_blocks first_return accurate_trig
+            aligned_vector wall_modes sturm_laguerre md_integration hard_wall_engines)
+foreach(kernel ${kernels})
+  file(GLOB_RECURSE found ${WORK_DIR}/prefix/${kernel}.hpp)
+  if(found)
+    message(FATAL_ERROR "the installed tree holds a kernel header: ${found}")
+  endif()
+endforeach()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -G Ninja
                         -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix RESULT_VARIABLE rc OUTPUT_QUIET)
 if(rc)

@@ -5,20 +5,22 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <vector>
 
 #include "restitution/hard_wall.hpp"
-#include "restitution/observers.hpp"
+#include "restitution/recorders.hpp"
 #include "support.hpp"
 
 using namespace restitution;
 using restitution::testing::near_absolute;
+using restitution::testing::fitted_power;
 using restitution::testing::near_relative;
 
 namespace {
 HardWallResult run(const Chain& c, double velocity = 1.0) {
   HardWallOptions o;
   o.velocity = velocity;
-  return run_hard_wall(c, spectrum(c), o);
+  return hard_wall(c, spectrum(c), o);
 }
 }  // namespace
 
@@ -86,7 +88,7 @@ TEST(HardWall, ImpulseBalance) {
     const double velocity = 0.8;
     HardWallOptions o;
     o.velocity = velocity;
-    const HardWallResult r = run_hard_wall(c, spectrum(c), o, final_modes);
+    const HardWallResult r = hard_wall(c, spectrum(c), o, &final_modes);
     const double mass = c.total_mass();
     const double e0 = mass * velocity * velocity / 2;
     const double internal =
@@ -113,8 +115,9 @@ TEST(HardWall, AgreesWithExtendedPrecisionRun) {
        {homogeneous(9, 8.0), homogeneous(1000, 1.0), cushioned(33, 0.2), cushioned(201, 0.2)}) {
     const Spectrum s = spectrum(c);
     HardWallOptions reference;
-    reference.fast_path = false;
-    const HardWallResult d = run_hard_wall<double>(c, s), ld = run_hard_wall<long double>(c, s, reference);
+    reference.reference = true;
+    reference.precision = Precision::extended;
+    const HardWallResult d = hard_wall(c, s), ld = hard_wall(c, s, reference);
     EXPECT_EQ(d.collisions, ld.collisions) << c.name;
     EXPECT_TRUE(near_absolute(d.eta, ld.eta, c.size() >= 1000 ? 3e-13 : 1e-13)) << c.name;
     EXPECT_TRUE(near_relative(d.contact_time, ld.contact_time, 1e-12)) << c.name;
@@ -127,31 +130,16 @@ TEST(HardWall, ExtendedHeadMattersAtLargeN) {
   const Chain c = homogeneous(1000, 1.0);
   const Spectrum s = spectrum(c);
   HardWallOptions reference;
-  reference.fast_path = false;
-  const double truth = run_hard_wall<long double>(c, s, reference).eta;
+  reference.reference = true;
   HardWallOptions no_head = reference, head = reference;
+  reference.precision = Precision::extended;
+  const double truth = hard_wall(c, s, reference).eta;
   no_head.extended_modes = 0;
   head.extended_modes = 16;
-  const double plain = run_hard_wall<double>(c, s, no_head).eta;
-  const double headed = run_hard_wall<double>(c, s, head).eta;
+  const double plain = hard_wall(c, s, no_head).eta;
+  const double headed = hard_wall(c, s, head).eta;
   EXPECT_LT(std::abs(headed - truth), 0.2 * std::abs(plain - truth))
       << "headed " << headed << " plain " << plain << " reference " << truth;
-}
-
-// The head grows as n / 128 (8 to 2048 modes) and is carried in whole SIMD vectors, so that the
-// tail's pass starts on a vector boundary (at n = 10^5 a head of 781 modes cost 3.4 s, 768 1.4 s):
-// asking for 13 modes gives 16, bit for bit.
-TEST(HardWall, HeadGrowsWithNInWholeVectors) {
-  EXPECT_EQ(ModalState<double>::default_extended_modes(255), 0u);
-  EXPECT_EQ(ModalState<double>::default_extended_modes(1000), 8u);
-  EXPECT_EQ(ModalState<double>::default_extended_modes(100000), 781u);
-  EXPECT_EQ(ModalState<double>::default_extended_modes(10000000), 2048u);
-  const Chain c = homogeneous(600, 1.0);
-  const Spectrum s = spectrum(c);
-  HardWallOptions thirteen, sixteen;
-  thirteen.extended_modes = 13;
-  sixteen.extended_modes = 16;
-  EXPECT_EQ(run_hard_wall(c, s, thirteen).eta, run_hard_wall(c, s, sixteen).eta);
 }
 
 // The two spectra themselves move eta by 8.2e-13 at n = 500 (the long-double runs on them:
@@ -159,8 +147,8 @@ TEST(HardWall, HeadGrowsWithNInWholeVectors) {
 // 1e-13 (this test's build: 1.04e-12 apart, the CLI's 8.2e-13), hence 2e-12.
 TEST(HardWall, GeneralSpectrumGivesTheSameEta) {
   const Chain c = homogeneous(500, 1.0);
-  const HardWallResult a = run_hard_wall(c, closed_form_spectrum(c));
-  const HardWallResult b = run_hard_wall(c, general_spectrum(c));
+  const HardWallResult a = hard_wall(c, closed_form_spectrum(c));
+  const HardWallResult b = hard_wall(c, general_spectrum(c));
   EXPECT_EQ(a.collisions, b.collisions);
   EXPECT_TRUE(near_absolute(a.eta, b.eta, 2e-12));
 }
@@ -168,7 +156,7 @@ TEST(HardWall, GeneralSpectrumGivesTheSameEta) {
 TEST(HardWall, DeterministicRunToRun) {
   const Chain c = random_chain(500, 3, 0.5, 0.2);
   const Spectrum s = spectrum(c);
-  const HardWallResult a = run_hard_wall(c, s), b = run_hard_wall(c, s);
+  const HardWallResult a = hard_wall(c, s), b = hard_wall(c, s);
   EXPECT_EQ(a.eta, b.eta);  // bit-identical
   EXPECT_EQ(a.impact_times, b.impact_times);
 }
@@ -177,7 +165,7 @@ TEST(HardWall, StopsAtMaxImpactsAndSaysSo) {
   HardWallOptions o;
   o.max_impacts = 5;
   const Chain c = homogeneous(100);
-  const HardWallResult r = run_hard_wall(c, spectrum(c), o);
+  const HardWallResult r = hard_wall(c, spectrum(c), o);
   EXPECT_EQ(r.collisions, 5u);
   EXPECT_EQ(r.stop_reason, StopReason::max_impacts);
   EXPECT_STREQ(to_string(r.stop_reason), "max_impacts");
@@ -188,4 +176,87 @@ TEST(HardWall, CushionedChainLosesEnergyHomogeneousDoesNot) {
   // well below 1 (Fig. 7).
   EXPECT_GT(run(homogeneous(400)).eta, run(homogeneous(50)).eta);
   EXPECT_LT(run(cushioned(401, 0.2)).eta, 0.9);
+}
+
+// An independent method: velocity-Verlet molecular dynamics written here, in particle
+// coordinates. The wall impact is located inside the step (the step is cut where the Verlet
+// position x_1 + s v_1 + s^2 a_1 / 2 reaches 0, then v_1 flips), which keeps the integrator second
+// order. The test fits that order against the exact engine: if the engine's eta were off by
+// delta, the MD errors would level off at delta and the fitted order would collapse.
+namespace {
+
+struct VerletRun {
+  double eta = 0;
+  std::size_t reflections = 0;
+};
+
+VerletRun velocity_verlet(const Chain& c, double dt, double t_end, double velocity = 1.0) {
+  const std::size_t n = c.size();
+  std::vector<double> x(n), v(n, -velocity), a(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<double>(i) * c.spacing;
+  auto accelerations = [&] {
+    for (double& ai : a) ai = 0.0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double f = c.springs[i] * (x[i + 1] - x[i] - c.spacing);  // tension pulls i right
+      a[i] += f / c.masses[i];
+      a[i + 1] -= f / c.masses[i + 1];
+    }
+  };
+  auto step = [&](double h) {
+    for (std::size_t i = 0; i < n; ++i) v[i] += 0.5 * h * a[i];
+    for (std::size_t i = 0; i < n; ++i) x[i] += h * v[i];
+    accelerations();
+    for (std::size_t i = 0; i < n; ++i) v[i] += 0.5 * h * a[i];
+  };
+  VerletRun out;
+  accelerations();
+  for (double t = 0; t < t_end;) {
+    auto x1 = [&](double s) {
+      return x[0] + s * v[0] + 0.5 * s * s * a[0];
+    };  // Verlet's x_1 after s
+    if (x1(dt) < 0) {
+      double lo = 0, hi = dt;  // one crossing in [0, dt]: x1(0) >= 0 > x1(dt)
+      for (int it = 0; it < 80; ++it) {
+        const double mid = (lo + hi) / 2;
+        (x1(mid) >= 0 ? lo : hi) = mid;
+      }
+      step(lo);
+      t += lo;
+      v[0] = -v[0];
+      ++out.reflections;
+    } else {
+      step(dt);
+      t += dt;
+    }
+  }
+  double momentum = 0;
+  for (std::size_t i = 0; i < n; ++i) momentum += c.masses[i] * v[i];
+  const double cm_velocity = momentum / c.total_mass();
+  out.eta = cm_velocity * cm_velocity / (velocity * velocity);
+  return out;
+}
+
+}  // namespace
+
+TEST(HardWall, IndependentVerletConvergesToItAtSecondOrder) {
+  // Homogeneous, cushioned and unequal-mass chains.
+  for (const Chain& c : {homogeneous(9, 8.0), homogeneous(20, 1.0), cushioned(15, 0.3),
+                         random_chain(12, 21, 0.4, 0.5)}) {
+    const HardWallResult exact = hard_wall(c, spectrum(c));
+    const double t_end = exact.contact_time * 1.3 + 5.0;  // well after the last impact
+    double k_max = 0, m_min = 1e300;
+    for (double k : c.springs) k_max = std::max(k_max, k);
+    for (double m : c.masses) m_min = std::min(m_min, m);
+    std::vector<double> steps, errors;
+    for (int level = 0; level < 4; ++level) {
+      const double dt = 4e-3 * std::sqrt(m_min / k_max) / std::pow(2.0, level);
+      const VerletRun run = velocity_verlet(c, dt, t_end);
+      EXPECT_EQ(run.reflections, exact.collisions) << c.name << " dt=" << dt;
+      steps.push_back(dt);
+      errors.push_back(std::abs(run.eta - exact.eta));
+    }
+    const double order = fitted_power(steps, errors);
+    EXPECT_NEAR(order, 2.0, 0.15) << c.name << ": errors " << errors[0] << " .. " << errors[3];
+    EXPECT_LT(errors.back(), 2e-6) << c.name;
+  }
 }

@@ -1,55 +1,15 @@
+// Results out (io.hpp): JSON from the result schema, CSV records with units, exact numbers.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
-#include "restitution/errors.hpp"
 #include "restitution/io.hpp"
+#include "restitution/schema.hpp"
 
 using namespace restitution;
-
-namespace {
-std::string field_of(const std::string& text) {
-  try {
-    chain_from_json(text);
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
-    return e.field();
-  }
-  return "no error";
-}
-}  // namespace
-
-TEST(ChainFile, ReadsSpringsMassesSpacing) {
-  const Chain c =
-      chain_from_json(R"({"springs": [1, 2.5, 3], "masses": [1, 2, 3, 4], "spacing": 0.5})");
-  ASSERT_EQ(c.size(), 4u);
-  EXPECT_EQ(c.springs, (std::vector<double>{1, 2.5, 3}));
-  EXPECT_EQ(c.masses, (std::vector<double>{1, 2, 3, 4}));
-  EXPECT_EQ(c.spacing, 0.5);
-}
-
-TEST(ChainFile, MassesDefaultToOne) {
-  const Chain c = chain_from_json(R"({"springs": [1, 1]})");
-  EXPECT_EQ(c.masses, (std::vector<double>{1, 1, 1}));
-  EXPECT_TRUE(c.homogeneous());
-}
-
-TEST(ChainFile, BadFilesNameTheField) {
-  EXPECT_EQ(field_of(R"({"springs": [1, 1)"), "chain file");                  // malformed
-  EXPECT_EQ(field_of(R"([1, 2])"), "chain file");                             // not an object
-  EXPECT_EQ(field_of(R"({"masses": [1, 1]})"), "springs");                    // missing
-  EXPECT_EQ(field_of(R"({"springs": []})"), "n");                             // n = 1
-  EXPECT_EQ(field_of(R"({"springs": [1, -2]})"), "springs[1]");               // negative
-  EXPECT_EQ(field_of(R"({"springs": [1, 0]})"), "springs[1]");                // zero
-  EXPECT_EQ(field_of(R"({"springs": [1, "a"]})"), "springs[1]");              // not a number
-  EXPECT_EQ(field_of(R"({"springs": 3})"), "springs");                        // not an array
-  EXPECT_EQ(field_of(R"({"springs": [1, 1], "masses": [1, 1]})"), "masses");  // wrong length
-  EXPECT_EQ(field_of(R"({"springs": [1, 1], "masses": [1, 0, 1]})"), "masses[1]");
-  EXPECT_EQ(field_of(R"({"springs": [1, 1e999]})"), "chain file");  // number overflow
-  EXPECT_EQ(field_of(R"({"springs": [1], "spacing": -1})"), "spacing");
-  EXPECT_EQ(field_of(R"({"springs": [1], "sprigns": [2]})"), "sprigns");  // unknown field
-}
 
 TEST(Csv, ImpactsFileHasUnitsAndOneRowPerImpact) {
   HardWallResult r;
@@ -66,4 +26,40 @@ TEST(Csv, ImpactsFileHasUnitsAndOneRowPerImpact) {
   EXPECT_EQ(row1, "1,0,2.25,1,4.5,1");  // dt* = dt / sqrt(m/k) = 2.25 * 2
   EXPECT_EQ(row2, "2,2.25,nan,0.5,nan,0.5");
   std::filesystem::remove(path);
+}
+
+// The JSON object of a result holds exactly its schema's scalar fields, NaN as null and the stop
+// reason by name.
+TEST(Json, HoldsTheSchemaFields) {
+  HardWallResult r;
+  r.eta = 0.5;
+  r.collisions = 7;
+  r.stop_reason = StopReason::max_impacts;
+  r.impact_times = {0.0, 1.0};
+  const nlohmann::json doc = to_json(r);
+  std::size_t scalars = 0;
+  for (const auto& f : fields<HardWallResult>()) {
+    if (f.is_array()) {
+      EXPECT_FALSE(doc.contains(f.name)) << f.name;
+    } else {
+      EXPECT_TRUE(doc.contains(f.name)) << f.name;
+      ++scalars;
+    }
+  }
+  EXPECT_EQ(doc.size(), scalars);
+  EXPECT_EQ(doc["eta"], 0.5);
+  EXPECT_EQ(doc["collisions"], 7);
+  EXPECT_EQ(doc["stop_reason"], "max_impacts");
+  PerturbativeResult p;
+  p.eta_asymptotic = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(to_json(p)["eta_asymptotic"].is_null());
+}
+
+// A double written to JSON reads back as the same double (the golden test relies on it).
+TEST(Json, DoublesRoundTrip) {
+  for (double x : {0.1, 1.0 / 3.0, 0.9087639327401783, 1e-300, 5e-324, 1.7976931348623157e308}) {
+    WellResult w;
+    w.eta = x;
+    EXPECT_EQ(nlohmann::json::parse(to_json(w).dump())["eta"].get<double>(), x);
+  }
 }

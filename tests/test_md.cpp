@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "engine/md_integration.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/exact.hpp"
 #include "restitution/md.hpp"
@@ -28,7 +29,7 @@ Convergence convergence(const Chain& c, MdOptions o, double exact, double dt0, i
   Convergence out;
   for (int level = 0; level < levels; ++level) {
     o.dt = dt0 / std::pow(2.0, level);
-    const MdResult r = run_md(c, o);
+    const MdResult r = md(c, o);
     out.steps.push_back(o.dt);
     out.errors.push_back(std::abs(r.eta - exact));
   }
@@ -60,11 +61,11 @@ TEST(Md, PaperEnergyClaimEulerCromer) {
   const Chain c = homogeneous(100, 1.0);
   MdOptions o;
   o.integrator = Integrator::euler_cromer;
-  const MdResult r = run_md(c, o);
+  const MdResult r = md(c, o);
   EXPECT_EQ(r.dt, 0.001);
   EXPECT_LT(r.energy_drift, 5e-4);
   EXPECT_GT(r.energy_drift, 1e-6);  // it is a real, first-order drift (measured 8.2e-5)
-  EXPECT_EQ(r.stop_reason, MdStop::receded);
+  EXPECT_EQ(r.stop_reason, StopReason::receded);
   RecordProperty("energy_drift", std::to_string(r.energy_drift));
 }
 
@@ -117,7 +118,7 @@ TEST(Md, SoftWallsConvergeToTheExactSolvers) {
     EXPECT_LT(vv.errors.back(), 1e-6) << k.chain.name;
     if (k.wall == WallKind::soft) {
       o.dt = dt0 / 8;
-      EXPECT_EQ(run_md(k.chain, o).collisions, exact.collisions) << k.chain.name;
+      EXPECT_EQ(md(k.chain, o).collisions, exact.collisions) << k.chain.name;
     }
   }
 }
@@ -125,14 +126,14 @@ TEST(Md, SoftWallsConvergeToTheExactSolvers) {
 // The end is proved from the state, soon after the last contact.
 TEST(Md, EndIsReadOffTheState) {
   const Chain c = cushioned(33, 0.2);
-  const MdResult r = run_md(c, {});
-  EXPECT_EQ(r.stop_reason, MdStop::receded);
+  const MdResult r = md(c, {});
+  EXPECT_EQ(r.stop_reason, StopReason::receded);
   EXPECT_EQ(r.collisions, 24u);
   EXPECT_LT(r.end_time, r.contact_time + 20.0);
   // Giving up early is reported, not hidden.
   MdOptions short_run;
   short_run.duration = 5.0;
-  EXPECT_EQ(run_md(c, short_run).stop_reason, MdStop::horizon);
+  EXPECT_EQ(md(c, short_run).stop_reason, StopReason::horizon);
 }
 
 TEST(Md, ComplianceMatchesTheSpectrum) {
@@ -154,14 +155,14 @@ TEST(Md, PluggableBond) {
   const Chain c = homogeneous(16, 1.0);
   MdOptions o;
   o.duration = 40.0;  // nonlinear bonds have no end proof: run a fixed time
-  const MdResult harmonic = run_md_with(c, HarmonicBond{c.springs.data()}, o);
-  const MdResult zero_beta = run_md_with(c, FpuBond{c.springs.data(), 0.0}, o);
+  const MdResult harmonic = engine::run_md(c, engine::HarmonicBond{c.springs.data()}, engine::resolved(c, o), nullptr);
+  const MdResult zero_beta = engine::run_md(c, FpuBond{c.springs.data(), 0.0}, engine::resolved(c, o), nullptr);
   EXPECT_TRUE(near_relative(zero_beta.eta, harmonic.eta, 1e-12));
   EXPECT_EQ(zero_beta.collisions, harmonic.collisions);
-  EXPECT_EQ(zero_beta.stop_reason, MdStop::horizon);
-  const MdResult fpu = run_md_with(c, FpuBond{c.springs.data(), 2.0}, o);
+  EXPECT_EQ(zero_beta.stop_reason, StopReason::horizon);
+  const MdResult fpu = engine::run_md(c, FpuBond{c.springs.data(), 2.0}, engine::resolved(c, o), nullptr);
   o.dt = default_md_step(c, o) / 2;
-  const MdResult fpu_fine = run_md_with(c, FpuBond{c.springs.data(), 2.0}, o);
+  const MdResult fpu_fine = engine::run_md(c, FpuBond{c.springs.data(), 2.0}, engine::resolved(c, o), nullptr);
   EXPECT_LT(fpu.energy_drift, 1e-6);
   EXPECT_NEAR(fpu.energy_drift / fpu_fine.energy_drift, 4.0, 0.8);
   EXPECT_GT(std::abs(fpu.eta - harmonic.eta), 1e-6);  // the anharmonicity matters
@@ -171,7 +172,7 @@ TEST(Md, BadOptionsNameTheField) {
   const Chain c = homogeneous(5);
   auto field_of = [&](MdOptions o) {
     try {
-      resolved(c, o);
+      md(c, o);
     } catch (const InputError& e) {
       return e.field();
     }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "restitution/errors.hpp"
-#include "restitution/mode_sums.hpp"
+#include "engine/fast_pass.hpp"
 #include "restitution/spectrum.hpp"
 #include "support.hpp"
 
@@ -31,7 +31,7 @@ TEST(Spectrum, ClosedFormTwoParticles) {
 // rounded the angle first, was off by up to 612 ulp in g_j at n = 1000 and 74000 ulp (8e-12) at
 // n = 10^5, at the top of the band where g_j is small.
 TEST(Spectrum, ClosedFormIsCorrectlyRoundedToAnUlp) {
-  if (!anchor_phases_double_double()) GTEST_SKIP() << "library built without FMA: libm formula";
+  if (!engine::anchor_phases_double_double()) GTEST_SKIP() << "library built without FMA: libm formula";
   for (const std::size_t n : {3, 1000, 1001, 4096}) {
     for (const double k : {1.0, 2.5}) {
       const Spectrum s = closed_form_spectrum(homogeneous(n, k));

@@ -4,15 +4,16 @@
 #include <string>
 
 #include "restitution/chain.hpp"
-#include "restitution/md.hpp"
 #include "restitution/spectrum.hpp"
+#include "restitution/vocabulary.hpp"
 
 namespace restitution {
 
 struct ExactResult {
   double eta = 0;
   std::size_t collisions = 0;  // hard: impacts; soft: contact phases; well: 0 (no contacts counted)
-  std::string model;           // what was solved, e.g. "hard wall, normal modes"
+  StopReason stop_reason = StopReason::receded;  // not final unless is_final(stop_reason)
+  std::string model;  // what was solved, e.g. "hard wall, normal modes"
 };
 
 ExactResult exact_eta(const Chain& chain, WallKind wall, double zeta, double velocity,

@@ -1,25 +1,40 @@
 #pragma once
-// Files in and out: chain files (JSON), records (CSV with units in the headers), results (JSON).
-//
-// Chain file:  {"springs": [k_1, ..., k_{n-1}], "masses": [m_1, ..., m_n], "spacing": a}
-//              masses optional (default 1 each), spacing optional (default 1).
-// CSV headers carry units in brackets, e.g. "t_p[t0]"; t0 is the time unit (a / v_c by default).
+// Results out: JSON objects made from the result schema (schema.hpp), and records as CSV with
+// units in the headers, e.g. "t_p[t0]"; t0 is the time unit (a / v_c by default).
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "restitution/chain.hpp"
-#include "restitution/hard_wall.hpp"
-#include "restitution/observers.hpp"
+#include "restitution/recorders.hpp"
+#include "restitution/schema.hpp"
 #include "restitution/spectrum.hpp"
 
 namespace restitution {
 
-// Throws InputError naming the field ("chain file", "springs", "masses[2]", ...).
-Chain chain_from_json(const std::string& text, const std::string& source = "chain file");
-Chain chain_from_file(const std::filesystem::path& path);
-
-nlohmann::json to_json(const HardWallResult& result);  // scalars only; impacts go to CSV
+// The scalar fields of a result, keyed by name (arrays go to CSV); NaN as null, stop reasons by
+// name.
+template <class R>
+nlohmann::json to_json(const R& result) {
+  nlohmann::json doc = nlohmann::json::object();
+  for (const Field<R>& f : fields<R>()) {
+    std::visit(
+        [&](auto member) {
+          using T = std::decay_t<decltype(result.*member)>;
+          const T& value = result.*member;
+          if constexpr (std::is_same_v<T, double>) {
+            doc[f.name] = value == value ? nlohmann::json(value) : nlohmann::json(nullptr);
+          } else if constexpr (std::is_same_v<T, StopReason>) {
+            doc[f.name] = to_string(value);
+          } else if constexpr (std::is_same_v<T, std::size_t>) {
+            doc[f.name] = value;
+          }
+        },
+        f.member);
+  }
+  return doc;
+}
 
 // impacts.csv: p, t_p, dt_p = t_{p+1} - t_p (nan for the last), v_p, and the paper's starred
 // units dt_p* = dt_p / sqrt(m_1 / k_1), v_p* = v_p / v_c.

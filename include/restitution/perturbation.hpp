@@ -32,4 +32,14 @@ double perturbative_inelasticity(const Chain& chain, const Spectrum& free,
 double perturbative_inelasticity_static(const Chain& chain, double zeta);
 double asymptotic_inelasticity(std::size_t n, double k, double zeta);  // Eq. 21 as printed
 
+// Sec. V's predictions for one chain and zeta, side by side.
+struct PerturbativeResult {
+  double eta_perturbative = 0;           // 1 - Eq. 20
+  double inelasticity_perturbative = 0;  // Eq. 20
+  double eta_asymptotic = 0;             // 1 - Eq. 21 (homogeneous chains; NaN otherwise)
+  double inelasticity_asymptotic = 0;    // Eq. 21 as printed (homogeneous chains; NaN otherwise)
+  double lowest_frequency_first_order = 0;  // omega'_1 = sqrt(zeta / M), Eq. 17 (1/t0)
+};
+PerturbativeResult perturbation_theory(const Chain& chain, const Spectrum& free, double zeta);
+
 }  // namespace restitution

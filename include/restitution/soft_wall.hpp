@@ -17,46 +17,54 @@
 #include <vector>
 
 #include "restitution/chain.hpp"
-#include "restitution/hard_wall.hpp"
+#include "restitution/observer.hpp"
 #include "restitution/spectrum.hpp"
+#include "restitution/vocabulary.hpp"
 
 namespace restitution {
 
 struct SoftWallOptions {
-  double zeta = 0.0;             // wall stiffness zeta > 0 (m/t0^2)
-  double velocity = 1.0;         // v_c (a/t0)
-  std::size_t max_contacts = 0;  // stop after this many contact phases; 0: 100 n + 1000
-  std::size_t max_passes = 0;    // per search; 0: 10^6
+  double zeta = 0.0;            // wall stiffness zeta > 0 (m/t0^2)
+  double velocity = 1.0;        // v_c (a/t0)
+  std::size_t max_impacts = 0;  // stop after this many contact phases; 0: 100 n + 1000
+  std::size_t max_passes = 0;   // evaluations per switch search; 0: 10^6
 };
 
 struct SoftWallResult {
-  std::size_t n = 0;
-  double eta = 0;             // K_a / K_b (Eq. 1)
-  double velocity_ratio = 0;  // V_after / v_c
-  double inelasticity = 0;    // 1 - eta as E_internal / E_0 at the end: full relative precision
-  std::size_t contacts = 0;   // separate contact phases (x_1 < 0)
-  double contact_time = 0;    // first contact start (t = 0) to last contact end (t0)
-  double energy_error = 0;    // |E_end - E_0| / E_0
-  double cm_velocity = 0;     // V_after (a/t0)
-  std::size_t passes = 0;     // O(n) passes over the modes; each switch adds an O(n^2) basis change
-  std::size_t grazes = 0;
+  std::size_t n = 0;            // number of particles
+  double eta = 0;               // K_a / K_b (Eq. 1)
+  double velocity_ratio = 0;    // e = V_after / v_c
+  double inelasticity = 0;      // 1 - eta as E_internal / E_0 at the end: full relative precision
+  std::size_t collisions = 0;   // contact phases (x_1 < 0), the one from t = 0 included
+  double contact_time = 0;      // first contact start (t = 0) to last contact end (t0)
+  double energy_error = 0;      // |E_end - E_0| / E_0
+  double cm_velocity = 0;       // V_after (a/t0)
+  std::size_t passes = 0;       // O(n) passes over the modes; each switch adds an O(n^2) basis change
+  std::size_t grazes = 0;       // touches within rounding of x_1 = 0 with no switch
   StopReason stop_reason = StopReason::receded;
-  std::vector<double> contact_starts, contact_ends;  // t0
-  std::vector<double> entry_speeds;                  // -xdot_1 at each contact start (a/t0)
+  std::vector<double> impact_times;   // contact starts (t0); the first at t = 0
+  std::vector<double> contact_ends;   // contact ends (t0)
+  std::vector<double> impact_speeds;  // -xdot_1 at each contact start (a/t0)
 };
 
-SoftWallResult run_soft_wall(const Chain& chain, const Spectrum& free,
-                             const SoftWallOptions& options);
+// The one-sided wall. Observers see on_start, on_impact at each contact start (the state then in
+// contact: no free modes), and on_finish.
+SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
+                         Observer* observer = nullptr);
 
 struct WellResult {
-  double eta = 0;             // (V(t_half) / v_c)^2
-  double velocity_ratio = 0;  // V(t_half) / v_c (positive: moving away)
-  double inelasticity =
-      0;  // 1 - eta = (1 - v)(1 + v), v = -V/v_c, each factor summed without cancellation
-  double half_period = 0;       // t_half = pi / omega'_1 (t0)
+  std::size_t n = 0;            // number of particles
+  double eta = 0;               // (V(t_half) / v_c)^2
+  double velocity_ratio = 0;    // V(t_half) / v_c (positive: moving away)
+  // 1 - eta = (1 - v)(1 + v), v = -V/v_c, each factor summed without cancellation
+  double inelasticity = 0;
+  double half_period = 0;       // t_half = pi / omega'_1, the collision's duration (t0)
   double lowest_frequency = 0;  // omega'_1, exact (1/t0)
   double cm_weight = 0;         // c_1^2: the share of E_0 in the lowest mode
+  double energy_error = 0;      // 0: one harmonic system, solved in closed form
+  StopReason stop_reason = StopReason::half_period;
 };
-WellResult run_harmonic_well(const Chain& chain, const Spectrum& free, double zeta);
+// The harmonic well, exactly: eta after half a period of its lowest mode.
+WellResult harmonic_well(const Chain& chain, const Spectrum& free, double zeta);
 
 }  // namespace restitution

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "restitution/chain.hpp"
+#include "restitution/vocabulary.hpp"
 
 namespace restitution {
 
@@ -31,12 +32,6 @@ struct Spectrum {
   std::size_t size() const noexcept { return omega.size(); }
 };
 
-enum class SpectrumSolver {
-  automatic,    // closed form for homogeneous chains, general otherwise
-  closed_form,  // homogeneous chains only (throws InputError otherwise)
-  general,      // any chain: Laguerre on pivot sweeps (below), the default
-  lapack,       // any chain: LAPACK dqds + dlar1v, the slower O(n^2) cross-check
-};
 
 // Called now and then by the general solver's long loops, from one thread: the phase
 // ("eigenvalues", then "tiny g_j" where some modes need the twisted factorisation), the work

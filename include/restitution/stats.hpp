@@ -14,4 +14,11 @@ struct PowerLaw {
 };
 PowerLaw fit_power_law(const std::vector<double>& x, const std::vector<double>& y);
 
+// The ranks 0..n-1 of the values (ties in input order), and Spearman's rank correlation of x, y.
+std::vector<double> ranks(const std::vector<double>& values);
+double spearman(const std::vector<double>& x, const std::vector<double>& y);
+
+// Interior local maxima of a sampled curve: its number of humps ("oscillations from 0 and back").
+int count_local_maxima(const std::vector<double>& values);
+
 }  // namespace restitution

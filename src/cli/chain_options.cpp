@@ -3,7 +3,8 @@
 #include <cmath>
 
 #include "restitution/errors.hpp"
-#include "restitution/io.hpp"
+#include "restitution/chain_file.hpp"
+#include "restitution/schema.hpp"
 
 namespace restitution::cli {
 
@@ -32,45 +33,33 @@ CLI::Validator number_in(double lo, double hi, bool lo_closed, bool hi_closed) {
 
 void ChainOptions::add_to(CLI::App& app) {
   const std::string group = "Chain";
-  preset_opt = app.add_option("--preset", preset,
-                              "Chain preset: homogeneous (k_i = k), cushioned (weak front half, "
-                              "K = 1), random (k_i = 1 +- spread)")
+  const auto help = [](const char* name) { return option_help(OptionGroup::chain, name); };
+  preset_opt = app.add_option("--preset", preset, help("preset"))
                    ->check(CLI::IsMember({"homogeneous", "cushioned", "random"}))
                    ->default_str("homogeneous")
                    ->group(group);
-  n_opt = app.add_option("--n", n, "Number of particles n >= 2 (default 100)")
+  n_opt = app.add_option("--n", n, help("n") + " (default 100)")
               ->check(CLI::Range(std::size_t{2}, std::size_t{100'000'000}))
               ->group(group);
-  k_opt = app.add_option("--k", k, "Spring constant of the homogeneous chain, m/t0^2 (default 1)")
-              ->check(positive_finite())
-              ->group(group);
-  ratio_opt = app.add_option("--ratio", ratio, "Cushion ratio k_w/k_s in (0, 1] (default 0.2)")
+  k_opt = app.add_option("--k", k, help("k") + " (default 1)")->check(positive_finite())->group(group);
+  ratio_opt = app.add_option("--ratio", ratio, help("ratio") + " (default 0.2)")
                   ->check(number_in(0.0, 1.0, false, true))
                   ->group(group);
-  seed_opt = app.add_option("--seed", seed, "Random chain seed (default 1)")->group(group);
-  spread_opt =
-      app.add_option("--spread", spread,
-                     "Random springs k_i = 1 + spread (2u - 1), spread in [0, 1) (default 0.5)")
-          ->check(number_in(0.0, 1.0, true, false))
-          ->group(group);
-  mass_spread_opt =
-      app.add_option("--mass-spread", mass_spread,
-                     "Random masses m_i = 1 + mass_spread (2u - 1), in [0, 1) (default 0)")
-          ->check(number_in(0.0, 1.0, true, false))
-          ->group(group);
-  CLI::Option* file = app.add_option("--chain", chain_file,
-                                     "Chain file (JSON): {\"springs\": [...], \"masses\": [...]}; "
-                                     "masses optional (default 1). Excludes the preset options")
-                          ->check(CLI::ExistingFile)
-                          ->group(group);
+  seed_opt = app.add_option("--seed", seed, help("seed") + " (default 1)")->group(group);
+  spread_opt = app.add_option("--spread", spread, help("spread") + " (default 0.5)")
+                   ->check(number_in(0.0, 1.0, true, false))
+                   ->group(group);
+  mass_spread_opt = app.add_option("--mass-spread", mass_spread, help("mass-spread") + " (default 0)")
+                        ->check(number_in(0.0, 1.0, true, false))
+                        ->group(group);
+  CLI::Option* file =
+      app.add_option("--chain", chain_file, help("chain"))->check(CLI::ExistingFile)->group(group);
   for (CLI::Option* o :
        {preset_opt, n_opt, k_opt, ratio_opt, seed_opt, spread_opt, mass_spread_opt}) {
     file->excludes(o);
   }
-  app.add_option("--solver", solver,
-                 "Spectrum solver: auto (closed form for homogeneous chains), closed-form, general, "
-                 "lapack (LAPACK dqds + dlar1v: slower, a cross-check of general)")
-      ->check(CLI::IsMember({"auto", "closed-form", "general", "lapack"}))
+  app.add_option("--solver", solver, help("solver"))
+      ->check(CLI::IsMember(enum_names<SpectrumSolver>()))
       ->default_str("auto")
       ->group(group);
 }
@@ -94,15 +83,12 @@ Chain ChainOptions::chain() const {
     return homogeneous(n, k);
   } catch (const InputError& e) {  // the presets name their parameters; the CLI names flags
     std::string flag = e.field() == "mass_spread" ? "mass-spread" : e.field();
-    throw InputError("--" + flag, std::string(e.what()).substr(e.field().size() + 2));
+    throw InputError("--" + flag, e.message());
   }
 }
 
 SpectrumSolver ChainOptions::spectrum_solver() const {
-  if (solver == "closed-form") return SpectrumSolver::closed_form;
-  if (solver == "general") return SpectrumSolver::general;
-  if (solver == "lapack") return SpectrumSolver::lapack;
-  return SpectrumSolver::automatic;
+  return from_string<SpectrumSolver>(solver, "--solver");
 }
 
 }  // namespace restitution::cli

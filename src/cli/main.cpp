@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
       "a/v_c.\n"
       "Run `restitution <command> --help` for a command's options.",
       "restitution"};
-  app.set_version_flag("--version", std::string("restitution ") + version);
+  app.set_version_flag("--version", std::string("restitution ") + version +
+                                        " (isa: " + instruction_set() + ")");
   int threads = 0;
   app.add_option(
          "--threads", threads,
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::make_soft_command(app));
   commands.push_back(cli::make_spectrum_command(app));
   commands.push_back(cli::make_reproduce_command(app));
+  commands.push_back(cli::make_schema_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

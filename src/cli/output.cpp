@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "restitution/errors.hpp"
+#include "restitution/version.hpp"
 
 namespace restitution::cli {
 
@@ -26,8 +27,7 @@ nlohmann::json units_json() {
 }
 
 // The high-water mark of this process's own memory (VmHWM). ru_maxrss would also count the
-// parent's pages inherited up to exec: a run started from a Python script that has grown to
-// 35 MB reported 35 MB for a 8 MB job.
+// parent's pages inherited up to exec (a Python parent's, say).
 double peak_memory_mb() {
   std::FILE* status = std::fopen("/proc/self/status", "r");
   if (status != nullptr) {
@@ -42,6 +42,22 @@ double peak_memory_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+nlohmann::json metadata(const Chain& chain, double velocity) {
+  return {{"chain", chain.name},
+          {"velocity", velocity},
+          {"peak_memory_mb", peak_memory_mb()},
+          {"version", version},
+          {"units", units_json()}};
+}
+
+int exit_code(StopReason reason) {
+  if (is_final(reason)) return 0;
+  std::fprintf(stderr,
+               "warning: stopped (%s) before the interaction was proved over; eta is not final\n",
+               to_string(reason));
+  return 3;
 }
 
 }  // namespace restitution::cli

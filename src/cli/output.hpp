@@ -1,8 +1,18 @@
 #pragma once
-// What every subcommand's output shares: the record directory, units, timing and memory.
+// What every subcommand's output shares: the record directory, the metadata of a JSON result,
+// the text summary from the result schema, timing, memory, and the exit code of a run that did
+// not reach its proof.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "restitution/chain.hpp"
+#include "restitution/schema.hpp"
+#include "restitution/vocabulary.hpp"
 
 namespace restitution::cli {
 
@@ -10,7 +20,51 @@ namespace restitution::cli {
 std::filesystem::path record_directory(const std::string& out);
 // The units block of every JSON result (conventions.md).
 nlohmann::json units_json();
-// Peak resident memory of this process so far (MB), from getrusage.
+// Peak resident memory of this process so far (MB).
 double peak_memory_mb();
+
+// The keys every JSON result carries besides its result's fields: chain, velocity, version,
+// units, peak_memory_mb (and the command's own, added by the command).
+nlohmann::json metadata(const Chain& chain, double velocity);
+
+// The exit code of a finished run: 0 when the result is final, else 3 after one warning line on
+// stderr ("stopped (<reason>) before ...; eta is not final").
+int exit_code(StopReason reason);
+
+// Seconds since construction.
+class Stopwatch {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// The text summary: one line per field marked `summary` in the schema, "name value unit  doc".
+template <class R>
+void print_summary(const R& result) {
+  for (const Field<R>& f : fields<R>()) {
+    if (!f.summary) continue;
+    std::string value;
+    std::visit(
+        [&](auto member) {
+          using T = std::decay_t<decltype(result.*member)>;
+          const T& v = result.*member;
+          if constexpr (std::is_same_v<T, double>) {
+            value = std::isnan(v) ? "n/a" : fmt::format("{:.15g}", v);
+          } else if constexpr (std::is_same_v<T, StopReason>) {
+            value = to_string(v);
+          } else if constexpr (std::is_same_v<T, std::size_t>) {
+            value = std::to_string(v);
+          }
+        },
+        f.member);
+    if (f.is_array()) continue;
+    const std::string unit = *f.unit ? std::string(" ") + f.unit : std::string();
+    fmt::print("  {:<28} {:<24} {}\n", f.name, value + unit, f.doc);
+  }
+}
 
 }  // namespace restitution::cli

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "restitution/hard_wall.hpp"
+#include "restitution/observer.hpp"
 #include "restitution/spectrum.hpp"
 
 namespace restitution::cli {
@@ -49,9 +49,9 @@ class ProgressLine : TerminalLine {
     double elapsed = 0;
     if (!due(Clock::now(), elapsed)) return;
     const double done = static_cast<double>(impacts) / expected_;
-    const double eta = done < 1.0 ? elapsed * (1.0 - done) / done : 0.0;
+    const double remaining = done < 1.0 ? elapsed * (1.0 - done) / done : 0.0;
     std::fprintf(stderr, "\rimpacts %zu of ~%.0f (%.0f%%), %.0f s elapsed, ~%.0f s left   ",
-                 impacts, expected_, 100.0 * done, elapsed, eta);
+                 impacts, expected_, 100.0 * done, elapsed, remaining);
     std::fflush(stderr);
   }
 
@@ -76,9 +76,10 @@ class SpectrumProgressLine : TerminalLine {
     if (!due(now, elapsed)) return;
     const double fraction = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1;
     const double in_phase = std::chrono::duration<double>(now - phase_start_).count();
-    const double eta = fraction > 0 && fraction < 1 ? in_phase * (1 - fraction) / fraction : 0;
+    const double remaining =
+        fraction > 0 && fraction < 1 ? in_phase * (1 - fraction) / fraction : 0;
     std::fprintf(stderr, "\rspectrum: %s %zu of %zu (%.0f%%), %.0f s elapsed, ~%.0f s left   ",
-                 phase, done, total, 100.0 * fraction, elapsed, eta);
+                 phase, done, total, 100.0 * fraction, elapsed, remaining);
     std::fflush(stderr);
   }
   SpectrumProgress callback() {
@@ -92,13 +93,14 @@ class SpectrumProgressLine : TerminalLine {
   Clock::time_point phase_start_;
 };
 
-// For runs without recorders (any precision): only the progress line.
-struct ProgressObserver : NullObserver {
-  ProgressLine* line = nullptr;
-  template <class State>
-  void on_impact(const ImpactEvent& e, const State&) {
-    line->update(e.p);
-  }
+// The progress line as an observer of any solver.
+class ProgressObserver : public Observer {
+ public:
+  explicit ProgressObserver(std::size_t n) : line_(n) {}
+  void on_impact(const ImpactEvent& e, const State&) override { line_.update(e.p); }
+
+ private:
+  ProgressLine line_;
 };
 
 }  // namespace restitution::cli

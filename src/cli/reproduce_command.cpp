@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "paths.hpp"
-#include "reproduce.hpp"
+#include "reproduce/reproduce.hpp"
 #include "restitution/errors.hpp"
 
 namespace restitution::cli {

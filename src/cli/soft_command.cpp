@@ -2,7 +2,7 @@
 // paper Sec. V (perturbation.hpp).
 #include <fmt/core.h>
 
-#include <chrono>
+#include <limits>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,7 +15,8 @@
 #include "restitution/errors.hpp"
 #include "restitution/perturbation.hpp"
 #include "restitution/soft_wall.hpp"
-#include "restitution/version.hpp"
+#include "restitution/io.hpp"
+#include "restitution/schema.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -46,7 +47,7 @@ struct Row {  // everything one zeta gives
   double zeta = 0;
   SoftWallResult one_sided;
   WellResult well;
-  double eq20 = 0, eq21 = NAN, omega1_first_order = 0;
+  PerturbativeResult theory;
 };
 
 class SoftCommand : public Command {
@@ -65,14 +66,16 @@ class SoftCommand : public Command {
         "  restitution soft --preset cushioned --n 33 --zeta 5 --model well\n"
         "  restitution soft --n 50 --zeta-scan 1e-6:1e4:41 --out out/scan   (zeta_scan.csv)\n"
         "Units: zeta in m/t0^2 (springs k in the same units). Exit codes as for `hard`.");
+    const auto help = [](const char* name) { return option_help(OptionGroup::soft, name); };
     chain_.add_to(*app_);
-    zeta_opt_ =
-        app_->add_option("--zeta", zeta_, "Wall stiffness zeta, m/t0^2")->check(positive_finite());
-    app_->add_option("--model", model_, "one-sided (default) or well")
-        ->check(CLI::IsMember({"one-sided", "well"}))
+    zeta_opt_ = app_->add_option("--zeta", zeta_, help("zeta"))->check(positive_finite());
+    app_->add_option("--model", model_, help("model") + " (default one-sided)")
+        ->check(CLI::IsMember(enum_names<SoftModel>()))
         ->default_str("one-sided");
-    app_->add_option("--velocity", velocity_, "Approach speed v_c, a/t0 (default 1)")
+    app_->add_option("--velocity", velocity_, help("velocity") + " (default 1)")
         ->check(positive_finite());
+    app_->add_option("--max-impacts", max_impacts_, help("max-impacts"))
+        ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
     app_->add_flag("--json", json_, "Print one JSON object on stdout instead of the summary");
     scan_opt_ =
         app_->add_option("--zeta-scan", scan_,
@@ -104,6 +107,7 @@ class SoftCommand : public Command {
   CLI::App* app_ = nullptr;
   ChainOptions chain_;
   double zeta_ = 0, velocity_ = 1.0;
+  std::size_t max_impacts_ = 0;
   std::string model_ = "one-sided", scan_, out_;
   bool json_ = false;
   CLI::Option *zeta_opt_ = nullptr, *scan_opt_ = nullptr, *out_opt_ = nullptr;
@@ -116,92 +120,40 @@ class SoftCommand : public Command {
       SoftWallOptions o;
       o.zeta = zeta;
       o.velocity = velocity_;
-      row.one_sided = run_soft_wall(chain, free, o);
+      o.max_impacts = max_impacts_;
+      row.one_sided = soft_wall(chain, free, o);
     }
-    if (well) row.well = run_harmonic_well(chain, free, zeta);
-    row.eq20 = perturbative_inelasticity(chain, free, zeta);
-    if (chain.homogeneous())
-      row.eq21 = asymptotic_inelasticity(chain.size(), chain.springs[0] / chain.masses[0], zeta);
-    row.omega1_first_order = first_order_frequencies(chain, free, zeta)[0];
+    if (well) row.well = harmonic_well(chain, free, zeta);
+    row.theory = perturbation_theory(chain, free, zeta);
     return row;
   }
 
   int run_one(const Chain& chain, const Spectrum& free) {
-    const bool well = model_ == "well";
-    const auto t0 = std::chrono::steady_clock::now();
-    const Row row = solve(chain, free, zeta_, !well, true);  // the well gives omega'_1 for both
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = well ? row.well.eta : row.one_sided.eta;
-    const double inelasticity = well ? row.well.inelasticity : row.one_sided.inelasticity;
-    const bool proved = well || row.one_sided.stop_reason == StopReason::receded;
+    const bool well = from_string<SoftModel>(model_, "--model") == SoftModel::well;
+    const Stopwatch clock;
+    const Row row = solve(chain, free, zeta_, !well, well);
+    const double seconds = clock.seconds();
+    const StopReason stop = well ? row.well.stop_reason : row.one_sided.stop_reason;
     if (json_) {
-      nlohmann::json doc = {
-          {"n", chain.size()},
-          {"model", model_},
-          {"zeta", zeta_},
-          {"eta", eta},
-          {"inelasticity", inelasticity},
-          {"eta_perturbative", 1.0 - row.eq20},
-          {"inelasticity_perturbative", row.eq20},
-          {"eta_asymptotic",
-           std::isnan(row.eq21) ? nlohmann::json(nullptr) : nlohmann::json(1.0 - row.eq21)},
-          {"inelasticity_asymptotic",
-           std::isnan(row.eq21) ? nlohmann::json(nullptr) : nlohmann::json(row.eq21)},
-          {"lowest_frequency", row.well.lowest_frequency},
-          {"lowest_frequency_first_order", row.omega1_first_order},
-          {"chain", chain.name},
-          {"velocity", velocity_},
-          {"spectrum_solver", free.solver},
-          {"timing", {{"solve_s", seconds}}},
-          {"peak_memory_mb", peak_memory_mb()},
-          {"version", version},
-          {"units", units_json()}};
-      if (well) {
-        doc["half_period"] = row.well.half_period;
-        doc["velocity_ratio"] = row.well.velocity_ratio;
-        doc["contacts"] = nullptr;
-        doc["contact_time"] = row.well.half_period;
-        doc["energy_error"] =
-            0.0;  // one harmonic system: the solution conserves energy identically
-        doc["stop_reason"] = "half_period";
-      } else {
-        const SoftWallResult& r = row.one_sided;
-        doc["velocity_ratio"] = r.velocity_ratio;
-        doc["contacts"] = r.contacts;
-        doc["contact_time"] = r.contact_time;
-        doc["energy_error"] = r.energy_error;
-        doc["stop_reason"] = to_string(r.stop_reason);
-        doc["passes"] = r.passes;
-      }
+      nlohmann::json doc = well ? to_json(row.well) : to_json(row.one_sided);
+      doc.update(to_json(row.theory));
+      doc.update(metadata(chain, velocity_));
+      doc["model"] = model_;
+      doc["zeta"] = zeta_;
+      doc["spectrum_solver"] = free.solver;
+      doc["timing"] = {{"solve_s", seconds}};
       std::puts(doc.dump(2).c_str());
     } else {
       fmt::print("soft wall ({}, zeta = {}): {}\n", model_, zeta_, chain.name);
-      fmt::print("  eta               {:.15f}   K_a/K_b (exact for this model)\n", eta);
-      fmt::print("  inelasticity      {:.6e}   1 - eta\n", inelasticity);
-      fmt::print("  Eq. 20            {:.6e}   1 - eta, perturbation theory\n", row.eq20);
-      if (!std::isnan(row.eq21))
-        fmt::print("  Eq. 21            {:.6e}   1 - eta, homogeneous asymptote as printed\n",
-                   row.eq21);
       if (well) {
-        fmt::print(
-            "  half_period       {:.10g} t0   pi / omega'_1 (omega'_1 = {:.10g}, Eq. 17: "
-            "{:.10g})\n",
-            row.well.half_period, row.well.lowest_frequency, row.omega1_first_order);
+        print_summary(row.well);
       } else {
-        fmt::print("  contacts          {}   separate contact phases\n", row.one_sided.contacts);
-        fmt::print("  contact_time      {:.10g} t0\n", row.one_sided.contact_time);
-        fmt::print("  energy_error      {:.2e}\n", row.one_sided.energy_error);
-        fmt::print("  stop_reason       {}\n", to_string(row.one_sided.stop_reason));
+        print_summary(row.one_sided);
       }
-      fmt::print("  time              {:.3f} s\n", seconds);
+      print_summary(row.theory);
+      fmt::print("  time: {:.3f} s\n", seconds);
     }
-    if (!proved) {
-      std::fprintf(stderr,
-                   "warning: stopped before the end of contact was proved; eta is not final\n");
-      return 3;
-    }
-    return 0;
+    return exit_code(stop);
   }
 
   int run_scan(const Chain& chain, const Spectrum& free, const Scan& scan) {
@@ -212,7 +164,7 @@ class SoftCommand : public Command {
       if (!file) throw InputError("--out", "cannot write " + path.string());
     }
     std::ostream& out = file.is_open() ? static_cast<std::ostream&>(file) : std::cout;
-    out << "zeta[m/t0^2],eta_one_sided,inelasticity_one_sided,contacts,contact_time[t0],eta_well,"
+    out << "zeta[m/t0^2],eta_one_sided,inelasticity_one_sided,collisions,contact_time[t0],eta_well,"
            "inelasticity_well,inelasticity_eq20,inelasticity_eq21\n";
     out.precision(17);
     bool all_proved = true;
@@ -223,25 +175,21 @@ class SoftCommand : public Command {
               : scan.from * std::pow(scan.to / scan.from,
                                      static_cast<double>(i) / static_cast<double>(scan.count - 1));
       const Row row = solve(chain, free, zeta, true, true);
-      all_proved = all_proved && row.one_sided.stop_reason == StopReason::receded;
+      all_proved = all_proved && is_final(row.one_sided.stop_reason);
       out << zeta << ',' << row.one_sided.eta << ',' << row.one_sided.inelasticity << ','
-          << row.one_sided.contacts << ',' << row.one_sided.contact_time << ',' << row.well.eta
-          << ',' << row.well.inelasticity << ',' << row.eq20 << ',';
-      if (std::isnan(row.eq21)) {
+          << row.one_sided.collisions << ',' << row.one_sided.contact_time << ',' << row.well.eta
+          << ',' << row.well.inelasticity << ',' << row.theory.inelasticity_perturbative << ',';
+      if (std::isnan(row.theory.inelasticity_asymptotic)) {
         out << "nan";
       } else {
-        out << row.eq21;
+        out << row.theory.inelasticity_asymptotic;
       }
       out << '\n';
       out.flush();  // a killed scan keeps every finished row
       if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rzeta %zu of %zu   ", i + 1, scan.count);
     }
     if (isatty(STDERR_FILENO)) std::fputs("\n", stderr);
-    if (!all_proved) {
-      std::fprintf(stderr, "warning: some one-sided runs stopped before the end was proved\n");
-      return 3;
-    }
-    return 0;
+    return exit_code(all_proved ? StopReason::receded : StopReason::horizon);
   }
 };
 

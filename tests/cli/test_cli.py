@@ -44,7 +44,7 @@ def test_json_has_the_contract_keys():
 def test_summary_names_fields_with_units():
     r = run("hard", "--preset", "cushioned", "--n", "33", "--ratio", "0.2")
     assert r.returncode == 0, r.stderr
-    assert "eta" in r.stdout and "K_a/K_b" in r.stdout and "t0" in r.stdout
+    assert "eta" in r.stdout and "K_a / K_b" in r.stdout and " t0" in r.stdout
     assert re.search(r"collisions\s+24", r.stdout)
 
 
@@ -202,9 +202,9 @@ def test_soft_json_keys():
     r = run("soft", "--n", "30", "--zeta", "1e-4", "--json")
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
-    for key in ("eta", "eta_perturbative", "eta_asymptotic", "contacts", "contact_time", "energy_error"):
+    for key in ("eta", "eta_perturbative", "eta_asymptotic", "collisions", "contact_time", "energy_error"):
         assert key in doc, key
-    assert doc["contacts"] == 1 and doc["energy_error"] < 1e-12 and doc["model"] == "one-sided"
+    assert doc["collisions"] == 1 and doc["energy_error"] < 1e-12 and doc["model"] == "one-sided"
     assert 0 < doc["inelasticity"] < 1e-5
     r = run("soft", "--preset", "cushioned", "--n", "33", "--zeta", "1e-3", "--model", "well", "--json")
     doc = json.loads(r.stdout)

@@ -33,8 +33,9 @@ def test_docstring_examples_run():
 def test_every_public_function_has_an_example():
     for name in ("homogeneous", "cushioned", "random_chain", "chain_from_json", "spectrum",
                  "wall_spectrum", "hard_wall", "soft_wall", "harmonic_well",
-                 "perturbative_inelasticity", "asymptotic_inelasticity", "md", "Chain",
-                 "Spectrum", "HardWallResult", "SoftWallResult", "WellResult", "MdResult"):
+                 "perturbative_inelasticity", "asymptotic_inelasticity", "perturbation_theory",
+                 "md", "Chain", "Spectrum", "HardWallResult", "SoftWallResult", "WellResult",
+                 "MdResult", "PerturbativeResult"):
         assert ">>>" in getattr(rs, name).__doc__, name
 
 
@@ -60,7 +61,7 @@ def test_hard_wall_matches_the_cli(preset, args):
 def test_soft_and_md_match_the_cli():
     doc = cli_json("soft", "--preset", "cushioned", "--n", "33", "--zeta", "50")
     r = rs.soft_wall(rs.cushioned(33, 0.2), 50.0)
-    assert r.eta == doc["eta"] and r.contacts == doc["contacts"]
+    assert r.eta == doc["eta"] and r.collisions == doc["collisions"]
     assert rs.perturbative_inelasticity(rs.cushioned(33, 0.2), 50.0) == pytest.approx(
         1 - doc["eta_perturbative"], rel=1e-12)
     doc = cli_json("md", "--n", "20", "--integrator", "euler-cromer")
@@ -70,7 +71,7 @@ def test_soft_and_md_match_the_cli():
 
 def test_records_are_numpy_and_conserve_energy():
     c = rs.homogeneous(9, 8.0)
-    r = rs.hard_wall(c, modes="all", final_modes=True, trajectory_dt=0.01)
+    r = rs.hard_wall(c, record=["modes", "trajectory"], modes="all", record_dt=0.01)
     E = r.mode_energies
     assert isinstance(E, np.ndarray) and E.dtype == np.float64
     assert E.shape == (r.collisions + 1, 9) and r.modes == list(range(1, 10))
@@ -116,7 +117,9 @@ def test_extended_precision_agrees():
     (lambda: rs.cushioned(33, 0.0), "ratio"),
     (lambda: rs.Chain(springs=[1.0, -1.0]), "springs"),
     (lambda: rs.Chain(springs=[1.0], masses=[1.0, 1.0, 1.0]), "springs|masses"),
-    (lambda: rs.hard_wall(rs.homogeneous(5), modes=[6]), "modes"),
+    (lambda: rs.hard_wall(rs.homogeneous(5), record=["modes"], modes=[6]), "modes"),
+    (lambda: rs.hard_wall(rs.homogeneous(5), modes=[2]), "modes"),
+    (lambda: rs.hard_wall(rs.homogeneous(5), record=["movie"]), "record"),
     (lambda: rs.hard_wall(rs.homogeneous(5), solver="fast"), "solver"),
     (lambda: rs.soft_wall(rs.homogeneous(5), zeta=0.0), "zeta"),
     (lambda: rs.md(rs.homogeneous(5), integrator="rk4"), "integrator"),

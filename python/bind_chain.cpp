@@ -1,0 +1,69 @@
+// Chains: the Chain class, the presets and chain files (chain.hpp, chain_file.hpp).
+#include "bind.hpp"
+#include "restitution/chain.hpp"
+#include "restitution/chain_file.hpp"
+
+namespace restitution::python {
+
+void bind_chain(py::module_& m) {
+  py::class_<Chain>(m, "Chain", R"(A harmonic chain: masses m_i (wall side first), springs k_i.
+
+>>> c = restitution.Chain(springs=[1.0, 2.0], masses=[1.0, 1.0, 2.0])
+>>> c.size(), c.total_mass()
+(3, 4.0)
+)")
+      .def(py::init([](std::vector<double> springs, std::optional<std::vector<double>> masses,
+                       double spacing) {
+             Chain c;
+             c.springs = std::move(springs);
+             c.masses =
+                 masses ? std::move(*masses) : std::vector<double>(c.springs.size() + 1, 1.0);
+             c.spacing = spacing;
+             c.name = "custom(n=" + std::to_string(c.masses.size()) + ")";
+             validate(c);
+             return c;
+           }),
+           py::arg("springs"), py::arg("masses") = py::none(), py::arg("spacing") = 1.0)
+      .def_property_readonly("masses", [](const Chain& c) { return array(c.masses); },
+                             "m_i, wall side first (m)")
+      .def_property_readonly("springs", [](const Chain& c) { return array(c.springs); },
+                             "k_i, spring i joins particles i and i+1 (m/t0^2)")
+      .def_readonly("spacing", &Chain::spacing, "a, equilibrium spacing (a)")
+      .def_readonly("name", &Chain::name, "how the chain was made")
+      .def("size", &Chain::size, "Number of particles n.")
+      .def("total_mass", &Chain::total_mass, "M = sum m_i.")
+      .def("homogeneous", &Chain::homogeneous, "Equal masses and springs (closed-form spectrum).")
+      .def("__len__", &Chain::size)
+      .def("__repr__", [](const Chain& c) { return "<Chain " + c.name + ">"; });
+  m.def("homogeneous", &homogeneous, py::arg("n"), py::arg("k") = 1.0,
+        R"(The homogeneous chain: n unit masses, springs k.
+
+>>> restitution.homogeneous(9, k=8.0).springs[0]
+8.0
+)");
+  m.def("cushioned", &cushioned, py::arg("n"), py::arg("ratio"),
+        R"(The cushioned chain (paper Sec. IV): front floor((n-1)/2) springs k_w, the rest k_s,
+ratio = k_w / k_s, series stiffness 1.
+
+>>> c = restitution.cushioned(33, 0.2)
+>>> round(c.springs[0], 6), round(c.springs[-1], 6)
+(19.2, 96.0)
+)");
+  m.def("random_chain", &random_chain, py::arg("n"), py::arg("seed"), py::arg("spread") = 0.5,
+        py::arg("mass_spread") = 0.0,
+        R"(Springs k_i = 1 + spread (2u - 1), masses likewise with mass_spread; a seed gives the
+same chain on every platform.
+
+>>> len(restitution.random_chain(10, seed=1))
+10
+)");
+  m.def(
+      "chain_from_json", [](const std::string& text) { return chain_from_json(text, "json"); },
+      py::arg("text"), R"(A chain from the CLI's chain-file JSON.
+
+>>> restitution.chain_from_json('{"springs": [1, 1]}').size()
+3
+)");
+}
+
+}  // namespace restitution::python

@@ -1,0 +1,53 @@
+// Spectra: free modes and the modes with a wall spring (spectrum.hpp).
+#include "bind.hpp"
+#include "restitution/spectrum.hpp"
+
+namespace restitution::python {
+
+void bind_spectrum(py::module_& m) {
+  py::class_<Spectrum>(m, "Spectrum", R"(Normal modes: omega (ascending, omega[0] = 0) and g.
+
+>>> s = restitution.spectrum(restitution.homogeneous(9))
+>>> s.size(), s.omega[0], round(float((s.g ** 2).sum()), 12)
+(9, 0.0, 1.0)
+)")
+      .def_property_readonly("omega", [](const Spectrum& s) { return array(s.omega); },
+                             "omega_j, ascending; omega[0] = 0, the c.m. mode (1/t0)")
+      .def_property_readonly("g", [](const Spectrum& s) { return array(s.g); },
+                             "g_j >= 0, first components of the normalised eigenvectors")
+      .def_readonly("solver", &Spectrum::solver)
+      .def_readonly("completeness_error", &Spectrum::completeness_error)
+      .def_readonly("long_double_weights", &Spectrum::long_double_weights)
+      .def_readonly("twisted_weights", &Spectrum::twisted_weights)
+      .def("size", &Spectrum::size);
+  m.def(
+      "spectrum",
+      [](const Chain& c, const std::string& solver) {
+        const SpectrumSolver s = parse<SpectrumSolver>(solver, "solver");
+        py::gil_scoped_release release;
+        return spectrum(c, s);
+      },
+      py::arg("chain"), py::arg("solver") = "auto",
+      docstring("Frequencies omega_j and first components g_j of the mass-weighted eigenvectors.",
+                OptionGroup::chain, {"solver"}, R"(>>> s = restitution.spectrum(restitution.homogeneous(4), solver="general")
+>>> round(s.omega[1], 12) == round(2 * __import__("math").sin(__import__("math").pi / 8), 12)
+True
+)")
+          .c_str());
+  m.def(
+      "wall_spectrum",
+      [](const Chain& c, double zeta, const std::string& solver) {
+        const SpectrumSolver s = parse<SpectrumSolver>(solver, "solver");
+        py::gil_scoped_release release;
+        return wall_spectrum(c, zeta, s);
+      },
+      py::arg("chain"), py::arg("zeta"), py::arg("solver") = "general",
+      R"(The modes with particle 1 in a harmonic well zeta (K' of paper Sec. V); no zero mode.
+solver: "general" (the default) or "lapack".
+
+>>> restitution.wall_spectrum(restitution.homogeneous(3), 1.0).omega[0] > 0
+True
+)");
+}
+
+}  // namespace restitution::python

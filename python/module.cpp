@@ -1,0 +1,51 @@
+// The Python module `restitution`: the library's chains, spectra, hard and soft walls, MD and
+// perturbation theory for notebooks. Names are the C++ names; keywords are the CLI's options
+// ('_' for '-'); result attributes and their docs come from the result schema. Mode indices are
+// 1-based here, as on the CLI and in the paper (1 = c.m. mode). Bad input raises ValueError with
+// the field's name, as the CLI's one-line errors do.
+#include "bind.hpp"
+#include "restitution/errors.hpp"
+#include "restitution/version.hpp"
+
+namespace restitution::python {
+
+std::string docstring(const std::string& summary, OptionGroup group,
+                      const std::vector<std::string>& names, const std::string& example) {
+  std::string doc = summary + "\n\nParameters:\n";
+  for (const std::string& name : names) {
+    std::string keyword = name;
+    for (char& c : keyword) c = c == '-' ? '_' : c;
+    doc += "  " + keyword + ": " + option_help(group, name) + "\n";
+  }
+  return doc + "\n" + example;
+}
+
+}  // namespace restitution::python
+
+PYBIND11_MODULE(restitution, m) {
+  using namespace restitution;
+  using namespace restitution::python;
+  m.doc() = R"(Coefficient of restitution of one-dimensional harmonic chains, computed exactly.
+
+A chain of point masses and springs moves at -v_c towards a wall at x = 0; eta = K_a / K_b is the
+ratio of translational kinetic energy after and before (units m = a = v_c = 1 by default).
+
+>>> import restitution as rs
+>>> r = rs.hard_wall(rs.homogeneous(9, k=8.0))
+>>> r.collisions, round(r.eta, 6)
+(8, 0.908764)
+)";
+  m.attr("__version__") = version;
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  bind_chain(m);
+  bind_spectrum(m);
+  bind_hard_wall(m);
+  bind_soft_wall(m);
+  bind_md(m);
+}

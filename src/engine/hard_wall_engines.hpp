@@ -1,0 +1,26 @@
+#pragma once
+// The hard wall's engines behind hard_wall() (hard_wall.hpp), and what they share.
+#include "restitution/chain.hpp"
+#include "restitution/hard_wall.hpp"
+#include "restitution/observer.hpp"
+#include "restitution/spectrum.hpp"
+
+namespace restitution::engine {
+
+// The options with their automatic values filled in for a chain of n particles.
+HardWallOptions resolved(const HardWallOptions& options, std::size_t n);
+
+// The scalars of a result from its impact lists and the final state.
+void finish(HardWallResult& result, const Chain& chain, double velocity, double energy_start,
+            double energy_end, double internal_energy, double cm_velocity);
+
+// Event-driven normal modes (modes_engine.cpp): Eqs. 11-13 impact by impact, O(n) per impact.
+template <class Real>
+HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
+                            const HardWallOptions& options, Observer* observer);
+extern template HardWallResult modes_engine<double>(const Chain&, const Spectrum&,
+                                                    const HardWallOptions&, Observer*);
+extern template HardWallResult modes_engine<long double>(const Chain&, const Spectrum&,
+                                                         const HardWallOptions&, Observer*);
+
+}  // namespace restitution::engine

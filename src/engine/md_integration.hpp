@@ -1,0 +1,346 @@
+#pragma once
+// The MD integrators of md.hpp, templated on the bond evaluator: struct-of-arrays loops over
+// particles (tensions, then accelerations), wall crossings located inside the step so that each
+// integrator keeps its order.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "restitution/chain.hpp"
+#include "restitution/md.hpp"
+#include "restitution/observer.hpp"
+
+namespace restitution::engine {
+
+// Bond evaluators: tension(i, stretch) = -dV_i/d(stretch), energy(i, stretch) = V_i.
+struct HarmonicBond {
+  static constexpr bool linear = true;
+  const double* k;  // spring constants k_i
+  double tension(std::size_t i, double stretch) const { return k[i] * stretch; }
+  double energy(std::size_t i, double stretch) const { return 0.5 * k[i] * stretch * stretch; }
+};
+
+// The options with their automatic values filled in (md.hpp); InputError for bad ones.
+MdOptions resolved(const Chain& chain, const MdOptions& options);
+
+
+template <class Bond>
+class Integration {
+ public:
+  Integration(const Chain& chain, const Bond& bond, const MdOptions& opt, Observer* observer)
+      : chain_(chain), bond_(bond), opt_(opt), observer_(observer), n_(chain.size()), view_(*this) {
+    x_.resize(n_);
+    v_.assign(n_, -opt.velocity);
+    a_.assign(n_, 0.0);
+    tension_.assign(n_ + 1, 0.0);  // tension_[i + 1] = bond i; tension_[0] = tension_[n] = 0
+    inv_mass_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      x_[i] = static_cast<double>(i) * chain.spacing;
+      inv_mass_[i] = 1.0 / chain.masses[i];
+    }
+    mass_ = chain.total_mass();
+    energy0_ = 0.5 * mass_ * opt.velocity * opt.velocity;
+    if constexpr (Bond::linear) compliance_ = first_particle_compliance(chain);
+    result_.n = n_;
+    result_.dt = opt.dt;
+    result_.duration = opt.duration;
+    result_.impact_rule = opt.impact;
+  }
+
+  MdResult run() {
+    accelerations();
+    track_contact();  // a soft wall's first contact starts at t = 0
+    const double dt = opt_.dt;
+    const std::size_t sample_every = steps_between_samples();
+    if (observer_) observer_->on_start(view_);
+    if (sample_every) observer_->on_sample(view_);
+    while (true) {
+      // The well runs to exactly `duration`: the last step is shortened to land on it.
+      const double h = opt_.wall == WallKind::well ? std::min(dt, opt_.duration - time_) : dt;
+      if (opt_.integrator == Integrator::velocity_verlet) {
+        verlet_step(h);
+      } else {
+        euler_cromer_step(h);
+      }
+      ++result_.steps;
+      track_contact();
+      if (result_.steps % opt_.energy_every == 0) sample_energy();
+      if (sample_every && result_.steps % sample_every == 0) observer_->on_sample(view_);
+      if (opt_.wall == WallKind::well) {
+        if (time_ >= opt_.duration * (1.0 - 1e-15)) {
+          result_.stop_reason = StopReason::duration;
+          break;
+        }
+      } else if (result_.steps % opt_.end_check_every == 0 && no_further_contact()) {
+        result_.stop_reason = StopReason::receded;
+        break;
+      } else if (time_ >= opt_.duration) {
+        result_.stop_reason = StopReason::horizon;
+        break;
+      }
+    }
+    sample_energy();
+    finish();
+    if (observer_) observer_->on_finish(view_);
+    return result_;
+  }
+
+ private:
+  const Chain& chain_;
+  const Bond& bond_;
+  const MdOptions& opt_;
+  Observer* observer_;
+  std::size_t n_;
+
+  // What an observer sees: the particles now.
+  class ParticleView final : public State {
+   public:
+    explicit ParticleView(const Integration& run) : run_(run) {}
+    double time() const noexcept override { return run_.time_; }
+    std::size_t size() const noexcept override { return run_.n_; }
+    double cm_position() const noexcept override { return run_.cm_position(); }
+    double cm_velocity() const noexcept override { return run_.cm_velocity(); }
+    double internal_energy() const noexcept override {
+      const double v = run_.cm_velocity();
+      return run_.energy() - 0.5 * run_.mass_ * v * v;
+    }
+    std::span<const double> positions() const noexcept override { return run_.x_; }
+    std::span<const double> velocities() const noexcept override { return run_.v_; }
+
+   private:
+    const Integration& run_;
+  } view_;
+
+  std::size_t steps_between_samples() const {
+    const double interval = observer_ ? observer_->sample_interval() : 0.0;
+    if (!(interval > 0)) return 0;
+    return static_cast<std::size_t>(std::max(1.0, std::round(interval / opt_.dt)));
+  }
+  std::vector<double> x_, v_, a_, tension_, inv_mass_;
+  double mass_ = 0, energy0_ = 0, compliance_ = 0, time_ = 0;
+  bool in_contact_ = false;
+  double last_contact_end_ = 0;
+  MdResult result_;
+
+  double wall_force(double x1) const {
+    if (opt_.wall == WallKind::well || (opt_.wall == WallKind::soft && x1 < 0.0))
+      return -opt_.zeta * x1;
+    return 0.0;
+  }
+  double wall_energy(double x1) const {
+    if (opt_.wall == WallKind::well || (opt_.wall == WallKind::soft && x1 < 0.0))
+      return 0.5 * opt_.zeta * x1 * x1;
+    return 0.0;
+  }
+
+  // Two vectorisable loops: tensions, then a_i = (tau_i - tau_{i-1}) / m_i.
+  void accelerations() {
+    const double spacing = chain_.spacing;
+    double* __restrict t = tension_.data();
+    const double* __restrict x = x_.data();
+    for (std::size_t i = 0; i + 1 < n_; ++i) t[i + 1] = bond_.tension(i, x[i + 1] - x[i] - spacing);
+    double* __restrict a = a_.data();
+    const double* __restrict im = inv_mass_.data();
+    for (std::size_t i = 0; i < n_; ++i) a[i] = (t[i + 1] - t[i]) * im[i];
+    a[0] += wall_force(x[0]) * im[0];
+  }
+
+  void drift_and_kick(double h) {  // v += h/2 a; x += h v
+    double* __restrict x = x_.data();
+    double* __restrict v = v_.data();
+    const double* __restrict a = a_.data();
+    const double half = 0.5 * h;
+    for (std::size_t i = 0; i < n_; ++i) {
+      v[i] += half * a[i];
+      x[i] += h * v[i];
+    }
+  }
+
+  void kick(double h) {  // v += h a
+    double* __restrict v = v_.data();
+    const double* __restrict a = a_.data();
+    for (std::size_t i = 0; i < n_; ++i) v[i] += h * a[i];
+  }
+
+  void verlet_substep(double h) {
+    drift_and_kick(h);
+    accelerations();
+    kick(0.5 * h);
+  }
+
+  void verlet_step(double dt) {
+    // Verlet's own position of particle 1 after a step s is x_1 + s v_1 + s^2 a_1 / 2.
+    const double a1 = a_[0];
+    if (cut_at_crossing(
+            dt, [&](double s) { return x_[0] + s * v_[0] + 0.5 * s * s * a1; },
+            [&](double s) { verlet_substep(s); })) {
+      return;
+    }
+    verlet_substep(dt);
+    time_ += dt;
+    reflect_at_step_end();
+  }
+
+  // With located events: if the integrator's own x_1(s) crosses 0 within this step (into the
+  // wall, or out of a soft wall), take the step only to the crossing, put x_1 on the wall and
+  // reflect (hard) or just go on with the other force law (soft). Keeps the integrator's order.
+  template <class Position, class Substep>
+  bool cut_at_crossing(double dt, Position x1, Substep substep) {
+    if (opt_.impact != ImpactRule::located || opt_.wall == WallKind::well) return false;
+    const bool outside = opt_.wall == WallKind::hard || !touching();  // a hard wall has no inside
+    const double end = x1(dt);
+    if (outside ? end >= 0.0 : (opt_.wall == WallKind::hard || end < 0.0)) return false;
+    const double s = outside ? crossing(x1, dt) : crossing([&](double u) { return -x1(u); }, dt);
+    if (s > 0.0) substep(s);
+    time_ += s;
+    x_[0] = 0.0;  // on the wall (the polynomial root, to rounding)
+    if (opt_.wall == WallKind::hard) reflect(time_);
+    return true;
+  }
+
+  bool touching() const { return x_[0] < 0.0 || (x_[0] == 0.0 && v_[0] < 0.0); }
+
+  void reflect_at_step_end() {
+    if (opt_.wall == WallKind::hard && opt_.impact == ImpactRule::step_end && x_[0] < 0.0) {
+      x_[0] = -x_[0];  // the paper's reflection at the end of the step
+      reflect(time_);
+    }
+  }
+
+  void euler_cromer_step(double dt) {
+    // Euler-Cromer's own position of particle 1 after a step s is x_1 + s v_1 + s^2 a_1.
+    const double a1 =
+        (bond_.tension(0, x_[1] - x_[0] - chain_.spacing) + wall_force(x_[0])) / chain_.masses[0];
+    if (cut_at_crossing(
+            dt, [&](double s) { return x_[0] + s * v_[0] + s * s * a1; },
+            [&](double s) { euler_cromer_substep(s); })) {
+      return;
+    }
+    euler_cromer_substep(dt);
+    time_ += dt;
+    reflect_at_step_end();
+  }
+
+  // The first s in [0, h] where f changes sign, given f(0) >= 0 > f(h) (bisection to rounding).
+  template <class F>
+  static double crossing(F&& f, double h) {
+    double lo = 0.0, hi = h;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid <= lo || mid >= hi) break;
+      (f(mid) >= 0.0 ? lo : hi) = mid;
+    }
+    return lo;
+  }
+
+  void euler_cromer_substep(double dt) {
+    // a from the current x; v += dt a; x += dt v (one fused loop after the tensions).
+    const double spacing = chain_.spacing;
+    double* __restrict t = tension_.data();
+    double* __restrict x = x_.data();
+    double* __restrict v = v_.data();
+    const double* __restrict im = inv_mass_.data();
+    for (std::size_t i = 0; i + 1 < n_; ++i) t[i + 1] = bond_.tension(i, x[i + 1] - x[i] - spacing);
+    const double a0 = (t[1] - t[0] + wall_force(x[0])) * im[0];
+    v[0] += dt * a0;
+    x[0] += dt * v[0];
+    for (std::size_t i = 1; i < n_; ++i) {
+      v[i] += dt * (t[i + 1] - t[i]) * im[i];
+      x[i] += dt * v[i];
+    }
+  }
+
+  void reflect(double when) {
+    const double speed = -v_[0];
+    v_[0] = -v_[0];
+    record_contact(when, speed);
+  }
+
+  void record_contact(double when, double speed) {
+    result_.impact_times.push_back(when);
+    result_.impact_speeds.push_back(speed);
+    if (observer_) observer_->on_impact({result_.impact_times.size(), when, speed}, view_);
+  }
+
+  void track_contact() {
+    if (opt_.wall == WallKind::hard) return;
+    const bool now = touching();
+    if (now && !in_contact_) record_contact(time_, -v_[0]);
+    if (!now && in_contact_) last_contact_end_ = time_;
+    in_contact_ = now;
+  }
+
+  double energy() const {
+    long double kinetic = 0, potential = 0;
+    for (std::size_t i = 0; i < n_; ++i) kinetic += 0.5L * chain_.masses[i] * v_[i] * v_[i];
+    for (std::size_t i = 0; i + 1 < n_; ++i)
+      potential += bond_.energy(i, x_[i + 1] - x_[i] - chain_.spacing);
+    return static_cast<double>(kinetic + potential + wall_energy(x_[0]));
+  }
+
+  void sample_energy() {
+    result_.energy_drift = std::max(result_.energy_drift, std::abs(energy() / energy0_ - 1.0));
+  }
+
+  double cm_position() const {  // Y = sum m_i y_i / M
+    long double moment = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      moment += chain_.masses[i] * (x_[i] - static_cast<double>(i) * chain_.spacing);
+    }
+    return static_cast<double>(moment / mass_);
+  }
+
+  double cm_velocity() const {
+    long double p = 0;
+    for (std::size_t i = 0; i < n_; ++i) p += chain_.masses[i] * v_[i];
+    return static_cast<double>(p / mass_);
+  }
+
+  // x_1 >= Y + V t - R for the free chain, R = sqrt(2 E_int C / m_1) (md.hpp).
+  bool no_further_contact() const {
+    if constexpr (!Bond::linear) {
+      return false;
+    } else {
+      if (x_[0] <= 0.0 || result_.impact_times.empty()) return false;
+      const double y_cm = cm_position(), v_cm = cm_velocity();
+      if (v_cm <= 0.0) return false;
+      // The integrator's energy wanders by about energy_drift: keep that much in hand.
+      const double internal = std::max(0.0, energy() - 0.5 * mass_ * v_cm * v_cm) +
+                              energy0_ * std::max(result_.energy_drift, 1e-12);
+      const double reach = std::sqrt(2.0 * internal * compliance_ / chain_.masses[0]);
+      return y_cm > reach;
+    }
+  }
+
+  void finish() {
+    const double v_cm = cm_velocity();
+    result_.eta = v_cm * v_cm / (opt_.velocity * opt_.velocity);
+    result_.velocity_ratio = v_cm / opt_.velocity;
+    result_.collisions = result_.impact_times.size();
+    result_.end_time = time_;
+    if (!result_.impact_times.empty()) {
+      const double last = opt_.wall == WallKind::hard ? result_.impact_times.back()
+                                                      : (in_contact_ ? time_ : last_contact_end_);
+      result_.contact_time = last - result_.impact_times.front();
+    }
+  }
+};
+
+
+// Any bond evaluator, on resolved options. The end-of-contact proof holds for linear (harmonic)
+// bonds only; with Bond::linear false a run lasts `duration`.
+template <class Bond>
+MdResult run_md(const Chain& chain, const Bond& bond, const MdOptions& resolved_options,
+                Observer* observer) {
+  Integration<Bond> integration(chain, bond, resolved_options, observer);
+  return integration.run();
+}
+
+extern template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
+                                              Observer*);
+
+}  // namespace restitution::engine

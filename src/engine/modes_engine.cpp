@@ -1,0 +1,101 @@
+// The normal-mode engine of the hard wall: impact (Eq. 11), provably first return (Eq. 13),
+// impact, ... until a bound proves the chain has left.
+#include <algorithm>
+#include <complex>
+#include <limits>
+
+#include "engine/first_return.hpp"
+#include "engine/hard_wall_engines.hpp"
+#include "engine/modal_state.hpp"
+
+namespace restitution::engine {
+namespace {
+
+// What an observer sees of the modal state: the amplitudes at the last impact, t_ref = t_p.
+template <class Real>
+class ModalView final : public State {
+ public:
+  ModalView(const ModalState<Real>& state, const long double& time) : s_(state), time_(time) {}
+  double time() const noexcept override { return static_cast<double>(time_); }
+  std::size_t size() const noexcept override { return s_.size(); }
+  double cm_position() const noexcept override { return s_.cm_position(); }
+  double cm_velocity() const noexcept override { return s_.cm_velocity(); }
+  double internal_energy() const noexcept override { return s_.internal_energy(); }
+  std::span<const double> omega() const noexcept override { return s_.omega(); }
+  std::complex<double> amplitude(std::size_t j) const noexcept override {
+    return {s_.amplitude_re(j), s_.amplitude_im(j)};
+  }
+  double mode_energy(std::size_t j) const noexcept override { return s_.mode_energy(j); }
+
+ private:
+  const ModalState<Real>& s_;
+  const long double& time_;
+};
+
+}  // namespace
+
+template <class Real>
+HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
+                            const HardWallOptions& opt, Observer* observer) {
+  ModalState<Real> state(chain, spectrum, opt.velocity, opt.extended_modes, !opt.reference);
+  const double energy_start = state.total_energy();
+  HardWallResult result;
+  // Room for a typical run (f ~ 0.87 n impacts on a homogeneous chain): growing by doubling
+  // would touch twice the pages. Pages reserved but never written are never touched.
+  const std::size_t expected = std::min<std::size_t>(opt.max_impacts, chain.size() + 64);
+  result.impact_times.reserve(expected);
+  result.impact_speeds.reserve(expected);
+  long double time = 0;  // t_p, accumulated in extended precision (only records use it)
+  const ModalView<Real> view(state, time);
+  if (observer) observer->on_start(view);
+
+  Real tau = 0, speed = static_cast<Real>(opt.velocity);
+  const Real two_m1 = 2 * static_cast<Real>(chain.masses.front());
+  Real impulse = 0;
+  while (true) {
+    const Flight<Real> flight = state.impact(tau, speed);
+    time += tau;
+    impulse += two_m1 * speed;
+    result.impact_times.push_back(static_cast<double>(time));
+    result.impact_speeds.push_back(static_cast<double>(speed));
+    const ImpactEvent event{result.impact_times.size(), static_cast<double>(time),
+                            static_cast<double>(speed)};
+    if (observer) observer->on_impact(event, view);
+
+    const Return<Real> next =
+        first_return<Real>([&](Real t, bool accurate) { return state.jet(t, accurate); },
+                           flight.start, flight.bounds, opt.max_passes);
+    result.grazes += next.grazes;
+    result.evaluations += next.passes;
+    const bool hit = next.outcome == ReturnOutcome::impact;
+    if (observer) {
+      observer->on_flight(view, event.time,
+                          hit ? static_cast<double>(time + next.tau)
+                              : std::numeric_limits<double>::infinity());
+    }
+    if (!hit) {
+      result.stop_reason =
+          next.outcome == ReturnOutcome::receded ? StopReason::receded : StopReason::horizon;
+      break;
+    }
+    if (result.impact_times.size() >= opt.max_impacts) {
+      result.stop_reason = StopReason::max_impacts;
+      break;
+    }
+    tau = next.tau;
+    speed = next.speed;
+  }
+  result.impulse = static_cast<double>(impulse);
+  result.passes = state.passes();
+  finish(result, chain, opt.velocity, energy_start, state.total_energy(), state.internal_energy(),
+         state.cm_velocity());
+  if (observer) observer->on_finish(view);
+  return result;
+}
+
+template HardWallResult modes_engine<double>(const Chain&, const Spectrum&, const HardWallOptions&,
+                                             Observer*);
+template HardWallResult modes_engine<long double>(const Chain&, const Spectrum&,
+                                                  const HardWallOptions&, Observer*);
+
+}  // namespace restitution::engine

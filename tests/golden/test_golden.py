@@ -1,0 +1,58 @@
+"""The layout change of issue 17 moved no bit: eta, inelasticity, contact time, energy error
+and collisions of 1044 runs (homogeneous n = 2..1000, 10^4, 2 10^4; the reference search;
+extended precision; cushioned 33 and 333; random chains; soft one-sided and well; MD), each equal
+to the value recorded before the move (values.json, hex floats; record.py made it).
+
+The bits depend on the instruction set the build targets (-march=native: FMA decides the
+anchor's phases, the vector width the fast passes' sin/cos); recorded_on.txt names the one of
+the recording. On another instruction set the same runs are compared to 1e-11 relative with
+equal collisions instead, and the test says so."""
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+EXE = os.environ.get("RESTITUTION_EXE", str(ROOT / "build" / "restitution"))
+ROWS = json.loads((HERE / "values.json").read_text())
+RECORDED_ISA = (HERE / "recorded_on.txt").read_text().split("isa:")[1].strip()
+
+
+def build_isa():
+    out = subprocess.run([EXE, "--version"], capture_output=True, text=True, check=True).stdout
+    return out.split("isa:")[1].strip().rstrip(")") if "isa:" in out else "unknown"
+
+
+SAME_ISA = build_isa() == RECORDED_ISA
+
+
+def observed(args):
+    r = subprocess.run([EXE, *args, "--json"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, (args, r.stderr)
+    return json.loads(r.stdout)
+
+
+@pytest.mark.parametrize("row", ROWS, ids=[" ".join(r["args"]) for r in ROWS])
+def test_bit_identical_to_the_recorded_values(row):
+    doc = observed(row["args"])
+    if "collisions" in row:  # (the well counts none)
+        assert doc["collisions"] == row["collisions"], (doc["collisions"], row["collisions"])
+    # Keys as recorded -> keys now: the well's contact time was printed as its half period.
+    renamed = {"contact_time": "half_period"} if "well" in row["args"] and "soft" in row["args"] else {}
+    for key in ("eta", "inelasticity", "contact_time", "energy_error", "energy_drift"):
+        if key not in row:
+            continue
+        want = float.fromhex(row[key])
+        got = doc[renamed.get(key, key)]
+        if SAME_ISA:
+            assert got == want, f"{key}: {got!r} ({got.hex()}) != recorded {want!r} ({row[key]})"
+        else:
+            assert abs(got - want) <= 1e-11 * abs(want) + 1e-300, (key, got, want)
+
+
+def test_instruction_set_is_the_recording_one():
+    if not SAME_ISA:
+        pytest.skip(f"build isa {build_isa()!r}, recorded on {RECORDED_ISA!r}: compared to 1e-11")
