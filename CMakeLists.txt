@@ -21,7 +21,10 @@ find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-set(RESTITUTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-psabi: the engine's 8-lane vector types change the calling convention on CPUs without
+# AVX-512; they live in inline functions of the private engine room and never cross an ABI.
+set(RESTITUTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wno-psabi)
 if(RESTITUTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -92,7 +95,7 @@ add_library(restitution_reproduce STATIC
   src/reproduce/section5_soft_wall.cpp
   src/reproduce/reproduce.cpp
 )
-target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_ARCH_FLAGS})
+target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS})
 target_include_directories(restitution_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(restitution_reproduce PUBLIC restitution::core fmt::fmt)
 
@@ -108,7 +111,7 @@ add_executable(restitution
   src/cli/reproduce_command.cpp
   src/cli/schema_command.cpp
 )
-target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_ARCH_FLAGS})
+target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS})
 target_include_directories(restitution PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
 target_link_libraries(restitution PRIVATE restitution::core restitution_reproduce CLI11::CLI11
                       fmt::fmt)
@@ -128,8 +131,6 @@ pybind11_add_module(restitution_python
 set_target_properties(restitution_python PROPERTIES OUTPUT_NAME restitution
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(restitution_python PRIVATE restitution::core)
-# The same instruction set as the CLI, so that the same chain gives the same bits in both.
-target_compile_options(restitution_python PRIVATE ${RESTITUTION_ARCH_FLAGS})
 set(RESTITUTION_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the Python module, relative to the prefix")

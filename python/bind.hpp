@@ -44,15 +44,17 @@ void bind_fields(py::class_<Holder>& cls, Get get) {
     std::visit(
         [&](auto member) {
           using T = std::decay_t<decltype(std::declval<R>().*member)>;
-          auto getter = [get, member](const Holder& h) -> py::object {
+          auto getter = [get, member](const Holder& h) {
             const T& v = get(h).*member;
+            py::object out;
             if constexpr (std::is_same_v<T, StopReason>) {
-              return py::str(to_string(v));
+              out = py::str(to_string(v));
             } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-              return array(v);
+              out = array(v);
             } else {
-              return py::cast(v);
+              out = py::cast(v);
             }
+            return out;
           };
           cls.def_property_readonly(f.name, getter, field_doc(f).c_str());
         },

@@ -24,10 +24,11 @@ void bind_chain(py::module_& m) {
              return c;
            }),
            py::arg("springs"), py::arg("masses") = py::none(), py::arg("spacing") = 1.0)
-      .def_property_readonly("masses", [](const Chain& c) { return array(c.masses); },
-                             "m_i, wall side first (m)")
-      .def_property_readonly("springs", [](const Chain& c) { return array(c.springs); },
-                             "k_i, spring i joins particles i and i+1 (m/t0^2)")
+      .def_property_readonly(
+          "masses", [](const Chain& c) { return array(c.masses); }, "m_i, wall side first (m)")
+      .def_property_readonly(
+          "springs", [](const Chain& c) { return array(c.springs); },
+          "k_i, spring i joins particles i and i+1 (m/t0^2)")
       .def_readonly("spacing", &Chain::spacing, "a, equilibrium spacing (a)")
       .def_readonly("name", &Chain::name, "how the chain was made")
       .def("size", &Chain::size, "Number of particles n.")

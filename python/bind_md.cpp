@@ -38,10 +38,10 @@ void bind_md(py::module_& m) {
       py::arg("chain"), py::arg("integrator") = "velocity-verlet", py::arg("dt") = 0.0,
       py::arg("wall") = "hard", py::arg("zeta") = 0.0, py::arg("velocity") = 1.0,
       py::arg("impact") = "auto", py::arg("duration") = 0.0,
-      docstring("Molecular dynamics of the chain in particle coordinates (paper Sec. II).",
-                OptionGroup::md,
-                {"integrator", "dt", "wall", "zeta", "velocity", "impact", "duration"},
-                R"(>>> r = restitution.md(restitution.homogeneous(9, k=8.0), integrator="euler-cromer")
+      docstring(
+          "Molecular dynamics of the chain in particle coordinates (paper Sec. II).",
+          OptionGroup::md, {"integrator", "dt", "wall", "zeta", "velocity", "impact", "duration"},
+          R"(>>> r = restitution.md(restitution.homogeneous(9, k=8.0), integrator="euler-cromer")
 >>> r.collisions, r.energy_drift < 5e-4
 (8, True)
 )")

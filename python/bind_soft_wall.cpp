@@ -6,7 +6,9 @@
 namespace restitution::python {
 
 void bind_soft_wall(py::module_& m) {
-  const auto self = [](const auto& r) -> const auto& { return r; };
+  const auto self = [](const auto& r) -> const auto& {
+    return r;
+  };
   py::class_<SoftWallResult> soft(m, "SoftWallResult", R"(The exact one-sided soft wall's outcome.
 
 >>> r = restitution.soft_wall(restitution.homogeneous(5), zeta=1.0)

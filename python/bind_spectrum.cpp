@@ -11,10 +11,12 @@ void bind_spectrum(py::module_& m) {
 >>> s.size(), s.omega[0], round(float((s.g ** 2).sum()), 12)
 (9, 0.0, 1.0)
 )")
-      .def_property_readonly("omega", [](const Spectrum& s) { return array(s.omega); },
-                             "omega_j, ascending; omega[0] = 0, the c.m. mode (1/t0)")
-      .def_property_readonly("g", [](const Spectrum& s) { return array(s.g); },
-                             "g_j >= 0, first components of the normalised eigenvectors")
+      .def_property_readonly(
+          "omega", [](const Spectrum& s) { return array(s.omega); },
+          "omega_j, ascending; omega[0] = 0, the c.m. mode (1/t0)")
+      .def_property_readonly(
+          "g", [](const Spectrum& s) { return array(s.g); },
+          "g_j >= 0, first components of the normalised eigenvectors")
       .def_readonly("solver", &Spectrum::solver)
       .def_readonly("completeness_error", &Spectrum::completeness_error)
       .def_readonly("long_double_weights", &Spectrum::long_double_weights)
@@ -29,7 +31,8 @@ void bind_spectrum(py::module_& m) {
       },
       py::arg("chain"), py::arg("solver") = "auto",
       docstring("Frequencies omega_j and first components g_j of the mass-weighted eigenvectors.",
-                OptionGroup::chain, {"solver"}, R"(>>> s = restitution.spectrum(restitution.homogeneous(4), solver="general")
+                OptionGroup::chain, {"solver"},
+                R"(>>> s = restitution.spectrum(restitution.homogeneous(4), solver="general")
 >>> round(s.omega[1], 12) == round(2 * __import__("math").sin(__import__("math").pi / 8), 12)
 True
 )")

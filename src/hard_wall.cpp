@@ -1,10 +1,10 @@
 #include "restitution/hard_wall.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include <omp.h>
 
 #include "engine/hard_wall_engines.hpp"
 #include "engine/mode_blocks.hpp"

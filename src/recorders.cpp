@@ -17,9 +17,13 @@ void ModeEnergyRecorder::record(const State& state) {
   rows_.push_back(std::move(row));
 }
 
-void ModeEnergyRecorder::on_start(const State& state) { record(state); }
+void ModeEnergyRecorder::on_start(const State& state) {
+  record(state);
+}
 
-void ModeEnergyRecorder::on_impact(const ImpactEvent&, const State& state) { record(state); }
+void ModeEnergyRecorder::on_impact(const ImpactEvent&, const State& state) {
+  record(state);
+}
 
 void FinalModeRecorder::on_finish(const State& state) {
   const auto omega = state.omega();

@@ -17,8 +17,7 @@ constexpr Field<H> hard_fields[] = {
     {"collisions", "", "f: impacts of particle 1, the one at t = 0 included", true, &H::collisions},
     {"contact_time", "t0", "T = t_f - t_1, first to last impact", true, &H::contact_time},
     {"energy_error", "", "|E_end - E_0| / E_0, E the total energy", true, &H::energy_error},
-    {"cm_velocity", "a/t0", "V_after, c.m. velocity after the last impact", false,
-     &H::cm_velocity},
+    {"cm_velocity", "a/t0", "V_after, c.m. velocity after the last impact", false, &H::cm_velocity},
     {"impulse", "m a/t0", "sum_p 2 m_1 v_p, total impulse from the wall", false, &H::impulse},
     {"plateau_interval", "t0", "median of dt_p = t_{p+1} - t_p; 0 if f < 2", false,
      &H::plateau_interval},
@@ -93,8 +92,7 @@ constexpr Field<D> md_fields[] = {
     {"stop_reason", "", "receded (proved over), duration (well) or horizon (not final)", true,
      &D::stop_reason},
     {"impact_times", "t0", "hard wall: t_p; soft walls: contact starts", false, &D::impact_times},
-    {"impact_speeds", "a/t0", "hard wall: v_p; soft walls: entry speeds", false,
-     &D::impact_speeds},
+    {"impact_speeds", "a/t0", "hard wall: v_p; soft walls: entry speeds", false, &D::impact_speeds},
 };
 
 using P = PerturbativeResult;
@@ -130,7 +128,8 @@ constexpr OptionDoc chain_docs[] = {
 
 constexpr OptionDoc hard_docs[] = {
     {"velocity", "a/t0", "approach speed v_c; eta does not depend on it"},
-    {"max-impacts", "", "stop after this many impacts (0: 100 n + 1000); the result is then not final"},
+    {"max-impacts", "",
+     "stop after this many impacts (0: 100 n + 1000); the result is then not final"},
     {"precision", "",
      "double, or extended: the whole mapping in long double (64-bit mantissa), ~40x slower; a "
      "check of the double result's digits"},

@@ -2,14 +2,14 @@
 
 #include <cmath>
 #include <complex>
-#include <span>
 #include <limits>
 #include <numbers>
+#include <span>
 
-#include "restitution/errors.hpp"
 #include "engine/first_return.hpp"
 #include "engine/mode_sums.hpp"
 #include "engine/wall_modes.hpp"
+#include "restitution/errors.hpp"
 
 namespace restitution {
 namespace {

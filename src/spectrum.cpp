@@ -11,8 +11,8 @@
 #include <string>
 
 #include "engine/accurate_trig.hpp"
-#include "restitution/errors.hpp"
 #include "engine/sturm_laguerre.hpp"
+#include "restitution/errors.hpp"
 
 // LAPACK's twisted-factorisation kernel (auxiliary routine, exported by liblapack; no LAPACKE
 // wrapper exists). Computes z with z_r = 1 solving (L D L^T - lambda I) z = gamma_r e_r.

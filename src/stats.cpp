@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <cstddef>
+#include <numeric>
 
 namespace restitution {
 

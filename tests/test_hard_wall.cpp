@@ -12,8 +12,8 @@
 #include "support.hpp"
 
 using namespace restitution;
-using restitution::testing::near_absolute;
 using restitution::testing::fitted_power;
+using restitution::testing::near_absolute;
 using restitution::testing::near_relative;
 
 namespace {

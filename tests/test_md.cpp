@@ -155,14 +155,18 @@ TEST(Md, PluggableBond) {
   const Chain c = homogeneous(16, 1.0);
   MdOptions o;
   o.duration = 40.0;  // nonlinear bonds have no end proof: run a fixed time
-  const MdResult harmonic = engine::run_md(c, engine::HarmonicBond{c.springs.data()}, engine::resolved(c, o), nullptr);
-  const MdResult zero_beta = engine::run_md(c, FpuBond{c.springs.data(), 0.0}, engine::resolved(c, o), nullptr);
+  const MdResult harmonic =
+      engine::run_md(c, engine::HarmonicBond{c.springs.data()}, engine::resolved(c, o), nullptr);
+  const MdResult zero_beta =
+      engine::run_md(c, FpuBond{c.springs.data(), 0.0}, engine::resolved(c, o), nullptr);
   EXPECT_TRUE(near_relative(zero_beta.eta, harmonic.eta, 1e-12));
   EXPECT_EQ(zero_beta.collisions, harmonic.collisions);
   EXPECT_EQ(zero_beta.stop_reason, StopReason::horizon);
-  const MdResult fpu = engine::run_md(c, FpuBond{c.springs.data(), 2.0}, engine::resolved(c, o), nullptr);
+  const MdResult fpu =
+      engine::run_md(c, FpuBond{c.springs.data(), 2.0}, engine::resolved(c, o), nullptr);
   o.dt = default_md_step(c, o) / 2;
-  const MdResult fpu_fine = engine::run_md(c, FpuBond{c.springs.data(), 2.0}, engine::resolved(c, o), nullptr);
+  const MdResult fpu_fine =
+      engine::run_md(c, FpuBond{c.springs.data(), 2.0}, engine::resolved(c, o), nullptr);
   EXPECT_LT(fpu.energy_drift, 1e-6);
   EXPECT_NEAR(fpu.energy_drift / fpu_fine.energy_drift, 4.0, 0.8);
   EXPECT_GT(std::abs(fpu.eta - harmonic.eta), 1e-6);  // the anharmonicity matters

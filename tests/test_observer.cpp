@@ -92,7 +92,9 @@ TEST(Observer, SoftWallCallsAtContactStarts) {
   o.zeta = 30.0;
   Log log;
   const SoftWallResult r = soft_wall(c, spectrum(c), o, &log);
-  EXPECT_EQ(log.calls, "S" + std::string(r.collisions, 'I') + "E");
+  std::string expected = "S";
+  expected.append(r.collisions, 'I');
+  EXPECT_EQ(log.calls, expected + "E");
   expect_events_match(log, r.impact_times, r.impact_speeds);
 }
 
@@ -104,8 +106,7 @@ TEST(Observer, MdSamplesOnItsGrid) {
   const MdResult r = md(c, o, &log);
   EXPECT_EQ(log.calls.front(), 'S');
   EXPECT_EQ(log.calls.back(), 'E');
-  EXPECT_EQ(std::count(log.calls.begin(), log.calls.end(), 'I'),
-            static_cast<long>(r.collisions));
+  EXPECT_EQ(std::count(log.calls.begin(), log.calls.end(), 'I'), static_cast<long>(r.collisions));
   expect_events_match(log, r.impact_times, r.impact_speeds);
   ASSERT_GE(log.sample_times.size(), 2u);
   EXPECT_EQ(log.sample_times[0], 0.0);

@@ -82,8 +82,7 @@ TEST(Perturbation, ExactInelasticityIsTwiceEq20OnAverage) {
   const int samples = 200;
   for (int i = 0; i < samples; ++i) {
     const double zeta = 1e-5 * (1.0 + 0.5 * i / samples);
-    ratio +=
-        harmonic_well(c, free, zeta).inelasticity / perturbative_inelasticity(c, free, zeta);
+    ratio += harmonic_well(c, free, zeta).inelasticity / perturbative_inelasticity(c, free, zeta);
   }
   EXPECT_NEAR(ratio / samples, 2.0, 0.1);
 }

@@ -12,7 +12,7 @@
 using namespace restitution;
 
 namespace {
-const std::set<std::string> units = {"",     "t0",   "a",          "m",     "a/t0",
+const std::set<std::string> units = {"",     "t0",     "a",      "m",         "a/t0",
                                      "1/t0", "m/t0^2", "m a/t0", "m a^2/t0^2"};
 
 template <class R>

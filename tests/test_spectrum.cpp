@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "restitution/errors.hpp"
 #include "engine/fast_pass.hpp"
+#include "restitution/errors.hpp"
 #include "restitution/spectrum.hpp"
 #include "support.hpp"
 
@@ -31,7 +31,8 @@ TEST(Spectrum, ClosedFormTwoParticles) {
 // rounded the angle first, was off by up to 612 ulp in g_j at n = 1000 and 74000 ulp (8e-12) at
 // n = 10^5, at the top of the band where g_j is small.
 TEST(Spectrum, ClosedFormIsCorrectlyRoundedToAnUlp) {
-  if (!engine::anchor_phases_double_double()) GTEST_SKIP() << "library built without FMA: libm formula";
+  if (!engine::anchor_phases_double_double())
+    GTEST_SKIP() << "library built without FMA: libm formula";
   for (const std::size_t n : {3, 1000, 1001, 4096}) {
     for (const double k : {1.0, 2.5}) {
       const Spectrum s = closed_form_spectrum(homogeneous(n, k));
@@ -40,8 +41,8 @@ TEST(Spectrum, ClosedFormIsCorrectlyRoundedToAnUlp) {
         const long double quarter = std::numbers::pi_v<long double> / 2;
         const long double w = 2 * std::sqrt(static_cast<long double>(k)) *
                               std::sin(quarter * (static_cast<long double>(q) / n));
-        const long double g = std::sqrt(2.0L / n) *
-                              std::sin(quarter * (static_cast<long double>(n - q) / n));
+        const long double g =
+            std::sqrt(2.0L / n) * std::sin(quarter * (static_cast<long double>(n - q) / n));
         const auto ulps = [](double x, long double ref) {
           const double r = static_cast<double>(ref);
           return static_cast<double>(std::abs(x - ref) / (std::nextafter(r, 2 * r) - r));

@@ -15,7 +15,7 @@ int main() {
   const restitution::Chain chain = restitution::homogeneous(9, 8.0);
   const auto result = restitution::hard_wall(chain, restitution::spectrum(chain));
   std::printf("restitution %s (isa: %s): eta = %.17g, f = %zu, installed headers: %s\n",
-              restitution::version, restitution::instruction_set(), result.eta,
-              result.collisions, ENGINE_VISIBLE ? "ENGINE VISIBLE" : "no engine");
+              restitution::version, restitution::instruction_set(), result.eta, result.collisions,
+              ENGINE_VISIBLE ? "ENGINE VISIBLE" : "no engine");
   return result.collisions == 8 && !ENGINE_VISIBLE ? 0 : 1;
 }

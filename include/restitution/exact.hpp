@@ -13,7 +13,7 @@ struct ExactResult {
   double eta = 0;
   std::size_t collisions = 0;  // hard: impacts; soft: contact phases; well: 0 (no contacts counted)
   StopReason stop_reason = StopReason::receded;  // not final unless is_final(stop_reason)
-  std::string model;  // what was solved, e.g. "hard wall, normal modes"
+  std::string model;                             // what was solved, e.g. "hard wall, normal modes"
 };
 
 ExactResult exact_eta(const Chain& chain, WallKind wall, double zeta, double velocity,

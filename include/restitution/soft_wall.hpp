@@ -31,16 +31,16 @@ struct SoftWallOptions {
 };
 
 struct SoftWallResult {
-  std::size_t n = 0;            // number of particles
-  double eta = 0;               // K_a / K_b (Eq. 1)
-  double velocity_ratio = 0;    // e = V_after / v_c
-  double inelasticity = 0;      // 1 - eta as E_internal / E_0 at the end: full relative precision
-  std::size_t collisions = 0;   // contact phases (x_1 < 0), the one from t = 0 included
-  double contact_time = 0;      // first contact start (t = 0) to last contact end (t0)
-  double energy_error = 0;      // |E_end - E_0| / E_0
-  double cm_velocity = 0;       // V_after (a/t0)
-  std::size_t passes = 0;       // O(n) passes over the modes; each switch adds an O(n^2) basis change
-  std::size_t grazes = 0;       // touches within rounding of x_1 = 0 with no switch
+  std::size_t n = 0;           // number of particles
+  double eta = 0;              // K_a / K_b (Eq. 1)
+  double velocity_ratio = 0;   // e = V_after / v_c
+  double inelasticity = 0;     // 1 - eta as E_internal / E_0 at the end: full relative precision
+  std::size_t collisions = 0;  // contact phases (x_1 < 0), the one from t = 0 included
+  double contact_time = 0;     // first contact start (t = 0) to last contact end (t0)
+  double energy_error = 0;     // |E_end - E_0| / E_0
+  double cm_velocity = 0;      // V_after (a/t0)
+  std::size_t passes = 0;  // O(n) passes over the modes; each switch adds an O(n^2) basis change
+  std::size_t grazes = 0;  // touches within rounding of x_1 = 0 with no switch
   StopReason stop_reason = StopReason::receded;
   std::vector<double> impact_times;   // contact starts (t0); the first at t = 0
   std::vector<double> contact_ends;   // contact ends (t0)
@@ -53,9 +53,9 @@ SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWal
                          Observer* observer = nullptr);
 
 struct WellResult {
-  std::size_t n = 0;            // number of particles
-  double eta = 0;               // (V(t_half) / v_c)^2
-  double velocity_ratio = 0;    // V(t_half) / v_c (positive: moving away)
+  std::size_t n = 0;          // number of particles
+  double eta = 0;             // (V(t_half) / v_c)^2
+  double velocity_ratio = 0;  // V(t_half) / v_c (positive: moving away)
   // 1 - eta = (1 - v)(1 + v), v = -V/v_c, each factor summed without cancellation
   double inelasticity = 0;
   double half_period = 0;       // t_half = pi / omega'_1, the collision's duration (t0)

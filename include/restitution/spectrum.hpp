@@ -32,7 +32,6 @@ struct Spectrum {
   std::size_t size() const noexcept { return omega.size(); }
 };
 
-
 // Called now and then by the general solver's long loops, from one thread: the phase
 // ("eigenvalues", then "tiny g_j" where some modes need the twisted factorisation), the work
 // done and its total. Empty: no reports.

@@ -120,7 +120,9 @@ struct EnumNames<SoftModel> {
 };
 
 template <class E>
-concept NamedEnum = requires { EnumNames<E>::table; };
+concept NamedEnum = requires {
+  EnumNames<E>::table;
+};
 
 template <NamedEnum E>
 constexpr const char* to_string(E value) noexcept {

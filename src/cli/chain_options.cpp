@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "restitution/errors.hpp"
 #include "restitution/chain_file.hpp"
+#include "restitution/errors.hpp"
 #include "restitution/schema.hpp"
 
 namespace restitution::cli {
@@ -41,7 +41,8 @@ void ChainOptions::add_to(CLI::App& app) {
   n_opt = app.add_option("--n", n, help("n") + " (default 100)")
               ->check(CLI::Range(std::size_t{2}, std::size_t{100'000'000}))
               ->group(group);
-  k_opt = app.add_option("--k", k, help("k") + " (default 1)")->check(positive_finite())->group(group);
+  k_opt =
+      app.add_option("--k", k, help("k") + " (default 1)")->check(positive_finite())->group(group);
   ratio_opt = app.add_option("--ratio", ratio, help("ratio") + " (default 0.2)")
                   ->check(number_in(0.0, 1.0, false, true))
                   ->group(group);
@@ -49,9 +50,10 @@ void ChainOptions::add_to(CLI::App& app) {
   spread_opt = app.add_option("--spread", spread, help("spread") + " (default 0.5)")
                    ->check(number_in(0.0, 1.0, true, false))
                    ->group(group);
-  mass_spread_opt = app.add_option("--mass-spread", mass_spread, help("mass-spread") + " (default 0)")
-                        ->check(number_in(0.0, 1.0, true, false))
-                        ->group(group);
+  mass_spread_opt =
+      app.add_option("--mass-spread", mass_spread, help("mass-spread") + " (default 0)")
+          ->check(number_in(0.0, 1.0, true, false))
+          ->group(group);
   CLI::Option* file =
       app.add_option("--chain", chain_file, help("chain"))->check(CLI::ExistingFile)->group(group);
   for (CLI::Option* o :

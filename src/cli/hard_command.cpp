@@ -89,8 +89,8 @@ class HardCommand : public Command {
                       ->check(CLI::IsMember({"impacts", "modes", "trajectory"}));
     out_opt_ = app_->add_option("--out", out_, "Directory for --record files (default out/)");
     modes_opt_ = app_->add_option("--modes", modes_, help("modes"));
-    dt_opt_ = app_->add_option("--record-dt", record_dt_, help("record-dt"))
-                  ->check(positive_finite());
+    dt_opt_ =
+        app_->add_option("--record-dt", record_dt_, help("record-dt"))->check(positive_finite());
     app_->add_option("--precision", precision_, help("precision") + " (default double)")
         ->check(CLI::IsMember(enum_names<Precision>()));
     app_->add_flag("--reference", reference_, help("reference"));
@@ -127,7 +127,8 @@ class HardCommand : public Command {
                        "closed-form needs a homogeneous chain (equal masses and springs)");
     }
     if (want_traj && chain.size() > max_normal_modes_size) {
-      throw InputError("--record", "trajectory needs n <= " + std::to_string(max_normal_modes_size));
+      throw InputError("--record",
+                       "trajectory needs n <= " + std::to_string(max_normal_modes_size));
     }
     const Stopwatch clock;
     const Spectrum spectrum = [&] {
@@ -188,8 +189,8 @@ class HardCommand : public Command {
     } else {
       fmt::print("hard wall: {}\n", chain.name);
       print_summary(result);
-      fmt::print("  time: spectrum ({}) {:.3f} s, dynamics {:.3f} s\n", spectrum.solver,
-                 spectrum_s, dynamics_s);
+      fmt::print("  time: spectrum ({}) {:.3f} s, dynamics {:.3f} s\n", spectrum.solver, spectrum_s,
+                 dynamics_s);
     }
     return exit_code(result.stop_reason);
   }

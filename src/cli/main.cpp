@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
       "a/v_c.\n"
       "Run `restitution <command> --help` for a command's options.",
       "restitution"};
-  app.set_version_flag("--version", std::string("restitution ") + version +
-                                        " (isa: " + instruction_set() + ")");
+  app.set_version_flag("--version",
+                       std::string("restitution ") + version + " (isa: " + instruction_set() + ")");
   int threads = 0;
   app.add_option(
          "--threads", threads,

@@ -133,10 +133,9 @@ class MdCommand : public Command {
       doc["wall"] = to_string(options.wall);
       doc["zeta"] = options.zeta;
       doc["impact_rule"] = rule;
-      doc["timing"] = {
-          {"md_s", md_s},
-          {"ns_per_particle_step",
-           md_s * 1e9 / static_cast<double>(result.steps) / static_cast<double>(result.n)}};
+      doc["timing"] = {{"md_s", md_s},
+                       {"ns_per_particle_step", md_s * 1e9 / static_cast<double>(result.steps) /
+                                                    static_cast<double>(result.n)}};
       if (exact) {
         doc["eta_exact"] = exact->eta;
         doc["eta_difference"] = result.eta - exact->eta;
@@ -152,8 +151,8 @@ class MdCommand : public Command {
                  rule, chain.name);
       print_summary(result);
       if (exact) {
-        fmt::print("  eta_exact                    {:.15g}   {} (difference {:.3e})\n",
-                   exact->eta, exact->model, result.eta - exact->eta);
+        fmt::print("  eta_exact                    {:.15g}   {} (difference {:.3e})\n", exact->eta,
+                   exact->model, result.eta - exact->eta);
       }
       fmt::print("  time: md {:.3f} s{}\n", md_s,
                  exact ? fmt::format(", exact {:.3f} s", exact_s) : "");

@@ -59,8 +59,9 @@ class ReproduceCommand : public Command {
         "Exit codes: 0 done, 2 bad input, 1 the figures could not be drawn (claims and data are\n"
         "still written).");
     app_->add_option("--out", out_, "Directory for the results (default out/)");
-    app_->add_flag("--quick", quick_,
-                   "Smaller sweeps and largest sizes (n = 10^4 instead of 10^5): seconds, not minutes");
+    app_->add_flag(
+        "--quick", quick_,
+        "Smaller sweeps and largest sizes (n = 10^4 instead of 10^5): seconds, not minutes");
     app_->add_flag("--no-figures", no_figures_, "Write claims and data only, do not run Python");
   }
 
@@ -87,10 +88,10 @@ class ReproduceCommand : public Command {
       for (const auto& [name, data] : r.figures)
         write_file(dir / "data" / (name + ".json"), data.dump() + "\n");
       write_file(dir / "claims.json", r.claims.dump(2) + "\n");
-      write_file(dir / "claims.md",
-                 claims_markdown(r.claims, quick_,
-                                 done < total ? std::to_string(done) + " of " + std::to_string(total)
-                                              : std::string()));
+      write_file(dir / "claims.md", claims_markdown(r.claims, quick_,
+                                                    done < total ? std::to_string(done) + " of " +
+                                                                       std::to_string(total)
+                                                                 : std::string()));
     };
     const Reproduction result = reproduce(settings, write_all);
     int agree = 0, disagree = 0;
@@ -110,8 +111,7 @@ class ReproduceCommand : public Command {
     const int status = std::system(command.c_str());
     if (status != 0) {
       std::fprintf(stderr, "error: figures: `%s` failed (exit %d); claims and data are in %s\n",
-                   command.c_str(), WIFEXITED(status) ? WEXITSTATUS(status) : status,
-                   dir.c_str());
+                   command.c_str(), WIFEXITED(status) ? WEXITSTATUS(status) : status, dir.c_str());
       return 1;
     }
     const double s =

@@ -2,9 +2,9 @@
 // paper Sec. V (perturbation.hpp).
 #include <fmt/core.h>
 
-#include <limits>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -13,10 +13,10 @@
 #include "output.hpp"
 #include "progress.hpp"
 #include "restitution/errors.hpp"
-#include "restitution/perturbation.hpp"
-#include "restitution/soft_wall.hpp"
 #include "restitution/io.hpp"
+#include "restitution/perturbation.hpp"
 #include "restitution/schema.hpp"
+#include "restitution/soft_wall.hpp"
 
 namespace restitution::cli {
 namespace {

@@ -54,10 +54,9 @@ class SpectrumCommand : public Command {
     }
     const auto t0 = std::chrono::steady_clock::now();
     SpectrumProgressLine line;
-    const Spectrum s =
-        zeta_opt_->count() > 0
-            ? wall_spectrum(chain, zeta_, chain_.spectrum_solver(), line.callback())
-            : spectrum(chain, chain_.spectrum_solver(), line.callback());
+    const Spectrum s = zeta_opt_->count() > 0
+                           ? wall_spectrum(chain, zeta_, chain_.spectrum_solver(), line.callback())
+                           : spectrum(chain, chain_.spectrum_solver(), line.callback());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (out_opt_->count() > 0) {

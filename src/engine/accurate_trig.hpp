@@ -47,10 +47,22 @@ inline void cos_sin_long(long double x, long double& c, long double& s) {
   cos_sinc_series(r * r, 22, cr, sr);
   sr *= r;
   switch (static_cast<long long>(k) & 3) {  // e^{i k pi/2}: exact quarter turns
-    case 0: c = cr; s = sr; break;
-    case 1: c = -sr; s = cr; break;
-    case 2: c = -cr; s = -sr; break;
-    default: c = sr; s = -cr; break;
+    case 0:
+      c = cr;
+      s = sr;
+      break;
+    case 1:
+      c = -sr;
+      s = cr;
+      break;
+    case 2:
+      c = -cr;
+      s = -sr;
+      break;
+    default:
+      c = sr;
+      s = -cr;
+      break;
   }
 }
 
@@ -128,13 +140,11 @@ template <class T>
   const D u = r * r;
   // Tails in double: sum_{k>=4} (-1)^k u^(k-4) / (2k)! and / (2k+1)!, k = 4..11.
   constexpr std::array<double, 8> cos_tail{
-      0x1.a01a01a01a01ap-16, -0x1.27e4fb7789f5cp-22, 0x1.1eed8eff8d898p-29,
-      -0x1.93974a8c07c9dp-37, 0x1.ae7f3e733b81fp-45, -0x1.6827863b97d97p-53,
-      0x1.e542ba4020225p-62, -0x1.0ce396db7f853p-70};
+      0x1.a01a01a01a01ap-16, -0x1.27e4fb7789f5cp-22, 0x1.1eed8eff8d898p-29, -0x1.93974a8c07c9dp-37,
+      0x1.ae7f3e733b81fp-45, -0x1.6827863b97d97p-53, 0x1.e542ba4020225p-62, -0x1.0ce396db7f853p-70};
   constexpr std::array<double, 8> sin_tail{
-      0x1.71de3a556c734p-19, -0x1.ae64567f544e4p-26, 0x1.6124613a86d09p-33,
-      -0x1.ae7f3e733b81fp-41, 0x1.952c77030ad4ap-49, -0x1.2f49b46814157p-57,
-      0x1.71b8ef6dcf572p-66, -0x1.761b41316381ap-75};
+      0x1.71de3a556c734p-19, -0x1.ae64567f544e4p-26, 0x1.6124613a86d09p-33, -0x1.ae7f3e733b81fp-41,
+      0x1.952c77030ad4ap-49, -0x1.2f49b46814157p-57, 0x1.71b8ef6dcf572p-66, -0x1.761b41316381ap-75};
   const auto horner = [](double v, const std::array<double, 8>& c) {
     double acc = c[7];
     for (int i = 6; i >= 0; --i) acc = c[i] + v * acc;

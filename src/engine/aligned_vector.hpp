@@ -7,12 +7,12 @@
 // a 64-byte boundary, and arrays of 2 MiB and more start on a 2 MiB boundary with
 // madvise(MADV_HUGEPAGE), which lets the kernel back them with huge pages where transparent
 // huge pages are set to "madvise" (Debian's default); elsewhere the advice is simply ignored.
+#include <sys/mman.h>
+
 #include <cstddef>
 #include <cstdlib>
 #include <new>
 #include <vector>
-
-#include <sys/mman.h>
 
 namespace restitution::engine {
 
@@ -37,7 +37,9 @@ struct AlignedAllocator {
 #endif
     return static_cast<T*>(p);
   }
-  void deallocate(T* p, std::size_t) noexcept { std::free(p); }
+  void deallocate(T* p, std::size_t) noexcept {
+    std::free(p);
+  }
 
   template <class U>
   bool operator==(const AlignedAllocator<U>&) const noexcept {

@@ -267,7 +267,7 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
     // kick, with_0: std::bool_constant<apply_kick>, std::bool_constant<model_0>. Inlined into
     // the block's body: called, it left its sums in memory as scalars for the caller to reload
     // as vectors (a store-forwarding stall: ~4 % of a run at n = 1000 in the caller).
-    const auto terms = [=, &a](auto kick, auto with_0) __attribute__((always_inline)) {
+    const auto terms = [ =, &a ](auto kick, auto with_0) __attribute__((always_inline)) {
       constexpr bool do_kick = decltype(kick)::value, do_0 = decltype(with_0)::value;
       const Real* __restrict w = w_;
       const Real* __restrict hw = hw_;
@@ -284,7 +284,8 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
           Vec8 re = load8(cr + j), im = load8(ci + j);
           const Vec8 wv = load8(w + j), hwv = load8(hw + j);
           kick_step<do_kick, do_0, double>(wv, hwv * wv, hwv, load8(bc + j), load8(bs + j),
-                                     load8(bcl + j), load8(bsl + j), re, im, delta, kick_per_h, v);
+                                           load8(bcl + j), load8(bsl + j), re, im, delta,
+                                           kick_per_h, v);
           if constexpr (do_kick) {
             store8(cr + j, re);
             store8(ci + j, im);
@@ -295,8 +296,8 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
           // C = 0 and a zero anchor: every term and the impulse are exactly 0). In the scalar
           // loop below, the 7 left over at n = 1000 cost ~2.5 % of a run.
           const std::size_t m = last - j;
-          alignas(64) double wt[vec_lanes]{}, hwt[vec_lanes]{}, bct[vec_lanes]{},
-              bst[vec_lanes]{}, crt[vec_lanes]{}, cit[vec_lanes]{};
+          alignas(64) double wt[vec_lanes]{}, hwt[vec_lanes]{}, bct[vec_lanes]{}, bst[vec_lanes]{},
+              crt[vec_lanes]{}, cit[vec_lanes]{};
           alignas(32) Low clt[vec_lanes]{}, slt[vec_lanes]{};
           for (std::size_t k = 0; k < m; ++k) {
             wt[k] = w[j + k];
@@ -331,8 +332,8 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
       }
       for (; j < last; ++j) {  // (long double: the whole block)
         kick_step<do_kick, do_0, Real>(w[j], hw[j] * w[j], hw[j], bc[j], bs[j],
-                                 static_cast<Real>(bcl[j]), static_cast<Real>(bsl[j]), cr[j], ci[j],
-                                 delta, kick_per_h, a);
+                                       static_cast<Real>(bcl[j]), static_cast<Real>(bsl[j]), cr[j],
+                                       ci[j], delta, kick_per_h, a);
       }
     };
     if (apply_kick && model_0) {
@@ -344,9 +345,9 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
     } else {
       terms(std::false_type{}, std::false_type{});
     }
-    return std::array<Real, N>{a.s0, a.s1, a.s2, a.s3, a.b0, a.b1, a.b2, a.b3, a.top, a.a4, a.a5,
-                               a.a6, a.a7, a.a8, a.m0, a.m1, a.m2, a.m3, a.m4, a.m5, a.m6, a.m7,
-                               a.m8};
+    return std::array<Real, N>{a.s0,  a.s1, a.s2, a.s3, a.b0, a.b1, a.b2, a.b3,
+                               a.top, a.a4, a.a5, a.a6, a.a7, a.a8, a.m0, a.m1,
+                               a.m2,  a.m3, a.m4, a.m5, a.m6, a.m7, a.m8};
   };
   const std::array<Real, N> t = block_sum<std::array<Real, N>>(begin, end, body);
   KickModel<Real> out;
@@ -410,7 +411,7 @@ extern template KickModel<double> kick_and_model<double>(const ModeArrays<double
                                                          double, double, std::size_t, std::size_t,
                                                          bool, bool);
 extern template std::array<double, model_order - 3> model_0_sums<double>(const ModeArrays<double>&,
-                                                                          const Amplitudes<double>&,
-                                                                          std::size_t, std::size_t);
+                                                                         const Amplitudes<double>&,
+                                                                         std::size_t, std::size_t);
 
 }  // namespace restitution::engine

@@ -7,8 +7,8 @@
 // omega_j^2. From a point tau with computed y, y', y'' (each good to eps_k = band * eps * sum of
 // |terms|), Taylor's theorem gives, for every delta >= 0,
 //
-//   y_1(tau + delta) >= (y - eps_0) + (y' - eps_1) delta + (y'' - eps_2) delta^2 / 2 - B_3 delta^3
-//   / 6.
+//   y_1(tau + delta) >= (y - eps_0) + (y' - eps_1) delta + (y'' - eps_2) delta^2 / 2
+//                       - B_3 delta^3 / 6.
 //
 // Advancing by the first positive root of that cubic (conservative advancement) can never step
 // over a zero of y_1; the steps shrink cubically as a return approaches. Once y_1 is within the
@@ -73,7 +73,8 @@ inline constexpr double rounding_band = 512.0;
 // (B_0 - Y) / V. The margin covers the rounding of B_0 and Y, computed in Real (T may be wider).
 template <class Real, class T>
 T receding_time(T bound0, T cm_position, T cm_velocity) {
-  const T eps = static_cast<T>(std::numeric_limits<Real>::epsilon()) * static_cast<T>(rounding_band);
+  const T eps =
+      static_cast<T>(std::numeric_limits<Real>::epsilon()) * static_cast<T>(rounding_band);
   const T reach = bound0 * (1 + eps) + eps * std::abs(cm_position);
   return std::max(T(0), (reach - cm_position) / cm_velocity);
 }

@@ -27,7 +27,6 @@ struct HarmonicBond {
 // The options with their automatic values filled in (md.hpp); InputError for bad ones.
 MdOptions resolved(const Chain& chain, const MdOptions& options);
 
-
 template <class Bond>
 class Integration {
  public:
@@ -329,7 +328,6 @@ class Integration {
     }
   }
 };
-
 
 // Any bond evaluator, on resolved options. The end-of-contact proof holds for linear (harmonic)
 // bonds only; with Bond::linear false a run lasts `duration`.

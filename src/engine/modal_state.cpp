@@ -103,8 +103,8 @@ ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, doubl
   if constexpr (double_double_head<Real>) {
     DoubleDoubleHead& d = head_dd_;
     const std::size_t padded = whole_vectors(head_);
-    for (auto* v : {&d.w, &d.hw_hi, &d.hw_lo, &d.h_hi, &d.h_lo, &d.re_hi, &d.re_lo, &d.im_hi,
-                    &d.im_lo})
+    for (auto* v :
+         {&d.w, &d.hw_hi, &d.hw_lo, &d.h_hi, &d.h_lo, &d.re_hi, &d.re_lo, &d.im_hi, &d.im_lo})
       v->assign(padded, 0.0);
     for (std::size_t j = 0; j < head_; ++j) {
       const Wide hw = head_modes_.h_omega[j], h = hw * head_modes_.omega[j];  // as kick_head's
@@ -345,8 +345,8 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
       jet(tau, true);
       delta = 0;
     }
-    const KickSums<Real> tail = rotate_and_kick(modes_, amp_, phases_, delta,
-                                                2 * static_cast<Real>(first_mass_) * speed, head_, n);
+    const KickSums<Real> tail = rotate_and_kick(
+        modes_, amp_, phases_, delta, 2 * static_cast<Real>(first_mass_) * speed, head_, n);
     const KickSums<Wide> head =
         rotate_and_kick(head_modes_, head_amp_, head_phases_, static_cast<Wide>(delta),
                         2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
@@ -450,7 +450,8 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
   f.start = make_jet(sums, 0);
   f.bounds.third = static_cast<Real>(bound_[3]);
   if (cm_velocity_ > 0) {
-    f.bounds.tau_end = static_cast<Real>(receding_time<Real>(bound_[0], cm_position_, cm_velocity_));
+    f.bounds.tau_end =
+        static_cast<Real>(receding_time<Real>(bound_[0], cm_position_, cm_velocity_));
   }
   return f;
 }

@@ -35,7 +35,6 @@
 
 namespace restitution::engine {
 
-
 template <class Real>
 class ModalState {
  public:
@@ -124,8 +123,8 @@ class ModalState {
   Anchor<Wide> head_anchor_;  // head (only where the CPU lacks FMA: else the double anchor serves)
   bool models_ = false;       // the models describe the current flight
   Model model_0_, model_b_;
-  bool model_0_full_ = false;  // model 0's k >= 4 summed (else only k < 4: complete_model_0)
-  bool model_0_used_ = false;  // a search step of this flight used model 0
+  bool model_0_full_ = false;         // model 0's k >= 4 summed (else only k < 4: complete_model_0)
+  bool model_0_used_ = false;         // a search step of this flight used model 0
   Wide top_bound_ = 0;                // B_{K+1} of the current amplitudes
   std::array<Wide, 2> tail_bound_{};  // B_0, B_1 of the double tail alone (its rounding scale)
   // Model B is as accurate as a pass within r <= reach_limit_ where r^(K+1) <= reach_pow_[0]

@@ -26,8 +26,8 @@ inline constexpr std::size_t mode_block = 256;
 inline constexpr std::size_t parallel_blocks = 48;
 
 template <class Real>
-struct ModeArrays {           // constants of the internal modes j >= 2 (index 0 is mode 2)
-  aligned_vector<Real> omega;    // omega_j
+struct ModeArrays {            // constants of the internal modes j >= 2 (index 0 is mode 2)
+  aligned_vector<Real> omega;  // omega_j
   // h_j / omega_j, h_j = g_j / sqrt(m_1). Every pass forms h_j as h_omega_j omega_j (one array,
   // 8 bytes a mode, less to stream and to fault in; within 1.5 ulp of g_j / sqrt(m_1), and the
   // same h_j in the impulse and in the sums, so the mapping stays consistent).

@@ -110,8 +110,8 @@ inline void accurate_phases(const Real* __restrict w, Real tau, Real* __restrict
 template <bool keep_phases, class Real>
 inline std::array<Real, 4> jet_terms(const Real* __restrict w, const Real* __restrict hw,
                                      const Real* __restrict cr, const Real* __restrict ci,
-                                     const Real* __restrict pc, const Real* __restrict ps,
-                                     Real tau, std::size_t first, std::size_t last) {
+                                     const Real* __restrict pc, const Real* __restrict ps, Real tau,
+                                     std::size_t first, std::size_t last) {
   Real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
 #pragma omp simd reduction(+ : s0, s1, s2, s3)
   for (std::size_t j = first; j < last; ++j) {

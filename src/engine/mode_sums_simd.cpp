@@ -40,7 +40,7 @@ template KickModel<double> kick_and_model<double>(const ModeArrays<double>&, Amp
                                                   const Anchor<double>&, double, double,
                                                   std::size_t, std::size_t, bool, bool);
 template std::array<double, model_order - 3> model_0_sums<double>(const ModeArrays<double>&,
-                                                                   const Amplitudes<double>&,
-                                                                   std::size_t, std::size_t);
+                                                                  const Amplitudes<double>&,
+                                                                  std::size_t, std::size_t);
 
 }  // namespace restitution::engine

@@ -69,9 +69,9 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
     result.evaluations += next.passes;
     const bool hit = next.outcome == ReturnOutcome::impact;
     if (observer) {
-      observer->on_flight(view, event.time,
-                          hit ? static_cast<double>(time + next.tau)
-                              : std::numeric_limits<double>::infinity());
+      observer->on_flight(
+          view, event.time,
+          hit ? static_cast<double>(time + next.tau) : std::numeric_limits<double>::infinity());
     }
     if (!hit) {
       result.stop_reason =

@@ -86,14 +86,17 @@ inline T abs_of(T x) {
 }
 template <class T>
 inline T max_of(T a, T b) {
-  if constexpr (std::is_same_v<T, Vec8>) return a > b ? a : b;
-  else return std::max(a, b);
+  if constexpr (std::is_same_v<T, Vec8>)
+    return a > b ? a : b;
+  else
+    return std::max(a, b);
 }
 template <class T>
 inline T min_of(T a, T b) {
-  if constexpr (std::is_same_v<T, Vec8>) return a < b ? a : b;
-  else return std::min(a, b);
+  if constexpr (std::is_same_v<T, Vec8>)
+    return a < b ? a : b;
+  else
+    return std::min(a, b);
 }
-
 
 }  // namespace restitution::engine

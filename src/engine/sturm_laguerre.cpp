@@ -190,11 +190,10 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
     std::vector<double> stored((m + 1) * L);  // q at every position, per lane
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t group = 0; group < groups; ++group) {
-      alignas(64) double x[L], p[L], norm[L], best[L], twist[L], far[L], near[L], rho[L],
-          power[L];
+      alignas(64) double x[L], p[L], norm[L], best[L], twist[L], far[L], near[L], rho[L], power[L];
       for (std::size_t l = 0; l < L; ++l)
         x[l] = lambda[which[std::min(group * L + l, which.size() - 1)]];
-      // Back from the end index, storing q_t.
+        // Back from the end index, storing q_t.
 #pragma omp simd
       for (std::size_t l = 0; l < L; ++l) p[l] = f.end - x[l];
       for (std::size_t u = 0; u < m; ++u) {
@@ -210,7 +209,7 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
       }
 #pragma omp simd
       for (std::size_t l = 0; l < L; ++l) stored[l] = p[l];
-      // Toward the end index: the twist and the far side's norm there.
+        // Toward the end index: the twist and the far side's norm there.
 #pragma omp simd
       for (std::size_t l = 0; l < L; ++l) {
         p[l] = f.start - x[l];
@@ -237,7 +236,8 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
       }
       // Back again to the twist: the near side's norm and z_r / z_end.
       double deepest = 0.0;
-      for (std::size_t l = 0; l < L; ++l) deepest = std::max(deepest, static_cast<double>(m) - twist[l]);
+      for (std::size_t l = 0; l < L; ++l)
+        deepest = std::max(deepest, static_cast<double>(m) - twist[l]);
 #pragma omp simd
       for (std::size_t l = 0; l < L; ++l) {
         p[l] = f.end - x[l];
@@ -399,7 +399,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
         found.fetch_add(1, std::memory_order_relaxed);
         const PoleFit<double> fit = pole_fit(e.gamma[l], e.dgamma[l], e.ddgamma[l], xl);
         weight[lane.k] = fit.weight;
-        status[lane.k] = !pole_fit_valid(fit, kEps)               ? kUnresolved
+        status[lane.k] = !pole_fit_valid(fit, kEps)              ? kUnresolved
                          : fit.correction < kLongDoubleThreshold ? kDouble
                                                                  : kLongDouble;
         last_x[lane.k] = xl;

@@ -28,7 +28,7 @@ struct PivotRecurrence {
 };
 
 struct TridiagonalRoots {
-  std::vector<double> lambda;  // ascending eigenvalues, index [first, n); entries below first: 0
+  std::vector<double> lambda;     // ascending eigenvalues, index [first, n); entries below first: 0
   std::vector<double> component;  // |e_j[r]| at the same indices (normalised eigenvectors)
   std::vector<std::size_t> long_double;  // indices whose weight was recomputed in long double
   // Indices where the pole fit is not valid, modes with a tiny component at r: their weight

@@ -39,9 +39,13 @@ std::vector<std::size_t> log_sizes(std::size_t from, std::size_t to, std::size_t
   return sizes;
 }
 
-std::string g6(double x) { return fmt::format("{:.6g}", x); }
+std::string g6(double x) {
+  return fmt::format("{:.6g}", x);
+}
 
-HardWallResult hard(const Chain& chain) { return hard_wall(chain, spectrum(chain)); }
+HardWallResult hard(const Chain& chain) {
+  return hard_wall(chain, spectrum(chain));
+}
 
 std::vector<double> intervals(const HardWallResult& r) {  // dt_p = t_{p+1} - t_p, p = 1..f-1
   std::vector<double> dt;
@@ -49,7 +53,6 @@ std::vector<double> intervals(const HardWallResult& r) {  // dt_p = t_{p+1} - t_
     dt.push_back(r.impact_times[p] - r.impact_times[p - 1]);
   return dt;
 }
-
 
 std::vector<std::size_t> all_modes(const Chain& c) {  // 0-based, c.m. mode first
   std::vector<std::size_t> modes(c.size());
@@ -105,7 +108,8 @@ std::string claims_markdown(const nlohmann::json& claims, bool quick, const std:
     agree += row["status"] == "agrees";
     disagree += row["status"] == "disagrees";
   }
-  if (!partial.empty()) md += "**Partial: " + partial + " stages done; the run was stopped or is still going.**\n\n";
+  if (!partial.empty())
+    md += "**Partial: " + partial + " stages done; the run was stopped or is still going.**\n\n";
   md += fmt::format("{} rows: {} agree, {} disagree.\n\n", claims.size(), agree, disagree);
   md += "| id | section | claim | paper | measured | status | rule | command | note |\n";
   md += "|---|---|---|---|---|---|---|---|---|\n";
@@ -117,6 +121,5 @@ std::string claims_markdown(const nlohmann::json& claims, bool quick, const std:
   }
   return md;
 }
-
 
 }  // namespace restitution

@@ -25,15 +25,17 @@ inline constexpr const char* reproduce_command = "build/restitution reproduce";
 class Claims {
  public:
   explicit Claims(json& rows) : rows_(rows) {}
-  void add(const std::string& id, const std::string& section, const std::string& claim,
-           json paper, json measured, const std::string& status, const std::string& rule,
+  void add(const std::string& id, const std::string& section, const std::string& claim, json paper,
+           json measured, const std::string& status, const std::string& rule,
            const std::string& command, const std::string& note = "");
 
  private:
   json& rows_;
 };
 
-inline const char* verdict(bool ok) { return ok ? "agrees" : "disagrees"; }
+inline const char* verdict(bool ok) {
+  return ok ? "agrees" : "disagrees";
+}
 
 struct Context {
   const ReproduceSettings& settings;
@@ -46,7 +48,7 @@ std::string g6(double x);  // 6 significant digits
 std::vector<double> log_space(double from, double to, std::size_t count);
 std::vector<std::size_t> log_sizes(std::size_t from, std::size_t to, std::size_t count);
 
-HardWallResult hard(const Chain& chain);                  // the default run
+HardWallResult hard(const Chain& chain);                 // the default run
 std::vector<double> intervals(const HardWallResult& r);  // dt_p = t_{p+1} - t_p, p = 1..f-1
 std::vector<std::size_t> all_modes(const Chain& c);      // 0-based, c.m. mode first
 // E_j^(p), p = 0..f, of recorded mode column j.
@@ -54,12 +56,12 @@ std::vector<double> mode_column(const ModeEnergyRecorder& rec, std::size_t j);
 json trajectory_json(const Trajectory& t);
 
 // The stages, one paper section each (section*.cpp).
-void section2_md(Context& ctx);               // Sec. II: the MD check
-void section3_homogeneous(Context& ctx);      // Fig. 1, Eq. 16, the plateau
-void section3_nine(Context& ctx);             // Figs. 2-4: n = 9, k = 8
-void section3_fig5(Context& ctx);             // Fig. 5: n = 1001, k = 1000
-void section4_sweeps(Context& ctx);           // Figs. 6-7: cushioned sweeps
-void section4_cushion33(Context& ctx);        // Figs. 8-11: n = 33, k_w/k_s = 0.2; large n
-void section5_soft_wall(Context& ctx);        // Sec. V: soft walls
+void section2_md(Context& ctx);           // Sec. II: the MD check
+void section3_homogeneous(Context& ctx);  // Fig. 1, Eq. 16, the plateau
+void section3_nine(Context& ctx);         // Figs. 2-4: n = 9, k = 8
+void section3_fig5(Context& ctx);         // Fig. 5: n = 1001, k = 1000
+void section4_sweeps(Context& ctx);       // Figs. 6-7: cushioned sweeps
+void section4_cushion33(Context& ctx);    // Figs. 8-11: n = 33, k_w/k_s = 0.2; large n
+void section5_soft_wall(Context& ctx);    // Sec. V: soft walls
 
 }  // namespace restitution::reproduction

@@ -31,5 +31,4 @@ Reproduction reproduce(const ReproduceSettings& settings, const ReproduceCheckpo
   return out;
 }
 
-
 }  // namespace restitution

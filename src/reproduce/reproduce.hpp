@@ -33,6 +33,7 @@ Reproduction reproduce(const ReproduceSettings& settings,
 
 // claims.md from the rows.
 // claims.md from the rows; `stages` "k of N" when the run is not complete yet.
-std::string claims_markdown(const nlohmann::json& claims, bool quick, const std::string& partial = "");
+std::string claims_markdown(const nlohmann::json& claims, bool quick,
+                            const std::string& partial = "");
 
 }  // namespace restitution

@@ -1,5 +1,6 @@
 // The claims of paper Sec. II: the molecular-dynamics check of the normal-mode method.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -7,12 +8,10 @@
 #include "reproduce/claims.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/hard_wall.hpp"
+#include "restitution/md.hpp"
 #include "restitution/recorders.hpp"
 #include "restitution/spectrum.hpp"
 #include "restitution/stats.hpp"
-#include <chrono>
-
-#include "restitution/md.hpp"
 
 namespace restitution::reproduction {
 
@@ -53,16 +52,16 @@ void section2_md(Context& ctx) {
   const double t_md = seconds([&] { eta_md = md(h, o).eta; }, 3);
   const double t_nm = seconds([&] { eta_nm = hard(h).eta; }, 20);
   const double speedup = t_md / t_nm;
-  ctx.claims.add("md_speed", "II",
-                 "normal modes are about 20x faster than Euler-Cromer MD (and more accurate)", 20.0,
-                 speedup, verdict(speedup >= 10 && speedup <= 40),
-                 "best-of-repeats time ratio, homogeneous n = 100, one thread of this machine; "
-                 "agrees within a factor 2 of 20",
-                 "make bench  (Peers table)",
-                 fmt::format("MD {:.4f} s, eta error {:.1e}; normal modes {:.5f} s. The ratio grows "
-                             "~n (MD steps ~ T / dt ~ n): ~300x at n = 1000 (make bench)",
-                             t_md, std::abs(eta_md - eta_nm), t_nm));
+  ctx.claims.add(
+      "md_speed", "II",
+      "normal modes are about 20x faster than Euler-Cromer MD (and more accurate)", 20.0, speedup,
+      verdict(speedup >= 10 && speedup <= 40),
+      "best-of-repeats time ratio, homogeneous n = 100, one thread of this machine; "
+      "agrees within a factor 2 of 20",
+      "make bench  (Peers table)",
+      fmt::format("MD {:.4f} s, eta error {:.1e}; normal modes {:.5f} s. The ratio grows "
+                  "~n (MD steps ~ T / dt ~ n): ~300x at n = 1000 (make bench)",
+                  t_md, std::abs(eta_md - eta_nm), t_nm));
 }
-
 
 }  // namespace restitution::reproduction

@@ -71,34 +71,35 @@ void section3_homogeneous(Context& ctx) {
   // int_0^inf s^(-mu-1) sin^2 s ds = -Gamma(-mu) cos(pi mu / 2) 2^(mu-1) (here mu = 1/3), so
   // I = 0.512226 (checked against quadrature in tests/cli/test_reproduce.py).
   const double mu = 1.0 / 3.0;
-  const double integral =
-      std::pow(3.0, -4.0 / 3.0) * (-std::tgamma(-mu) * std::cos(pi * mu / 2) * std::pow(2.0, mu - 1));
+  const double integral = std::pow(3.0, -4.0 / 3.0) *
+                          (-std::tgamma(-mu) * std::cos(pi * mu / 2) * std::pow(2.0, mu - 1));
   const double A_closed = 4.0 / pi * integral;  // lambda / kappa = 2
-  ctx.claims.add("eq16_closed_form", "III, Eq. 16",
-                 "A = (16 kappa^2 / (pi lambda^2)) int_0^inf sin^2(u^3/3)/u^2 du with lambda/kappa "
-                 "= 2",
-                 0.6522, A_closed, verdict(std::abs(A_closed - 0.6522) <= 1e-4),
-                 "the integral in closed form (Gamma functions); agrees within 1e-4",
-                 reproduce_command,
-                 fmt::format("integral = {:.6f}; with the measured lambda, kappa at n = {}: A = {}",
-                             integral, n_big,
-                             g6(16 * big.kappa * big.kappa / (pi * big.lambda * big.lambda) *
-                                integral)));
+  ctx.claims.add(
+      "eq16_closed_form", "III, Eq. 16",
+      "A = (16 kappa^2 / (pi lambda^2)) int_0^inf sin^2(u^3/3)/u^2 du with lambda/kappa "
+      "= 2",
+      0.6522, A_closed, verdict(std::abs(A_closed - 0.6522) <= 1e-4),
+      "the integral in closed form (Gamma functions); agrees within 1e-4", reproduce_command,
+      fmt::format("integral = {:.6f}; with the measured lambda, kappa at n = {}: A = {}", integral,
+                  n_big,
+                  g6(16 * big.kappa * big.kappa / (pi * big.lambda * big.lambda) * integral)));
   const double A_measured = big.inelasticity * std::pow(nn, 2.0 / 3.0);
   // The approach to the limit: (1 - eta) n^(2/3) on the way to the largest n.
   std::string trend;
   for (std::size_t n : {1000u, 10000u, 30000u}) {
     if (n >= n_big) break;
-    const double x = hard(homogeneous(n)).inelasticity * std::pow(static_cast<double>(n), 2.0 / 3.0);
+    const double x =
+        hard(homogeneous(n)).inelasticity * std::pow(static_cast<double>(n), 2.0 / 3.0);
     trend += fmt::format("{} at n = {}, ", g6(x), n);
   }
-  ctx.claims.add("eq16_measured", "III, Eq. 16",
-                 fmt::format("A = (1 - eta) n^(2/3) at the largest n ({})", n_big), 0.6522,
-                 A_measured, verdict(std::abs(A_measured / 0.6522 - 1) <= 0.05),
-                 "agrees within 5% (Eq. 16 is the n -> infinity limit)", big_cmd,
-                 fmt::format("(1 - eta) n^(2/3) = {}{} at n = {}: still falling at the largest n, "
-                             "through Eq. 16's 0.6522 near n = 5000 (README: Reproducing the paper)",
-                             trend, g6(A_measured), n_big));
+  ctx.claims.add(
+      "eq16_measured", "III, Eq. 16",
+      fmt::format("A = (1 - eta) n^(2/3) at the largest n ({})", n_big), 0.6522, A_measured,
+      verdict(std::abs(A_measured / 0.6522 - 1) <= 0.05),
+      "agrees within 5% (Eq. 16 is the n -> infinity limit)", big_cmd,
+      fmt::format("(1 - eta) n^(2/3) = {}{} at n = {}: still falling at the largest n, "
+                  "through Eq. 16's 0.6522 near n = 5000 (README: Reproducing the paper)",
+                  trend, g6(A_measured), n_big));
   ctx.claims.add("lambda", "III", "plateau interval dt_p -> lambda sqrt(m/k) as n -> infinity",
                  2.2995, big.lambda, verdict(std::abs(big.lambda - 2.2995) <= 5e-4),
                  fmt::format("median dt_p / sqrt(m/k) at n = {}; agrees within 5e-4", n_big),
@@ -110,7 +111,8 @@ void section3_homogeneous(Context& ctx) {
   const double f_over_n = static_cast<double>(big.collisions) / nn;
   ctx.claims.add("f_over_n", "III", "impacts f = n / kappa = 0.8697 n", 0.8697, f_over_n,
                  verdict(std::abs(f_over_n - 0.8697) <= 5e-4),
-                 fmt::format("f / n at n = {}; agrees within 5e-4", n_big), big_cmd + "  (collisions)");
+                 fmt::format("f / n at n = {}; agrees within 5e-4", n_big),
+                 big_cmd + "  (collisions)");
   const double t_over = big.contact_time / (2 * nn);
   ctx.claims.add("T_over_2n", "III", "contact time T = t_f - t_1 = 2 n sqrt(m/k)", 1.0, t_over,
                  verdict(std::abs(t_over - 1) <= 1e-3),
@@ -124,7 +126,8 @@ void section3_homogeneous(Context& ctx) {
   const HardWallResult two = hard(homogeneous(2));
   const double dt2 = two.impact_times.size() > 1 ? two.impact_times[1] - two.impact_times[0] : 0;
   ctx.claims.add("n2_interval", "III", "n = 2: dt_1 = pi sqrt(m / 2k) = 2.2214 sqrt(m/k)",
-                 pi / std::sqrt(2.0), dt2, verdict(std::abs(dt2 / (pi / std::sqrt(2.0)) - 1) <= 1e-9),
+                 pi / std::sqrt(2.0), dt2,
+                 verdict(std::abs(dt2 / (pi / std::sqrt(2.0)) - 1) <= 1e-9),
                  "t_2 - t_1 of the n = 2, k = 1 chain; agrees within 1e-9 relative",
                  "build/restitution hard --n 2 --record impacts --out out/n2",
                  fmt::format("f = {} impacts", two.collisions));
@@ -134,7 +137,8 @@ void section3_homogeneous(Context& ctx) {
   fig["one_minus_eta"] = loss;
   fig["fit"] = {{"A", fit.A}, {"beta", fit.beta}};
   fig["paper_fit"] = {{"A", 0.75}, {"beta", 0.68}};
-  fig["continuation"] = {{"n", ns_cont}, {"one_minus_eta", loss_cont},
+  fig["continuation"] = {{"n", ns_cont},
+                         {"one_minus_eta", loss_cont},
                          {"fit", {{"A", fit_cont.A}, {"beta", fit_cont.beta}}}};
   fig["eq16"] = {{"A", A_closed}, {"beta", 2.0 / 3.0}};
   fig["largest"] = {{"n", n_big}, {"one_minus_eta", big.inelasticity}};
@@ -159,19 +163,19 @@ void section3_nine(Context& ctx) {
   std::vector<double> dt_star;
   for (double dt : intervals(r)) dt_star.push_back(dt / unit);
   // v_p* = v_p / v_c with v_c = 1
-  ctx.out.figures["fig03"] = {{"chain", c.name}, {"dt_star", dt_star}, {"v_star", r.impact_speeds},
-                              {"lambda", ctx.lambda}, {"kappa", ctx.kappa},
-                              {"paper", {{"lambda", 2.2995}, {"kappa", 1.1498}}}};
-  ctx.out.figures["fig04"] = {{"chain", c.name}, {"energies", energies.energies()},
-                              {"total_energy", 0.5 * 9.0}};
+  ctx.out.figures["fig03"] = {
+      {"chain", c.name},           {"dt_star", dt_star},
+      {"v_star", r.impact_speeds}, {"lambda", ctx.lambda},
+      {"kappa", ctx.kappa},        {"paper", {{"lambda", 2.2995}, {"kappa", 1.1498}}}};
+  ctx.out.figures["fig04"] = {
+      {"chain", c.name}, {"energies", energies.energies()}, {"total_energy", 0.5 * 9.0}};
   auto column = [&](std::size_t j) { return mode_column(energies, j); };
   const std::vector<double> e2 = column(1);
   const auto peak = static_cast<std::size_t>(std::max_element(e2.begin(), e2.end()) - e2.begin());
   ctx.claims.add("fig4_exchange", "III, Fig. 4a",
                  "E_2 takes the c.m. energy for 0 <= p <= 4 and gives it back for 4 <= p <= 8 "
                  "(f = 8)",
-                 json{{"peak_p", 4}, {"f", 8}},
-                 json{{"peak_p", peak}, {"f", r.collisions}},
+                 json{{"peak_p", 4}, {"f", 8}}, json{{"peak_p", peak}, {"f", r.collisions}},
                  verdict(peak == 4 && r.collisions == 8), "the p of max E_2^(p) and f, exactly",
                  cmd);
   for (std::size_t j = 2; j <= 4; ++j) {
@@ -179,15 +183,14 @@ void section3_nine(Context& ctx) {
     const int humps = count_local_maxima(e);
     const double peak_e = *std::max_element(e.begin(), e.end());
     const double end_share = e.back() / peak_e;
-    ctx.claims.add(fmt::format("fig4_E{}", j), "III, Fig. 4",
-                   fmt::format("E_{} almost makes {} oscillation(s) from 0 and back", j, j - 1),
-                   json{{"oscillations", j - 1}},
-                   json{{"oscillations", humps}, {"end_over_peak", end_share}},
-                   verdict(humps == static_cast<int>(j - 1) && end_share < 0.1),
-                   "interior maxima of E_j^(p), p = 0..f, equal j - 1 and E_j^(f) < 0.1 max_p "
-                   "E_j^(p)",
-                   cmd, j == 4 ? "the paper: the trend breaks down for larger j, already for j = 4"
-                               : "");
+    ctx.claims.add(
+        fmt::format("fig4_E{}", j), "III, Fig. 4",
+        fmt::format("E_{} almost makes {} oscillation(s) from 0 and back", j, j - 1),
+        json{{"oscillations", j - 1}}, json{{"oscillations", humps}, {"end_over_peak", end_share}},
+        verdict(humps == static_cast<int>(j - 1) && end_share < 0.1),
+        "interior maxima of E_j^(p), p = 0..f, equal j - 1 and E_j^(f) < 0.1 max_p "
+        "E_j^(p)",
+        cmd, j == 4 ? "the paper: the trend breaks down for larger j, already for j = 4" : "");
   }
 }
 
@@ -237,9 +240,11 @@ void section3_fig5(Context& ctx) {
                   "mean; below it lies {:.3f}, below pi times it {:.3f}. 1 - eta = {}",
                   w50 / scale, scale, below_scale / lost, below_pi_scale / lost,
                   g6(r.inelasticity)));
-  ctx.out.figures["fig05"] = {{"chain", c.name}, {"omega", std::vector<double>(w.begin() + 1, w.end())},
+  ctx.out.figures["fig05"] = {{"chain", c.name},
+                              {"omega", std::vector<double>(w.begin() + 1, w.end())},
                               {"energy", std::vector<double>(E.begin() + 1, E.end())},
-                              {"printed_bound", printed}, {"scale", scale}};
+                              {"printed_bound", printed},
+                              {"scale", scale}};
 }
 
 // Figs. 6 and 7: cushioned chains.

@@ -35,13 +35,14 @@ void section4_sweeps(Context& ctx) {
   const double rho = spearman(ratios, etas);
   const double eta_one = etas.back();
   const double eta_min = *std::min_element(etas.begin(), etas.end());
-  ctx.claims.add("fig6_trend", "IV, Fig. 6",
-                 "n = 33: eta generally decreases as the cushion is made softer (k_w/k_s down)",
-                 "decreasing, deviates significantly from 1",
-                 json{{"spearman_ratio_eta", rho}, {"eta_min", eta_min}, {"eta_at_1", eta_one}},
-                 verdict(rho > 0.5 && eta_min < eta_one - 0.1),
-                 "Spearman correlation of eta with k_w/k_s above 0.5 and min eta below eta(1) - 0.1",
-                 "build/restitution hard --preset cushioned --n 33 --ratio R --json");
+  ctx.claims.add(
+      "fig6_trend", "IV, Fig. 6",
+      "n = 33: eta generally decreases as the cushion is made softer (k_w/k_s down)",
+      "decreasing, deviates significantly from 1",
+      json{{"spearman_ratio_eta", rho}, {"eta_min", eta_min}, {"eta_at_1", eta_one}},
+      verdict(rho > 0.5 && eta_min < eta_one - 0.1),
+      "Spearman correlation of eta with k_w/k_s above 0.5 and min eta below eta(1) - 0.1",
+      "build/restitution hard --preset cushioned --n 33 --ratio R --json");
   ctx.out.figures["fig06"] = {{"ratio", ratios}, {"eta", etas}, {"n", 33}};
 
   std::vector<double> ns, eta_n;
@@ -61,8 +62,8 @@ void section4_sweeps(Context& ctx) {
   }
   const double small = small_sum / small_count, large = large_sum / large_count;
   ctx.claims.add("fig7_persists", "IV, Fig. 7",
-                 "k_w/k_s = 0.2: the deviation from eta = 1 persists to n = 1000",
-                 "persists", json{{"mean_loss_n10_100", small}, {"mean_loss_n500_1000", large}},
+                 "k_w/k_s = 0.2: the deviation from eta = 1 persists to n = 1000", "persists",
+                 json{{"mean_loss_n10_100", small}, {"mean_loss_n500_1000", large}},
                  verdict(large >= 0.5 * small),
                  "mean 1 - eta over n = 500..1000 at least half the mean over n = 10..100",
                  "build/restitution hard --preset cushioned --n N --ratio 0.2 --json");
@@ -87,16 +88,17 @@ void section4_cushion33(Context& ctx) {
 
   ctx.claims.add("fig9_impacts", "IV, Fig. 9", "n = 33, k_w/k_s = 0.2: f = 24 impacts", 24,
                  r.collisions, verdict(r.collisions == 24), "exactly", cmd);
-  ctx.claims.add("fig9_phases", "IV, Fig. 9",
-                 "two phases: homogeneous-like plateau for p = 1..13, over-compressed for p = "
-                 "14..24",
-                 14, brk, verdict(brk == 14),
-                 "the first p >= 2 with |dt_p / plateau - 1| > 3% (plateau: median dt_2..dt_f/4) is "
-                 "14",
-                 cmd,
-                 fmt::format("t_14 / T_w = {:.3f}, T / T_w = {:.3f} at n = 33 (the paper's T_w, T "
-                             "are n -> infinity limits: see fig9_Tw, fig9_T)",
-                             brk ? r.impact_times[brk - 1] / T_w : 0.0, r.contact_time / T_w));
+  ctx.claims.add(
+      "fig9_phases", "IV, Fig. 9",
+      "two phases: homogeneous-like plateau for p = 1..13, over-compressed for p = "
+      "14..24",
+      14, brk, verdict(brk == 14),
+      "the first p >= 2 with |dt_p / plateau - 1| > 3% (plateau: median dt_2..dt_f/4) is "
+      "14",
+      cmd,
+      fmt::format("t_14 / T_w = {:.3f}, T / T_w = {:.3f} at n = 33 (the paper's T_w, T "
+                  "are n -> infinity limits: see fig9_Tw, fig9_T)",
+                  brk ? r.impact_times[brk - 1] / T_w : 0.0, r.contact_time / T_w));
 
   ctx.out.figures["fig08"] = {{"chain", c.name},
                               {"trajectory", trajectory_json(trajectory.trajectory())},
@@ -104,10 +106,10 @@ void section4_cushion33(Context& ctx) {
                               {"interface", (33 - 1) / 2}};
   std::vector<double> dt_star;
   for (double d : dt) dt_star.push_back(d / std::sqrt(1.0 / k_w));
-  ctx.out.figures["fig09"] = {{"chain", c.name}, {"dt", dt}, {"v", r.impact_speeds},
+  ctx.out.figures["fig09"] = {{"chain", c.name},    {"dt", dt},   {"v", r.impact_speeds},
                               {"dt_star", dt_star}, {"T_w", T_w}, {"break_p", brk}};
-  ctx.out.figures["fig10"] = {{"chain", c.name}, {"energies", energies.energies()},
-                              {"total_energy", 0.5 * 33.0}};
+  ctx.out.figures["fig10"] = {
+      {"chain", c.name}, {"energies", energies.energies()}, {"total_energy", 0.5 * 33.0}};
 
   auto column = [&](std::size_t j) { return mode_column(energies, j); };
   const std::vector<double> e2 = column(1);
@@ -131,8 +133,8 @@ void section4_cushion33(Context& ctx) {
     lost += E[j];
     if (j >= 2) next = std::max(next, E[j]);
   }
-  ctx.claims.add("fig11_E2", "IV, Figs. 10-11", "E_2 holds most of the trapped energy",
-                 "most", json{{"share", E[1] / lost}, {"E2_over_next", E[1] / next}},
+  ctx.claims.add("fig11_E2", "IV, Figs. 10-11", "E_2 holds most of the trapped energy", "most",
+                 json{{"share", E[1] / lost}, {"E2_over_next", E[1] / next}},
                  verdict(E[1] / lost > 0.5), "E_2^(f) / sum_{j>=2} E_j^(f) above 1/2", cmd,
                  fmt::format("1 - eta = {}", g6(r.inelasticity)));
   ctx.out.figures["fig11"] = {{"chain", c.name},
@@ -148,9 +150,8 @@ void section4_cushion33(Context& ctx) {
   const double Tw_big = static_cast<double>(n_big) / std::sqrt(big.springs.front());
   const std::size_t brk_big = plateau_break(intervals(rb));
   const double t_break = brk_big ? rb.impact_times[brk_big - 1] / Tw_big : 0.0;
-  const std::string big_cmd =
-      fmt::format("build/restitution hard --preset cushioned --n {} --ratio 0.01 --record impacts",
-                  n_big);
+  const std::string big_cmd = fmt::format(
+      "build/restitution hard --preset cushioned --n {} --ratio 0.01 --record impacts", n_big);
   ctx.claims.add("fig9_Tw", "IV", "the homogeneous-like phase lasts T_w = n sqrt(m/k_w)", 1.0,
                  t_break, verdict(std::abs(t_break - 1) <= 0.1),
                  fmt::format("t at the plateau break / T_w, n = {}, k_w/k_s = 0.01; agrees within "
@@ -158,14 +159,14 @@ void section4_cushion33(Context& ctx) {
                              n_big),
                  big_cmd);
   const double T_ratio = rb.contact_time / Tw_big;
-  ctx.claims.add("fig9_T", "IV", "total contact time T = (3n/2) sqrt(m/k_w) = 1.5 T_w", 1.5,
-                 T_ratio, verdict(std::abs(T_ratio / 1.5 - 1) <= 0.1),
-                 fmt::format("T / T_w at n = {}, k_w/k_s = 0.01; agrees within 10%", n_big),
-                 big_cmd,
-                 fmt::format("n = 33, k_w/k_s = 0.2: T / T_w = {:.3f}. Measured T / T_w stays near 2 "
-                             "from n = 10^3 to 10^4 and k_w/k_s = 0.2 to 0.01 (README, Reproducing "
-                             "the paper)",
-                             r.contact_time / T_w));
+  ctx.claims.add(
+      "fig9_T", "IV", "total contact time T = (3n/2) sqrt(m/k_w) = 1.5 T_w", 1.5, T_ratio,
+      verdict(std::abs(T_ratio / 1.5 - 1) <= 0.1),
+      fmt::format("T / T_w at n = {}, k_w/k_s = 0.01; agrees within 10%", n_big), big_cmd,
+      fmt::format("n = 33, k_w/k_s = 0.2: T / T_w = {:.3f}. Measured T / T_w stays near 2 "
+                  "from n = 10^3 to 10^4 and k_w/k_s = 0.2 to 0.01 (README, Reproducing "
+                  "the paper)",
+                  r.contact_time / T_w));
 }
 
 // Sec. V: soft walls.

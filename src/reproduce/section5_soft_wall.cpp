@@ -7,12 +7,11 @@
 #include "reproduce/claims.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/hard_wall.hpp"
+#include "restitution/perturbation.hpp"
 #include "restitution/recorders.hpp"
+#include "restitution/soft_wall.hpp"
 #include "restitution/spectrum.hpp"
 #include "restitution/stats.hpp"
-
-#include "restitution/perturbation.hpp"
-#include "restitution/soft_wall.hpp"
 
 namespace restitution::reproduction {
 namespace {
@@ -47,10 +46,9 @@ void section5_soft_wall(Context& ctx) {
     eq20.push_back(1 - perturbative_inelasticity(c, free, z));
     eq21.push_back(1 - asymptotic_inelasticity(30, 1.0, z));
   }
-  ctx.out.figures["soft_wall_crossover"] = {{"chain", c.name}, {"zeta", zetas},
-                                            {"one_sided", one},  {"well", well},
-                                            {"eq20", eq20},      {"eq21", eq21},
-                                            {"hard", eta_hard},  {"k_over_n", 1.0 / 30}};
+  ctx.out.figures["soft_wall_crossover"] = {
+      {"chain", c.name}, {"zeta", zetas}, {"one_sided", one}, {"well", well},
+      {"eq20", eq20},    {"eq21", eq21},  {"hard", eta_hard}, {"k_over_n", 1.0 / 30}};
 
   // Eq. 21 against Eq. 20, n -> infinity at zeta << k/n.
   json ratios = json::array();
@@ -92,8 +90,8 @@ void section5_soft_wall(Context& ctx) {
                  "the exact inelasticity is 2 sum_{j>=2} c_j^2 (1 + cos phi_j): the lowest mode of "
                  "K' is not pure c.m. motion, a term Eq. 20 leaves out; twice Eq. 20 on average");
   ctx.claims.add("eq20_vs_one_sided", "V, Eq. 20",
-                 "Eq. 20 describes the soft-wall collision (exact one-sided wall)", 1.0,
-                 wall_ratio, verdict(std::abs(wall_ratio - 1) <= 0.1),
+                 "Eq. 20 describes the soft-wall collision (exact one-sided wall)", 1.0, wall_ratio,
+                 verdict(std::abs(wall_ratio - 1) <= 0.1),
                  "exact one-sided wall / Eq. 20, n = 30, averaged over zeta in [1e-5, 1.5e-5); "
                  "agrees within 10%",
                  "build/restitution soft --n 30 --zeta 1e-5 --json",
@@ -116,12 +114,13 @@ void section5_soft_wall(Context& ctx) {
     exponents[ch.name] = p;
     all_two = all_two && std::abs(p - 2) <= 0.1;
   }
-  ctx.claims.add("zeta_squared", "V, Eq. 21",
-                 "soft walls are elastic in the adiabatic limit, 1 - eta ~ zeta^2, for every chain",
-                 2.0, exponents, verdict(all_two),
-                 "fitted exponent of the window-averaged one-sided 1 - eta over zeta = 10^-6..10^-3 "
-                 "k/n; agrees within +-0.1 for each chain",
-                 "build/restitution soft --preset P --n N --zeta-scan 1e-7:1e-4:31");
+  ctx.claims.add(
+      "zeta_squared", "V, Eq. 21",
+      "soft walls are elastic in the adiabatic limit, 1 - eta ~ zeta^2, for every chain", 2.0,
+      exponents, verdict(all_two),
+      "fitted exponent of the window-averaged one-sided 1 - eta over zeta = 10^-6..10^-3 "
+      "k/n; agrees within +-0.1 for each chain",
+      "build/restitution soft --preset P --n N --zeta-scan 1e-7:1e-4:31");
 
   // Inelasticity grows with n at fixed small zeta (Eq. 21: as n^2).
   std::vector<double> ns, loss;

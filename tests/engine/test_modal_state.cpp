@@ -9,9 +9,9 @@
 #include <numbers>
 #include <random>
 
-#include "restitution/hard_wall.hpp"
 #include "engine/modal_state.hpp"
 #include "restitution/chain_file.hpp"
+#include "restitution/hard_wall.hpp"
 #include "support.hpp"
 
 using namespace restitution;
@@ -32,10 +32,10 @@ TEST(FastPath, GivesTheReferenceEta) {
                                             "masses": [1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3]})");
   // homogeneous(600, 0.05): every omega_j < 1, where a bound B_9 with omega^9 for omega^8 (a bug
   // once) would fall short of |y^(9)|.
-  for (const Chain& c : {homogeneous(9, 8.0), homogeneous(100), homogeneous(1000),
-                         homogeneous(600, 0.05),
-                         homogeneous(4000), cushioned(33, 0.2), cushioned(101, 0.2),
-                         cushioned(333, 0.2), diatomic, random_chain(20, 1, 0.5, 0.3)}) {
+  for (const Chain& c :
+       {homogeneous(9, 8.0), homogeneous(100), homogeneous(1000), homogeneous(600, 0.05),
+        homogeneous(4000), cushioned(33, 0.2), cushioned(101, 0.2), cushioned(333, 0.2), diatomic,
+        random_chain(20, 1, 0.5, 0.3)}) {
     const HardWallResult ref = run(c, false), fast = run(c, true);
     EXPECT_EQ(fast.collisions, ref.collisions) << c.name;
     EXPECT_TRUE(near_absolute(fast.eta, ref.eta, 1e-12)) << c.name;
@@ -164,4 +164,3 @@ TEST(ModalState, HeadGrowsWithNInWholeVectors) {
   sixteen.extended_modes = 16;
   EXPECT_EQ(hard_wall(c, s, thirteen).eta, hard_wall(c, s, sixteen).eta);
 }
-

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/wall_modes.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/soft_wall.hpp"
-#include "engine/wall_modes.hpp"
 #include "support.hpp"
 
 using namespace restitution;
