@@ -131,6 +131,8 @@ pybind11_add_module(restitution_python
 set_target_properties(restitution_python PROPERTIES OUTPUT_NAME restitution
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(restitution_python PRIVATE restitution::core)
+# pybind11 links with -flto; -flto=auto lets the LTO stage run in parallel (and stay quiet).
+target_link_options(restitution_python PRIVATE -flto=auto)
 set(RESTITUTION_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the Python module, relative to the prefix")

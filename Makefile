@@ -4,6 +4,7 @@
 #   make bench  benchmarks (speed, memory, peers); never part of `make test`
 #   make bench-large  the opt-in large case: n = 10^6 hard wall
 #   make build  configure and build only
+#   make format / make format-check   clang-format the C++ files / check them (CI runs the check)
 PYTHON ?= /usr/bin/python3
 PRESET ?= release
 BUILD_DIR := build
@@ -11,9 +12,9 @@ BUILD_DIR := build
 # Debian packages the build, the tests and the benchmarks need.
 DEPS := cmake ninja-build g++ liblapack-dev liblapacke-dev libcli11-dev libfmt-dev \
         nlohmann-json3-dev libgtest-dev libgmock-dev python3 python3-pytest \
-        python3-dev pybind11-dev python3-numpy python3-matplotlib
+        python3-dev pybind11-dev python3-numpy python3-matplotlib clang-format
 
-.PHONY: all deps build test run bench bench-large clean
+.PHONY: all deps build test run bench bench-large clean format format-check
 
 all: build
 
@@ -42,6 +43,12 @@ bench: build
 bench-large: build
 	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution --sizes 1000000 --repeat 1 \
 	  --peers-n 0 --spectrum-n 0 --md-sizes ""
+
+format: deps
+	scripts/format.sh
+
+format-check: deps
+	scripts/format.sh --check
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -202,11 +202,9 @@ Spectrum closed_form_spectrum(const Chain& chain) {
   // omega_q = scale sin x_q, g_q = sqrt(2/n) cos x_q, x_q = (pi/2)(q/n), without libm: q/n as a
   // double-double (its remainder q - t n is exact by FMA), times pi/2 as a double-double, then
   // cos_sin_dd (~1e-21), and one rounding of each product. So omega_q and g_q are correctly
-  // rounded up to the roundings of scale and sqrt(2/n): measured <= 1.02 and 1.24 ulp at
-  // n = 10^5 (tests/test_spectrum.cpp). The earlier libm version took cos of the rounded angle,
-  // which near the top of the band (cos x_q -> 0) put g_q off by up to 612 ulp at n = 1000 and
-  // 74000 ulp (8e-12) at n = 10^5. In SIMD lanes, and no first call into libm (whose pages
-  // cost ~11 us each at first touch on the test VM).
+  // rounded up to the roundings of scale and sqrt(2/n) (tests/test_spectrum.cpp). cos of a
+  // rounded angle would lose the small g_q near the top of the band (cos x_q -> 0; the error it
+  // made: docs/accuracy.md). In SIMD lanes, and no first call into libm.
   constexpr DD<double> half_pi{0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54};
   double* const omega = s.omega.data();
   double* const g = s.g.data();

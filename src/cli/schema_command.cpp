@@ -13,12 +13,19 @@
 namespace restitution::cli {
 namespace {
 
+std::string cell(const char* text) {  // a Markdown table cell: '|' escaped
+  std::string out;
+  for (const char* c = text; *c != '\0'; ++c)
+    out += *c == '|' ? std::string("\\|") : std::string(1, *c);
+  return out;
+}
+
 template <class R>
 std::string table() {
   std::string md = "| key | unit | meaning |\n|---|---|---|\n";
   for (const Field<R>& f : fields<R>()) {
     if (f.is_array()) continue;  // arrays go to CSV records and Python, not to JSON
-    md += fmt::format("| `{}` | {} | {} |\n", f.name, *f.unit ? f.unit : "", f.doc);
+    md += fmt::format("| `{}` | {} | {} |\n", f.name, f.unit, cell(f.doc));
   }
   return md;
 }

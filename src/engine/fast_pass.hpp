@@ -36,8 +36,7 @@ template <class Real>
 struct Anchor {  // phases e^{-i omega_j tau_B} at a predicted return tau_B
   aligned_vector<Real> b_cos, b_sin;
   // The phases to about twice working precision (b + b_lo): one anchor serves many impacts, so
-  // its rounding would otherwise add up coherently, impact after impact (measured: eta off by
-  // ~1e-13 at n = 10^4).
+  // its rounding would otherwise add up coherently, impact after impact (docs/performance.md).
   aligned_vector<AnchorLow<Real>> b_cos_lo, b_sin_lo;
   Real tau_b = 0;
 };
@@ -69,8 +68,8 @@ void resize_anchor(Anchor<Real>& anchor, std::size_t n) {
 }
 
 // Phases at tau_b over [begin, end), split into hi + lo: for double by cos_sin_dd where FMA is
-// available (x < 2^24), else cos and sin in long double. Measured at n = 1000: 5 us per anchor
-// pass against 65 us for the x87 series, which took ~10 % of a homogeneous run.
+// available (x < 2^24, vectorised; an order of magnitude faster than the x87 series), else cos
+// and sin in long double.
 template <class Real>
 void anchor_pass(const ModeArrays<Real>& modes, Anchor<Real>& anchor, Real tau_b, std::size_t begin,
                  std::size_t end) {
@@ -161,9 +160,7 @@ inline void kick_rotate(T w, T h, T bc, T bs, T cl, T sl, T& cr, T& ci, S delta,
   // digits, so a rotation factor formed first (cos, sin of tau_B + delta rounded to double, or
   // cos delta rounded next to 1) would carry the same modulus error 1 + O(eps) at every impact,
   // and every |C_j| would drift coherently. Here each rounding depends on C, which changes at
-  // every impact, and the factor's own error is O(eps x). Measured at n = 3 10^4, eta against
-  // the long-double run: 2.4e-12 with the factor formed first, 1.8e-12 this way (the reference
-  // path: 1.2e-12; README "Accuracy").
+  // every impact, and the factor's own error is O(eps x) (docs/accuracy.md).
   const T r1 = (cr * bc + ci * bs) + (cr * cl + ci * sl);
   const T i1 = (ci * bc - cr * bs) + (ci * cl - cr * sl);
   const T re = r1 + (r1 * cm1 + i1 * ds);
@@ -208,9 +205,6 @@ inline void kick_step(T w, T h, T hw, T bc, T bs, T cl, T sl, T& cr, T& ci, S de
   // p_1 = h). The anchor's high half suffices here: its error (half an ulp of the phase) is what
   // an accurate pass's own sin/cos err by (<= 1 ulp), and model B stands in for such a pass. The
   // impulse needs the low half (kick_rotate: there the error would recur at every impact).
-  // Measured: n = 1000 2.66 ms vs 2.82 ms (best of 96); eta from the long-double run at seven
-  // velocities 0.5 .. 1.6e-13 (with the low half 0.4 .. 1.6e-13), n = 10^4 and 3 10^4 from the
-  // reference path 6.5e-14, 0.2e-14, 2.4e-13, 2.4e-13 (with it 6.1e-14, 2.7e-14, 2.6e-13, 1.5e-13).
   const T rb = re * bc + im * bs;
   const T ib = im * bc - re * bs;
   a.m0 += hw * rb;
@@ -255,18 +249,15 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
   Real* const ci_ = c.im.data();
   const auto body = [=](std::size_t first, std::size_t last) {
     // One loop: the impulse, its sums and bounds, model B (reading the anchor already loaded for
-    // the impulse, on the same powers p_k) and, if asked, model 0's k >= 4. It was two (model B
-    // in a second loop over the block, re-reading C, omega and the anchor); fused, with model 0
-    // left out, a homogeneous n = 1000 run took 2.84 ms against 3.18 ms (best of 96, one
-    // thread); with model 0 in, 5 more accumulators spill registers (3.03 ms). h is formed as
-    // (h / omega) omega, within an ulp of the stored h: one array fewer to stream (the pass is
-    // bandwidth-bound at large n; measured 6% faster at n = 10^5). The pointers are restrict
-    // locals of `terms`: captured by reference, gcc reloaded them through the closure at every
-    // iteration.
+    // the impulse, on the same powers p_k) and, if asked, model 0's k >= 4 (with them, 5 more
+    // accumulators spill registers: hence model_0 false by default). h is formed as
+    // (h / omega) omega, within an ulp of the stored h: one array fewer to stream, and the pass
+    // is bandwidth-bound at large n. The pointers are restrict locals of `terms`: captured by
+    // reference, gcc reloaded them through the closure at every iteration.
     KickTerms<Real> a;
     // kick, with_0: std::bool_constant<apply_kick>, std::bool_constant<model_0>. Inlined into
     // the block's body: called, it left its sums in memory as scalars for the caller to reload
-    // as vectors (a store-forwarding stall: ~4 % of a run at n = 1000 in the caller).
+    // as vectors (a store-forwarding stall).
     const auto terms = [ =, &a ](auto kick, auto with_0) __attribute__((always_inline)) {
       constexpr bool do_kick = decltype(kick)::value, do_0 = decltype(with_0)::value;
       const Real* __restrict w = w_;
@@ -293,8 +284,8 @@ KickModel<Real> kick_and_model(const ModeArrays<Real>& modes, Amplitudes<Real>& 
         }
         if (j < last) {
           // The block's last (< 8) modes as one vector padded with zero modes (omega = h = 0,
-          // C = 0 and a zero anchor: every term and the impulse are exactly 0). In the scalar
-          // loop below, the 7 left over at n = 1000 cost ~2.5 % of a run.
+          // C = 0 and a zero anchor: every term and the impulse are exactly 0), not the scalar
+          // loop below.
           const std::size_t m = last - j;
           alignas(64) double wt[vec_lanes]{}, hwt[vec_lanes]{}, bct[vec_lanes]{}, bst[vec_lanes]{},
               crt[vec_lanes]{}, cit[vec_lanes]{};

@@ -3,8 +3,8 @@
 // earlier return can be missed.
 //
 // Between impacts y_1(tau) = Y + V tau + sum_j (h_j / omega_j) Re[C_j e^{-i omega_j tau}] is a
-// sum of sinusoids, so its third derivative is bounded for all tau by B_3 = sum_j h_j |C_j|
-// omega_j^2. From a point tau with computed y, y', y'' (each good to eps_k = band * eps * sum of
+// sum of sinusoids, so its third derivative is bounded for all tau by
+// B_3 = sum_j h_j |C_j| omega_j^2. From a point tau with computed y, y', y'' (each good to eps_k = band * eps * sum of
 // |terms|), Taylor's theorem gives, for every delta >= 0,
 //
 //   y_1(tau + delta) >= (y - eps_0) + (y' - eps_1) delta + (y'' - eps_2) delta^2 / 2
@@ -81,9 +81,8 @@ T receding_time(T bound0, T cm_position, T cm_velocity) {
 
 // x^(1/3) for the root search's guesses and scales. For double in [1e-300, 1e300] in magnitude:
 // the exponent divided by 3 in the bits (within ~6 %), two Halley steps (each cubes the relative
-// error) and a Newton step, within 1e-15 of std::cbrt (measured over 10^6 arguments 1e-290 ..
-// 1e290: 6.6e-16), half its cost: glibc's cbrt, with its frexp and scalbn calls, took ~4 % of a
-// homogeneous run at n = 1000. Elsewhere std::cbrt.
+// error) and a Newton step, within 1e-15 of std::cbrt (tests/engine/test_first_return.cpp) at
+// half its cost (glibc's cbrt calls frexp and scalbn). Elsewhere std::cbrt.
 template <class Real>
 inline Real cube_root(Real x) {
   const Real a = std::abs(x);
@@ -109,9 +108,9 @@ inline Real cube_root(Real x) {
 // is the cube root of z = a + i sqrt(1 - a^2) nearest the real axis, found by Halley's iteration
 // w <- w (w^3 + 2 z) / (2 w^3 + z) (each step cubes the error) from cos phi ~ the parabola through
 // a = -1, 0, 1 (within 0.08; after one step 6e-4, two 2.3e-10): three steps, within 5.6e-16 of
-// libm's cos(acos(a) / 3) and sin (tests/test_first_return.cpp).
+// libm's cos(acos(a) / 3) and sin (tests/engine/test_first_return.cpp).
 // Why: the three-root guess is this function's only use of acos, cos and sin in a run, and their
-// first calls fault in five pages of libm (~11-15 us each on the test VM).
+// first calls fault in pages of libm, which cost more than the run of a small chain.
 template <class Real>
 inline void cos_sin_third_acos(Real a, Real& c, Real& s) {
   const Real zr = a, zi = std::sqrt(std::max(Real(0), (1 - a) * (1 + a)));

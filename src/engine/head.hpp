@@ -48,10 +48,9 @@ struct DoubleDoubleHead {
 
 #if defined(__FMA__)
 // ---- the head's impulse in double-double, 8 modes per SIMD vector ----
-// Replaces kick_head's x87 loop (~12 % of a homogeneous run at n = 1000, whose head is 8
-// modes) with the same arithmetic on pairs hi + lo of doubles: every step to ~2^-100 instead of
-// long double's 2^-64; the amplitudes stay pairs between impacts (ModalState keeps their
-// long-double rounding for everything else).
+// kick_head's arithmetic on pairs hi + lo of doubles, in SIMD: every step to ~2^-100 instead of
+// long double's 2^-64, and much faster than the x87 loop; the amplitudes stay pairs between
+// impacts (ModalState keeps their long-double rounding for everything else).
 
 // One vector of head modes: kick_rotate's impulse (the same series and order: anchor phase
 // first, then 1 + (cm1 - i ds)) and the four long-double sums' terms.

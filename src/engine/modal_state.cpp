@@ -29,10 +29,9 @@ constexpr std::size_t whole_vectors(std::size_t modes) {
 
 // An upper bound of e^x for x >= 0 (a rounding scale's growth factor, ModalState::search_jet and
 // model_jet), without libm: the series to x^3 / 6 and 1.25 x^4 / 24, an upper bound for x <= 1,
-// on x / 2^k <= 1, squared k times: measured over 0 <= x <= 700 (steps of 0.001) never below
-// e^x, and above it by 0.02 % at x = 1, 0.14 % at 8, 1.6 % at 27, 18 % at 300.
-// libm's exp was the homogeneous run's only use of it, and its first call faults in three pages
-// of libm (~11-15 us each on the test VM).
+// on x / 2^k <= 1, squared k times: never below e^x over 0 <= x <= 700, a few % above it for
+// x <= 30 (tests/engine/test_modal_state.cpp). libm's exp was the homogeneous run's only use of
+// libm's exp, whose first call faults in pages of libm.
 template <class T>
 inline T exp_upper(T x) {
   int halvings = 0;
@@ -61,7 +60,7 @@ constexpr std::array<long double, model_order + 2> inverse_factorial = inverse_f
 
 // y, y', y'' of sum_k c_k d^k / k! (k = 0..K) by Horner on the factors d / k: y = c_0 + (d / 1)
 // (c_1 + (d / 2)(c_2 + ...)), y' the same on c_1.., y'' on c_2..: no coefficients divided by
-// factorials to keep per model (that rescaling took ~3.5 % of a run at n = 1000, in x87).
+// factorials to keep per model (in x87, that rescaling was a visible part of a run).
 template <class T, class Coeff>
 inline void taylor_jet(const Coeff& c, T d, T& y, T& dy, T& d2y) {
   constexpr int K = model_order;
@@ -187,8 +186,7 @@ Real ModalState<Real>::remainders(Real r, Real t, Jet<Real>& out) const {
 // A search step's jet from a model, in Real: Horner on the coefficients rounded to Real, its
 // rounding (at most 3K + 3 roundings of terms whose magnitudes sum to at most the scale below,
 // plus 2 |V| r for the c.m. part of y) added to the certified errors; e^x bounded by exp_upper.
-// In long double (x87) and with std::exp this took ~60 ns of the ~180 ns of a search step at
-// n = 1000.
+// (In long double and with std::exp it was a third of a search step.)
 template <class Real>
 bool ModalState<Real>::search_jet(const Model& m, Real d, Real t, Jet<Real>& out) const {
   constexpr int K = model_order;
@@ -255,10 +253,8 @@ void ModalState<Real>::take_anchor(Real tau_b) {
   // Always fresh phases to ~2x working precision (anchor_pass). An anchor serves every impact
   // of its plateau stretch, so an error in |e^{-i omega tau_B}| scales the amplitudes by the
   // same factor impact after impact; fresh phases carry ~1e-19 or less there. Rotating the old
-  // anchor into place by a series (tried: cheaper per anchor) let those errors compound over
-  // consecutive anchors: eta at n = 3 10^4 was 2.5e-12 below the long-double run on average over
-  // ten velocity rescalings (every one below), fresh anchors +0.5e-12 over eight (scattered either
-  // side); at n = 10^4, 3.1e-13 and 1.4e-13; the time is the same within 2-5 %.
+  // anchor into place by a series would let those errors compound over consecutive anchors
+  // (docs/accuracy.md).
   passes_ += 2;  // two sin/cos per mode
   anchored_ = true;
   if constexpr (double_double_head<Real>) {  // the double anchor (hi + lo) serves the head too
@@ -291,8 +287,8 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
     const Real delta = tau - anchor_.tau_b;
     const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
     // Model 0 in full only if the last flight used it (on a homogeneous chain's plateau the
-    // first step from an impact already lands in model B's half, and model 0's five sums cost
-    // ~6 % of a run at n = 1000); else complete_model_0 sums its k >= 4 when a search wants it.
+    // first step from an impact already lands in model B's half, so its five extra sums would
+    // be wasted); else complete_model_0 sums its k >= 4 when a search wants it.
     const bool with_0 = model_0_used_;
     model_0_used_ = false;
     model_0_full_ = with_0;

@@ -4,21 +4,24 @@
 //   y(t) = Y + V (t - t_p)                                         (c.m. mode, omega_1 -> 0+)
 //        + M^{-1/2} sum_{j>=2} e_j Re[C_j e^{-i omega_j (t - t_p)}] / omega_j
 //
-// Y, V are the c.m. displacement and velocity: the limit omega_1 -> 0 of Eq. 6 is alpha_1 = A_1 +
-// B_1 t, kept explicitly, never a division by a tiny omega. C_j = omega_j alpha_j + i alpha_j' are
-// the mass-weighted amplitudes at the reference time t_p (the last impact), so the energy in mode
-// j is E_j = |C_j|^2 / 2 (Eq. 7; equal masses m: (m/2)|C_j|^2 in the paper's normalisation) and
-// E_1 = M V^2 / 2. Particle 1's coordinate y_1 needs only g_j = e_j[1] (mode_sums.hpp).
+// Y, V are the c.m. displacement and velocity: the limit omega_1 -> 0 of Eq. 6 is
+// alpha_1 = A_1 + B_1 t, kept explicitly, never a division by a tiny omega.
+// C_j = omega_j alpha_j + i alpha_j' are the mass-weighted amplitudes at the reference time t_p
+// (the last impact), so the energy in mode j is E_j = |C_j|^2 / 2 (Eq. 7; equal masses m:
+// (m/2)|C_j|^2 in the paper's normalisation) and E_1 = M V^2 / 2. Particle 1's coordinate y_1
+// needs only g_j = e_j[1] (mode_sums.hpp).
 //
-// The fast path (on by default). Between impacts of a plateau (paper Sec. III: dt_p ~ lambda) the
-// next return is near the last interval tau_B. The state keeps "anchor" phases e^{-i omega_j
-// tau_B}; the impulse at tau_B + delta then needs no sin/cos, and the same pass yields Taylor
-// models of y_1 of degree K = 8 about the impact (tau = 0: no phases needed, it serves [0, tau_B /
-// 2]) and about tau_B (the rest), with the remainder bound B_{K+1} r^{K+1} / (K+1)!, B_{K+1} =
-// sum_j h_j |C_j| omega_j^K. The search
-// (first_return.hpp) runs on the models, their remainders in the jets' err_k, so a plateau
-// impact costs one pass over the modes. Where a model does not reach (first and last impacts,
-// irregular chains), jets fall back to real passes, and a new anchor is taken at the new
+// The fast path (on by default). Between impacts of a plateau (paper Sec. III: dt_p ~ lambda)
+// the next return is near the last interval tau_B. The state keeps "anchor" phases
+// e^{-i omega_j tau_B}; the impulse at tau_B + delta then needs no sin/cos, and the same pass
+// (fast_pass.hpp) yields Taylor models of y_1 of degree K = 8 about the impact (tau = 0: no
+// phases needed; it serves [0, tau_B / 2]) and about tau_B (the rest), with the remainder bound
+//
+//   B_{K+1} r^{K+1} / (K+1)!,   B_{K+1} = sum_j h_j |C_j| omega_j^K.
+//
+// The search (first_return.hpp) runs on the models, their remainders in the jets' err_k, so a
+// plateau impact costs one pass over the modes. Where a model does not reach (first and last
+// impacts, irregular chains), jets fall back to real passes, and a new anchor is taken at the new
 // interval. Models serve an "accurate" jet only where their remainder is below rounding.
 #include <algorithm>
 #include <array>
@@ -73,16 +76,11 @@ class ModalState {
   // double (and the rest in double) removes that term; the tail modes' terms decay like 1/j^2.
   // The head grows with n, as the cancellation it removes does: none below n = 256, then n / 128
   // modes (at least 8, at most 2048), in whole SIMD vectors (the constructor rounds any head up
-  // to a multiple of 8, so the tail's pass starts on a vector boundary: a head of 781 at n = 10^5
-  // cost 3.4 s, one of 768 1.4 s). The tail's largest terms, ~n / head^2 each and n / head in
-  // all, then stay the same size as n grows: what is left of them, summed in double, recurs
-  // impact after impact on a plateau. Measured at n = 10^5, fast path: head 64 (the old cap)
-  // 6.6e-12 from the converged eta, 256 5.5e-13, 768 7e-14, 1024 and 4096 within 1e-14 of each
-  // other; the reference path with 768 agrees with the fast one to 4.5e-14 (with 64: 6.7e-12).
-  // Earlier measurements against the long-double run: n = 300, no head 3.8e-13, 8 modes 3e-15;
-  // n = 1000, none 1.9e-12, 8 modes 4e-14; n = 10^4, 64 modes ~1e-13 (plain double: 6e-12).
-  // The fast path's impulse on the head runs in SIMD double-double where the CPU has FMA
-  // (kick_head_dd; x87 cost ~12 % of a run at n = 1000).
+  // to a multiple of 8, so the tail's pass starts on a vector boundary, which matters for its
+  // speed). The tail's largest terms, ~n / head^2 each and n / head in all, then stay the same
+  // size as n grows: what is left of them, summed in double, recurs impact after impact on a
+  // plateau (the head sizes measured against the converged eta: docs/accuracy.md). The fast
+  // path's impulse on the head runs in SIMD double-double where the CPU has FMA (head.hpp).
   static std::size_t default_extended_modes(std::size_t n) {
     return n < 256 ? 0 : std::min<std::size_t>(2048, std::max<std::size_t>(8, n / 128));
   }
@@ -103,9 +101,8 @@ class ModalState {
   ModeArrays<Wide> head_modes_;
   // The head in double-double for the fast path's impulse (kick_head_dd, where the CPU has FMA):
   // its amplitudes are the master copy while head_dd_valid_, head_amp_ their long-double
-  // rounding, refreshed only when read (sync_head: head_amp_stale_ says it is behind). Doing the
-  // x87 conversions at every impact put ModalState::impact at 1.7 % of a one-thread profile at
-  // n = 10^5 with a 781-mode head.
+  // rounding, refreshed only when read (sync_head: head_amp_stale_ says it is behind), not at
+  // every impact (the x87 conversions are slow).
   DoubleDoubleHead head_dd_;
   bool head_dd_valid_ = true;
   mutable bool head_amp_stale_ = false;

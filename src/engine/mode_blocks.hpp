@@ -19,10 +19,7 @@ namespace restitution::engine {
 
 inline constexpr std::size_t mode_block = 256;
 // Passes over at least this many blocks (12288 modes) run their blocks on OpenMP threads. Below,
-// the fork costs more than the second core gives: measured on the 2-core test machine (whose two
-// cores share much of one core's throughput: two single-threaded runs side by side each slow by
-// 1.8x), 3000 impacts of the fast path at n = 8200 took 0.105 s on one thread and 0.121 s on two;
-// n = 10^4, 0.118 s both; n = 15000, 0.159 / 0.139 s; n = 60000, 0.58 / 0.38 s.
+// the fork costs more than a second core gives (the crossover is measured in docs/performance.md).
 inline constexpr std::size_t parallel_blocks = 48;
 
 template <class Real>
@@ -50,7 +47,7 @@ struct Phases {  // cos, sin of omega_j tau at one tau, from mode_sums_accurate
 
 // Pairwise sum of per-block partial results, in a fixed order: the first half's sum plus the
 // second half's, recursively, left in parts[0] (in place: returning each half's array by value
-// copied it at every level, ~2 % of a run at n = 1000).
+// would copy it at every level).
 template <class T>
 void pairwise_sum_in_place(T* parts, std::size_t count) {
   if (count <= 1) return;

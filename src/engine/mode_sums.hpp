@@ -8,31 +8,18 @@
 //   y_1''                 = -sum_j h_j omega_j R_j
 //   y_1'''                = -sum_j h_j omega_j^2 I_j
 //
-// The wall's impulse at speed v (Eq. 11): C_j <- C_j e^{-i omega_j tau} + i v b_j, b_j = 2
-// sqrt(m_1) g_j.
+// The wall's impulse at speed v (Eq. 11): C_j <- C_j e^{-i omega_j tau} + i v b_j,
+// b_j = 2 sqrt(m_1) g_j.
 //
-// The passes:
+// The reference passes (the fast path's fused pass is in fast_pass.hpp):
 //   mode_sums           search steps; for double, vectorised libmvec sin/cos (<= 4 ulp)
 //   mode_sums_accurate  the jet at an impact; phases kept, for double by double-double cos/sin
 //                       (accurate_phases), else scalar sin/cos (<= 1 ulp)
 //   rotate_and_kick     the impulse; rotates by the kept phases times e^{-i omega_j delta} for
 //                       the small remaining delta, summed as a Taylor series: no transcendental
-//   anchor_pass         phases at tau_B, a predicted return, to ~2x working precision
-//                       (double: vectorised double-double cos/sin; long double: x87 series)
-//   kick_and_model      the fast path's one pass per impact: the impulse at tau_B + delta from
-//                       the anchor phases and, in the same loop, the Taylor coefficients y^(k)
-//                       of the next flight at tau = 0 and tau_B (k = 0..model_order) with the
-//                       bound B_{K+1} >= |y^(K+1)| that makes them certified models
-//                       (first_return.hpp)
-// Only accurate phases enter the dynamics, so the 4-ulp search never degrades eta: measured at
-// n = 1000, eta from libmvec rotations was off by 1.4e-11, from accurate ones by 4e-13.
-//
-// Summation order is fixed: blocks of `mode_block` modes, each summed in order (SIMD lanes for
-// double), block sums combined pairwise. Blocks run on OpenMP threads for large n, but neither a
-// block's sum nor the pairwise combination depends on which thread ran what, so results are
-// bit-identical for any thread count; the rounding error of each sum is at most
-// ~(mode_block + log2(blocks) + sin/cos ulps) eps * sum|terms|, inside the band that
-// first_return.hpp allows for.
+// Only accurate phases enter the dynamics, so the 4-ulp search never degrades eta (with libmvec
+// rotations eta was off by 1.4e-11 at n = 1000: docs/accuracy.md). Sums run in the fixed order
+// of mode_blocks.hpp.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -73,8 +60,7 @@ inline void small_angle(Real x, Real& cs, Real& sn) {
 // is available: cos_sin_dd, whose product omega_j tau is exact, rounded once, in SIMD lanes (for
 // 0 <= omega_j tau < 2^24, checked by the caller: `small`); for long double (the head, and
 // extended runs) the x87 series cos_sin_long there; else libm on the rounded product (<= 1 ulp,
-// plus the product's rounding: up to 4e-16 of phase at omega tau ~ 6). Measured at n = 1000:
-// the scalar libm calls were ~3.7 % of a homogeneous run.
+// plus the product's rounding: up to 4e-16 of phase at omega tau ~ 6).
 template <class Real>
 inline void accurate_phases(const Real* __restrict w, Real tau, Real* __restrict pc,
                             Real* __restrict ps, std::size_t first, std::size_t last,
@@ -153,8 +139,7 @@ ModeSums<Real> jet_sums(const ModeArrays<Real>& modes, const Amplitudes<Real>& c
     } else if constexpr (std::is_same_v<Real, double>) {
       // Whole vectors, then the block's last (< 8) modes as one vector padded with zero modes
       // (omega = 0, C = 0: every term exactly 0). Left to gcc's scalar epilogue they called
-      // libm's scalar sin and cos, whose first calls fault in ~5 pages of libm (~11-15 us each
-      // on the test VM) for the 7 modes left over at n = 1000.
+      // libm's scalar sin and cos, whose first calls fault in pages of libm.
       const std::size_t whole = first + (last - first) / vec_lanes * vec_lanes;
       std::array<Real, 4> sum =
           jet_terms<false, Real>(w, hw, cr, ci, nullptr, nullptr, tau, first, whole);

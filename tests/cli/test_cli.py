@@ -275,3 +275,25 @@ def test_readme_command_runs(command, tmp_path):
         args[i] = str(tmp_path / args[i])
     r = subprocess.run([EXE, *args], capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert r.returncode == 0, (command, r.stderr)
+
+
+@pytest.mark.parametrize("result", ["hard", "soft", "well", "md", "perturbative"])
+def test_readme_key_tables_are_the_schema(result):
+    # README.md's key tables are `restitution schema <result>` verbatim (one list feeds both).
+    text = (ROOT / "README.md").read_text()
+    block = re.search(rf"<!-- schema {result} -->\n(.*?)<!-- end schema -->", text, re.S)
+    assert block, f"README.md has no table for {result}"
+    r = run("schema", result)
+    assert r.returncode == 0, r.stderr
+    assert block.group(1) == r.stdout, f"README's {result} table differs from `schema {result}`"
+
+
+def test_json_keys_are_the_schema_fields():
+    # The JSON object carries every scalar field of the schema, and only documented extras.
+    doc = json.loads(run("hard", "--n", "20", "--json").stdout)
+    table = run("schema", "hard").stdout
+    fields = re.findall(r"^\| `(\w+)` \|", table, re.M)
+    assert fields and all(f in doc for f in fields)
+    extras = set(doc) - set(fields)
+    assert extras == {"chain", "velocity", "version", "units", "peak_memory_mb", "spectrum_solver",
+                      "precision", "search", "engine", "threads", "threads_used", "timing"}, extras

@@ -5,6 +5,7 @@ import doctest
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -145,3 +146,27 @@ def test_cmake_install_gives_an_importable_module(tmp_path):
     assert r.returncode == 0, r.stderr
     assert str(prefix) in r.stdout and r.stdout.strip().endswith("8")
     assert (prefix / "share" / "restitution" / "plot_figures.py").exists()
+
+
+def cli_options(command):
+    out = subprocess.run([EXE, command, "--help"], capture_output=True, text=True).stdout
+    return set(re.findall(r"--([a-z][a-z-]*)", out))
+
+
+@pytest.mark.parametrize("function,command", [(rs.hard_wall, "hard"), (rs.soft_wall, "soft"),
+                                              (rs.md, "md")])
+def test_keywords_are_the_cli_options(function, command):
+    # Python keywords are the CLI's long options with '_' for '-' (the chain is an object here).
+    signature = function.__doc__.splitlines()[0]
+    keywords = re.findall(r"(\w+): ", signature.split("(", 1)[1])
+    options = cli_options(command)
+    for keyword in keywords:
+        if keyword == "chain":
+            continue
+        assert keyword.replace("_", "-") in options, (keyword, command)
+
+
+def test_result_attributes_have_units_in_their_docs():
+    assert rs.HardWallResult.contact_time.__doc__.endswith("(t0)")
+    assert rs.HardWallResult.impulse.__doc__.endswith("(m a/t0)")
+    assert "Eq. 1" in rs.HardWallResult.eta.__doc__
