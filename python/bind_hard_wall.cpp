@@ -142,22 +142,21 @@ void bind_hard_wall(py::module_& m) {
         return "<HardWallResult n=" + std::to_string(r.result.n) +
                " eta=" + py::repr(py::float_(r.result.eta)).cast<std::string>() + ">";
       });
-  m.def(
-      "hard_wall", &run, py::arg("chain"), py::arg("velocity") = 1.0,
-      py::arg("record") = std::vector<std::string>{}, py::arg("modes") = py::none(),
-      py::arg("record_dt") = py::none(), py::arg("precision") = "double",
-      py::arg("reference") = false, py::arg("engine") = "auto", py::arg("solver") = "auto",
-      py::arg("max_impacts") = 0,
-      docstring(
-          "The chain hits a hard wall; exact normal-mode dynamics (paper Eqs. 8-13).",
-          OptionGroup::hard,
-          {"velocity", "record", "modes", "record-dt", "precision", "reference", "engine",
-           "max-impacts"},
-          R"(>>> r = restitution.hard_wall(restitution.homogeneous(9, k=8.0), record=["modes"], modes=[1, 2])
+  m.def("hard_wall", &run, py::arg("chain"), py::arg("velocity") = 1.0,
+        py::arg("record") = std::vector<std::string>{}, py::arg("modes") = py::none(),
+        py::arg("record_dt") = py::none(), py::arg("precision") = "double",
+        py::arg("reference") = false, py::arg("engine") = "auto", py::arg("solver") = "auto",
+        py::arg("max_impacts") = 0,
+        docstring("The chain hits a hard wall; exact normal-mode dynamics (paper Eqs. 8-13).",
+                  OptionGroup::hard,
+                  {"velocity", "record", "modes", "record-dt", "precision", "reference", "engine",
+                   "max-impacts"},
+                  R"(>>> chain = restitution.homogeneous(9, k=8.0)
+>>> r = restitution.hard_wall(chain, record=["modes"], modes=[1, 2])
 >>> r.mode_energies.shape, int(r.mode_energies[:, 1].argmax())
 ((9, 2), 4)
 )")
-          .c_str());
+            .c_str());
 }
 
 }  // namespace restitution::python

@@ -24,7 +24,7 @@ HardWallResult run(const Chain& c, double velocity = 1.0) {
 }
 }  // namespace
 
-// n = 2 (numerics.md): one internal mode omega = sqrt(2k); eta = 1 exactly, f = 2, dt =
+// n = 2 (docs/numerics.md): one internal mode omega = sqrt(2k); eta = 1 exactly, f = 2, dt =
 // pi/sqrt(2k).
 TEST(HardWall, TwoParticlesClosedForm) {
   for (double k : {1.0, 3.7, 0.01}) {

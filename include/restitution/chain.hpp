@@ -3,7 +3,7 @@
 //
 //   H_0 = sum_{i=1}^{n} m_i xdot_i^2 / 2 + sum_{i=1}^{n-1} k_i (x_{i+1} - x_i - a)^2 / 2
 //
-// Particle 1 is nearest the wall; spring i joins particles i and i+1. Units (conventions.md):
+// Particle 1 is nearest the wall; spring i joins particles i and i+1. Units (docs/conventions.md):
 // masses in m, lengths in a, times in t0 (= a / v_c for the default v_c = 1), springs in m / t0^2.
 #include <cstddef>
 #include <cstdint>
@@ -27,7 +27,7 @@ struct Chain {
 // K = 1 / sum_i (1 / k_i), the stiffness of the whole chain as one spring (paper Sec. II).
 double series_stiffness(const Chain& chain);
 
-// Presets (conventions.md). All throw InputError naming the offending argument.
+// Presets (docs/conventions.md). All throw InputError naming the offending argument.
 Chain homogeneous(std::size_t n, double k = 1.0);  // k_i = k, m_i = 1
 // Front floor((n-1)/2) springs (wall side) k_w, the rest k_s, ratio = k_w / k_s in (0, 1],
 // normalised so that series_stiffness = 1 (paper Sec. IV: 1/k_w + 1/k_s = 2/(n-1), n odd).

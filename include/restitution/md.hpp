@@ -5,7 +5,7 @@
 //   Euler-Cromer (symplectic Euler):  v <- v + dt a(x);  x <- x + dt v                  order 1
 //   velocity Verlet:                  v <- v + dt/2 a;  x <- x + dt v;  v <- v + dt/2 a(x)  order 2
 //
-// Walls (conventions.md), acting on particle 1 only:
+// Walls (docs/conventions.md), acting on particle 1 only:
 //   hard  x_1 = 0 reflects. `located`: the step is cut where the integrator's own position of
 //         particle 1 (x_1 + s v_1 + s^2 a_1 for Euler-Cromer, x_1 + s v_1 + s^2 a_1 / 2 for
 //         Verlet) reaches 0, and v_1 flips there: each integrator keeps its order, 1 and 2

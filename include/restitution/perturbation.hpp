@@ -11,8 +11,8 @@
 //
 // Two notes, measured and explained in README.md (Reproducing the paper): Eq. 21 replaces the
 // sum sum_q 1/q^4 = pi^4/90, dominated by its first terms, with the integral from q = 1, which
-// is 1/3; so Eq. 20 / Eq. 21 -> pi^4 / 30 = 3.247. And Eq. 18 as printed lacks the vector e_k in the sum; it is read here as the
-// standard first-order correction sum_k (...) e_k.
+// is 1/3; so Eq. 20 / Eq. 21 -> pi^4 / 30 = 3.247. And Eq. 18 as printed lacks the vector e_k in
+// the sum; it is read here as the standard first-order correction sum_k (...) e_k.
 #include <cstddef>
 #include <vector>
 

@@ -9,7 +9,7 @@
 //
 // Readers: the JSON writer (io.hpp: to_json), the Python module (attributes, docstrings), the
 // CLI (--help, text summaries, `restitution schema`, which prints the key tables of README.md).
-// Units as in conventions.md: t0 (time), a (length), m (mass), a/t0, m a/t0 (impulse),
+// Units as in docs/conventions.md: t0 (time), a (length), m (mass), a/t0, m a/t0 (impulse),
 // m a^2/t0^2 (energy), 1/t0 (frequency), m/t0^2 (stiffness); "" for pure numbers and counts.
 #include <cstddef>
 #include <span>

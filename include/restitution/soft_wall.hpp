@@ -1,5 +1,5 @@
 #pragma once
-// A chain hitting a soft wall, solved exactly (conventions.md; paper Sec. V).
+// A chain hitting a soft wall, solved exactly (docs/conventions.md; paper Sec. V).
 //
 // One-sided wall, the physical one: force -zeta x_1 on particle 1 while x_1 < 0, none while
 // x_1 >= 0. The motion is piecewise harmonic: the free modes (omega_j, g_j) while x_1 > 0, the

@@ -1,5 +1,5 @@
 #pragma once
-// Normal modes of the free-free chain (paper Eqs. 4-6), mass weighted (conventions.md):
+// Normal modes of the free-free chain (paper Eqs. 4-6), mass weighted (docs/conventions.md):
 //
 //   D = M^{-1/2} K M^{-1/2} = L^T L,   L_{i,i} = -sqrt(k_i / m_i),  L_{i,i+1} = sqrt(k_i / m_{i+1})
 //
@@ -7,7 +7,7 @@
 // ascending, omega_1 = 0 the centre-of-mass mode. g_j = (g . e_j) is the first component of the
 // normalised eigenvector e_j of D: all that the hard-wall mapping (Eqs. 11-13) needs.
 //
-// Closed form (homogeneous chain, m_i = m, k_i = k; numerics.md):
+// Closed form (homogeneous chain, m_i = m, k_i = k; docs/numerics.md):
 //   omega_q = 2 sqrt(k/m) sin(pi q / 2n),  g_0 = 1/sqrt(n),  g_q = sqrt(2/n) cos(pi q / 2n).
 #include <cstddef>
 #include <functional>

@@ -18,7 +18,7 @@ namespace restitution::cli {
 
 // Creates --out (and parents); InputError naming --out when it cannot.
 std::filesystem::path record_directory(const std::string& out);
-// The units block of every JSON result (conventions.md).
+// The units block of every JSON result (docs/conventions.md).
 nlohmann::json units_json();
 // Peak resident memory of this process so far (MB).
 double peak_memory_mb();

@@ -4,8 +4,8 @@
 //
 // Between impacts y_1(tau) = Y + V tau + sum_j (h_j / omega_j) Re[C_j e^{-i omega_j tau}] is a
 // sum of sinusoids, so its third derivative is bounded for all tau by
-// B_3 = sum_j h_j |C_j| omega_j^2. From a point tau with computed y, y', y'' (each good to eps_k = band * eps * sum of
-// |terms|), Taylor's theorem gives, for every delta >= 0,
+// B_3 = sum_j h_j |C_j| omega_j^2. From a point tau with computed y, y', y'' (each good to
+// eps_k = band * eps * sum of |terms|), Taylor's theorem gives, for every delta >= 0,
 //
 //   y_1(tau + delta) >= (y - eps_0) + (y' - eps_1) delta + (y'' - eps_2) delta^2 / 2
 //                       - B_3 delta^3 / 6.
@@ -16,7 +16,7 @@
 // impact at its first root (speed -y'); if not, the particle only grazed the wall within rounding
 // (no impulse: a "graze") and the search goes on, now certifying y_1 > -2 eps_0.
 //
-// The end (conventions.md): with V > 0 and R = B_0 = sum_j h_j |C_j| / omega_j the largest
+// The end (docs/conventions.md): with V > 0 and R = B_0 = sum_j h_j |C_j| / omega_j the largest
 // internal excursion of particle 1, y_1 >= Y + V tau - R > 0 for tau > (R - Y) / V, so the search
 // stops there with the proof that no impact can follow ("receded").
 #include <algorithm>
@@ -129,6 +129,23 @@ inline void cos_sin_third_acos(Real a, Real& c, Real& s) {
   }
   c = wr;
   s = wi;
+}
+
+// An upper bound of e^x for x >= 0 (a rounding scale's growth factor, ModalState::search_jet and
+// model_jet), without libm: the series to x^3 / 6 and 1.25 x^4 / 24, an upper bound for x <= 1,
+// on x / 2^k <= 1, squared k times: never below e^x over 0 <= x <= 700, a few % above it for
+// x <= 30 (tests/engine/test_first_return.cpp). A homogeneous run needs no other libm function,
+// and the first call of one faults in pages of libm.
+template <class T>
+inline T exp_upper(T x) {
+  int halvings = 0;
+  while (x > 1 && halvings < 64) {
+    x *= T(0.5);
+    ++halvings;
+  }
+  T e = 1 + x * (1 + x * (T(0.5) + x * (T(1) / 6 + x * (T(1.25) / 24))));
+  while (halvings-- > 0) e *= e;
+  return e;
 }
 
 // The smallest positive real root of c0 + c1 d + c2 d^2/2 - c3 d^3/6 in closed form (Cardano, or

@@ -27,23 +27,6 @@ constexpr std::size_t whole_vectors(std::size_t modes) {
   return (modes + vec_lanes - 1) / vec_lanes * vec_lanes;
 }
 
-// An upper bound of e^x for x >= 0 (a rounding scale's growth factor, ModalState::search_jet and
-// model_jet), without libm: the series to x^3 / 6 and 1.25 x^4 / 24, an upper bound for x <= 1,
-// on x / 2^k <= 1, squared k times: never below e^x over 0 <= x <= 700, a few % above it for
-// x <= 30 (tests/engine/test_modal_state.cpp). libm's exp was the homogeneous run's only use of
-// libm's exp, whose first call faults in pages of libm.
-template <class T>
-inline T exp_upper(T x) {
-  int halvings = 0;
-  while (x > 1 && halvings < 64) {
-    x *= T(0.5);
-    ++halvings;
-  }
-  T e = 1 + x * (1 + x * (T(0.5) + x * (T(1) / 6 + x * (T(1.25) / 24))));
-  while (halvings-- > 0) e *= e;
-  return e;
-}
-
 constexpr long double factorial(int k) {
   long double f = 1;
   for (int i = 2; i <= k; ++i) f *= i;
@@ -87,27 +70,28 @@ constexpr bool double_double_head = false;
 template <class Real>
 ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, double velocity,
                              std::size_t extended_modes, bool fast_path)
-    : omega_(&spectrum.omega), fast_(fast_path) {
+    : omega_(&spectrum.omega) {
+  fast_.on = fast_path;
   const std::size_t internal = spectrum.size() - 1;
   // In long double everything already is wide: no separate head.
   if (extended_modes == automatic_extended_modes)
     extended_modes = default_extended_modes(spectrum.size());
   // Whole SIMD vectors (default_extended_modes): the tail then starts on a vector boundary.
   const std::size_t head = std::min(extended_modes, internal);
-  head_ = std::is_same_v<Real, Wide> ? 0 : std::min(internal, whole_vectors(head));
+  head_.size = std::is_same_v<Real, Wide> ? 0 : std::min(internal, whole_vectors(head));
   modes_ = mode_arrays<Real>(spectrum.omega, spectrum.g, 1, internal, chain.masses.front());
   init_at_rest(amp_, phases_, internal);
-  head_modes_ = mode_arrays<Wide>(spectrum.omega, spectrum.g, 1, head_, chain.masses.front());
-  init_at_rest(head_amp_, head_phases_, head_);
+  head_.modes = mode_arrays<Wide>(spectrum.omega, spectrum.g, 1, head_.size, chain.masses.front());
+  init_at_rest(head_.amp, head_.phases, head_.size);
   if constexpr (double_double_head<Real>) {
-    DoubleDoubleHead& d = head_dd_;
-    const std::size_t padded = whole_vectors(head_);
+    DoubleDoubleHead& d = head_.dd;
+    const std::size_t padded = whole_vectors(head_.size);
     for (auto* v :
          {&d.w, &d.hw_hi, &d.hw_lo, &d.h_hi, &d.h_lo, &d.re_hi, &d.re_lo, &d.im_hi, &d.im_lo})
       v->assign(padded, 0.0);
-    for (std::size_t j = 0; j < head_; ++j) {
-      const Wide hw = head_modes_.h_omega[j], h = hw * head_modes_.omega[j];  // as kick_head's
-      d.w[j] = static_cast<double>(head_modes_.omega[j]);
+    for (std::size_t j = 0; j < head_.size; ++j) {
+      const Wide hw = head_.modes.h_omega[j], h = hw * head_.modes.omega[j];  // as kick_head's
+      d.w[j] = static_cast<double>(head_.modes.omega[j]);
       split_wide(hw, d.hw_hi[j], d.hw_lo[j]);
       split_wide(h, d.h_hi[j], d.h_lo[j]);
     }
@@ -136,18 +120,18 @@ Jet<Real> ModalState<Real>::make_jet(const std::array<Wide, 4>& sums, Wide tau) 
 template <class Real>
 bool ModalState<Real>::model_jet(Real tau, bool accurate, Jet<Real>& out, bool& chose_0) const {
   const Wide t = tau;
-  const Wide db = t - model_b_.center, da = t - model_0_.center;
-  const Wide radius = model_b_.center / 2;  // model 0 covers [0, tau_B / 2], B the rest
+  const Wide db = t - fast_.model_b.center, da = t - fast_.model_0.center;
+  const Wide radius = fast_.model_b.center / 2;  // model 0 covers [0, tau_B / 2], B the rest
   const Model* m = nullptr;
   Wide d = 0;
   if (within_reach(std::abs(db)) ||
       (!accurate && std::abs(db) <= std::abs(da) && std::abs(db) <= radius)) {
-    m = &model_b_;
+    m = &fast_.model_b;
     d = db;
   } else if (!accurate && std::abs(da) <= radius) {
     chose_0 = true;
-    if (!model_0_full_) return false;  // its k >= 4 not summed yet (jet completes them)
-    m = &model_0_;
+    if (!fast_.model_0_full) return false;  // its k >= 4 not summed yet (jet completes them)
+    m = &fast_.model_0;
     d = da;
   } else {
     return false;
@@ -171,7 +155,7 @@ Real ModalState<Real>::remainders(Real r, Real t, Jet<Real>& out) const {
   constexpr int K = model_order;
   Real rk = 1;
   for (int k = 0; k < K - 1; ++k) rk *= r;  // r^(K-1)
-  const Real top = static_cast<Real>(top_bound_);
+  const Real top = static_cast<Real>(fast_.top_bound);
   out.err2 = top * rk * static_cast<Real>(inverse_factorial[K - 1]);
   out.err1 = top * rk * r * static_cast<Real>(inverse_factorial[K]);
   out.err0 = top * rk * r * r * static_cast<Real>(inverse_factorial[K + 1]);
@@ -223,13 +207,13 @@ bool ModalState<Real>::search_jet(const Model& m, Real d, Real t, Jet<Real>& out
 
 template <class Real>
 Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
-  if (fast_ && models_) {
+  if (fast_.on && fast_.models) {
     Jet<Real> j;
     bool chose_0 = false;
     if (model_jet(tau, accurate, j, chose_0)) return j;
     if (chose_0) {
-      model_0_used_ = true;
-      if (!model_0_full_) {
+      fast_.model_0_used = true;
+      if (!fast_.model_0_full) {
         complete_model_0();
         if (model_jet(tau, accurate, j, chose_0)) return j;
       }
@@ -240,9 +224,10 @@ Jet<Real> ModalState<Real>::jet(Real tau, bool accurate) {
   if (!accurate) return make_jet(widen<Wide>(mode_sums(modes_, amp_, tau, 0, n).derivative), tau);
   sync_head();
   std::array<Wide, 4> sums =
-      widen<Wide>(mode_sums_accurate(modes_, amp_, tau, phases_, head_, n).derivative);
+      widen<Wide>(mode_sums_accurate(modes_, amp_, tau, phases_, head_.size, n).derivative);
   const std::array<Wide, 4> head =
-      mode_sums_accurate(head_modes_, head_amp_, static_cast<Wide>(tau), head_phases_, 0, head_)
+      mode_sums_accurate(head_.modes, head_.amp, static_cast<Wide>(tau), head_.phases, 0,
+                         head_.size)
           .derivative;
   for (int k = 0; k < 4; ++k) sums[k] += head[k];
   return make_jet(sums, tau);
@@ -256,19 +241,19 @@ void ModalState<Real>::take_anchor(Real tau_b) {
   // anchor into place by a series would let those errors compound over consecutive anchors
   // (docs/accuracy.md).
   passes_ += 2;  // two sin/cos per mode
-  anchored_ = true;
+  fast_.anchored = true;
   if constexpr (double_double_head<Real>) {  // the double anchor (hi + lo) serves the head too
-    anchor_pass(modes_, anchor_, tau_b, 0, modes_.size());
+    anchor_pass(modes_, fast_.anchor, tau_b, 0, modes_.size());
     return;
   }
-  anchor_pass(modes_, anchor_, tau_b, head_, modes_.size());
-  anchor_pass(head_modes_, head_anchor_, static_cast<Wide>(tau_b), 0, head_);
+  anchor_pass(modes_, fast_.anchor, tau_b, head_.size, modes_.size());
+  anchor_pass(head_.modes, head_.anchor, static_cast<Wide>(tau_b), 0, head_.size);
   // The head's double anchor (read by its double terms) is the long-double one rounded.
-  for (std::size_t j = 0; j < head_; ++j) {
-    const Wide c = head_anchor_.b_cos[j] + head_anchor_.b_cos_lo[j];
-    const Wide s = head_anchor_.b_sin[j] + head_anchor_.b_sin_lo[j];
-    split_wide(c, anchor_.b_cos[j], anchor_.b_cos_lo[j]);
-    split_wide(s, anchor_.b_sin[j], anchor_.b_sin_lo[j]);
+  for (std::size_t j = 0; j < head_.size; ++j) {
+    const Wide c = head_.anchor.b_cos[j] + head_.anchor.b_cos_lo[j];
+    const Wide s = head_.anchor.b_sin[j] + head_.anchor.b_sin_lo[j];
+    split_wide(c, fast_.anchor.b_cos[j], fast_.anchor.b_cos_lo[j]);
+    split_wide(s, fast_.anchor.b_sin[j], fast_.anchor.b_sin_lo[j]);
   }
 }
 
@@ -277,60 +262,60 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
   const std::size_t n = modes_.size();
   std::array<Wide, 4> sums{};
   // The fast path from the second impact on (the first, at tau = 0, predicts nothing).
-  if (fast_ && tau > 0) {
+  if (fast_.on && tau > 0) {
     // Keep the anchor while this return fell well within model B's reach (the next one will
     // too, on a plateau); else take a new one at this interval, the prediction for the next.
     const bool near =
-        anchored_ && models_ &&
-        within_reach(2 * std::abs(static_cast<Wide>(tau) - static_cast<Wide>(anchor_.tau_b)));
+        fast_.anchored && fast_.models &&
+        within_reach(2 * std::abs(static_cast<Wide>(tau) - static_cast<Wide>(fast_.anchor.tau_b)));
     if (!near) take_anchor(tau);
-    const Real delta = tau - anchor_.tau_b;
+    const Real delta = tau - fast_.anchor.tau_b;
     const Real kick_per_h = 2 * static_cast<Real>(first_mass_) * speed;  // kick_j = 2 m_1 h_j
     // Model 0 in full only if the last flight used it (on a homogeneous chain's plateau the
     // first step from an impact already lands in model B's half, so its five extra sums would
     // be wasted); else complete_model_0 sums its k >= 4 when a search wants it.
-    const bool with_0 = model_0_used_;
-    model_0_used_ = false;
-    model_0_full_ = with_0;
+    const bool with_0 = fast_.model_0_used;
+    fast_.model_0_used = false;
+    fast_.model_0_full = with_0;
     const KickModel<Real> tail =
-        kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, head_, n, true, with_0);
+        kick_and_model(modes_, amp_, fast_.anchor, delta, kick_per_h, head_.size, n, true, with_0);
     // The head: its impulse and the sums that need more than double (y, y' at the impact and
     // at tau_B) in double-double (or x87 long double), its other terms from its amplitudes
     // rounded to double.
     std::array<Wide, 4> head_wide;
     if constexpr (double_double_head<Real>) {
-      DoubleDoubleHead& d = head_dd_;
-      if (!head_dd_valid_) {  // the reference path's impulse moved head_amp_
-        for (std::size_t j = 0; j < head_; ++j) {
-          split_wide(head_amp_.re[j], d.re_hi[j], d.re_lo[j]);
-          split_wide(head_amp_.im[j], d.im_hi[j], d.im_lo[j]);
+      DoubleDoubleHead& d = head_.dd;
+      if (!head_.dd_valid) {  // the reference path's impulse moved head_.amp
+        for (std::size_t j = 0; j < head_.size; ++j) {
+          split_wide(head_.amp.re[j], d.re_hi[j], d.re_lo[j]);
+          split_wide(head_.amp.im[j], d.im_hi[j], d.im_lo[j]);
         }
-        head_dd_valid_ = true;
+        head_.dd_valid = true;
       }
-      head_wide = kick_head_dd(d, anchor_, delta, 2 * first_mass_ * static_cast<Wide>(speed));
-      head_amp_stale_ = true;  // rounded to long double only when read (sync_head)
+      head_wide = kick_head_dd(d, fast_.anchor, delta, 2 * first_mass_ * static_cast<Wide>(speed));
+      head_.amp_stale = true;  // rounded to long double only when read (sync_head)
     } else {
-      head_wide = kick_head(head_modes_, head_amp_, head_anchor_, static_cast<Wide>(delta),
-                            2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
+      head_wide = kick_head(head_.modes, head_.amp, head_.anchor, static_cast<Wide>(delta),
+                            2 * first_mass_ * static_cast<Wide>(speed), 0, head_.size);
     }
     mirror_head();
     const KickModel<Real> head =
-        kick_and_model(modes_, amp_, anchor_, delta, kick_per_h, 0, head_, false, with_0);
+        kick_and_model(modes_, amp_, fast_.anchor, delta, kick_per_h, 0, head_.size, false, with_0);
     ++passes_;
     for (int k = 0; k < 4; ++k) {
       sums[k] = static_cast<Wide>(tail.derivative[k]) +
                 (k < 2 ? head_wide[k] : static_cast<Wide>(head.derivative[k]));
       bound_[k] = static_cast<Wide>(tail.bound[k]) + static_cast<Wide>(head.bound[k]);
     }
-    top_bound_ = static_cast<Wide>(tail.top_bound) + static_cast<Wide>(head.top_bound);
-    tail_bound_ = {static_cast<Wide>(tail.bound[0]), static_cast<Wide>(tail.bound[1])};
+    fast_.top_bound = static_cast<Wide>(tail.top_bound) + static_cast<Wide>(head.top_bound);
+    fast_.tail_bound = {static_cast<Wide>(tail.bound[0]), static_cast<Wide>(tail.bound[1])};
     for (int k = 0; k <= model_order; ++k) {
-      model_0_.coeff[k] = static_cast<Wide>(tail.at_0[k]) +
-                          (k < 2 ? head_wide[k] : static_cast<Wide>(head.at_0[k]));
-      model_b_.coeff[k] = static_cast<Wide>(tail.at_b[k]) +
-                          (k < 2 ? head_wide[2 + k] : static_cast<Wide>(head.at_b[k]));
+      fast_.model_0.coeff[k] = static_cast<Wide>(tail.at_0[k]) +
+                               (k < 2 ? head_wide[k] : static_cast<Wide>(head.at_0[k]));
+      fast_.model_b.coeff[k] = static_cast<Wide>(tail.at_b[k]) +
+                               (k < 2 ? head_wide[2 + k] : static_cast<Wide>(head.at_b[k]));
     }
-    models_ = true;
+    fast_.models = true;
   } else {
     // The rotation e^{-i omega_j tau} comes from the phases of the accurate jet at phases_.tau,
     // times a short series in the small rest delta; if they are stale or delta is not small,
@@ -342,18 +327,18 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
       delta = 0;
     }
     const KickSums<Real> tail = rotate_and_kick(
-        modes_, amp_, phases_, delta, 2 * static_cast<Real>(first_mass_) * speed, head_, n);
+        modes_, amp_, phases_, delta, 2 * static_cast<Real>(first_mass_) * speed, head_.size, n);
     const KickSums<Wide> head =
-        rotate_and_kick(head_modes_, head_amp_, head_phases_, static_cast<Wide>(delta),
-                        2 * first_mass_ * static_cast<Wide>(speed), 0, head_);
-    head_dd_valid_ = false;
+        rotate_and_kick(head_.modes, head_.amp, head_.phases, static_cast<Wide>(delta),
+                        2 * first_mass_ * static_cast<Wide>(speed), 0, head_.size);
+    head_.dd_valid = false;
     mirror_head();
     ++passes_;
     for (int k = 0; k < 4; ++k) {
       sums[k] = static_cast<Wide>(tail.derivative[k]) + head.derivative[k];
       bound_[k] = static_cast<Wide>(tail.bound[k]) + head.bound[k];
     }
-    models_ = false;
+    fast_.models = false;
   }
   return finish_impact(tau, speed, sums);
 }
@@ -362,11 +347,11 @@ Flight<Real> ModalState<Real>::impact(Real tau, Real speed) {
 // B_{K+1} r^(K+1) / (K+1)! <= eps B_0 and B_{K+1} r^K / K! <= eps B_1 (finish_impact).
 template <class Real>
 bool ModalState<Real>::within_reach(Wide r) const {
-  if (!(r <= reach_limit_)) return false;
+  if (!(r <= fast_.reach_limit)) return false;
   Wide r8 = r * r;
   r8 *= r8;
   r8 *= r8;
-  return r8 <= reach_pow_[1] && r8 * r <= reach_pow_[0];
+  return r8 <= fast_.reach_pow[1] && r8 * r <= fast_.reach_pow[0];
 }
 
 template <class Real>
@@ -380,50 +365,51 @@ template <class Real>
 void ModalState<Real>::complete_model_0() {
   ++passes_;
   const auto rest = model_0_sums(modes_, amp_, 0, modes_.size());
-  for (int k = 4; k <= model_order; ++k) model_0_.coeff[k] = static_cast<Wide>(rest[k - 4]);
-  round_model(model_0_);
-  model_0_full_ = true;
+  for (int k = 4; k <= model_order; ++k) fast_.model_0.coeff[k] = static_cast<Wide>(rest[k - 4]);
+  round_model(fast_.model_0);
+  fast_.model_0_full = true;
 }
 
 template <class Real>
 void ModalState<Real>::mirror_head() {  // the fast passes read the head from amp_
   if constexpr (double_double_head<Real>) {
-    if (head_amp_stale_) {  // hi is the double nearest hi + lo
-      std::copy_n(head_dd_.re_hi.data(), head_, amp_.re.data());
-      std::copy_n(head_dd_.im_hi.data(), head_, amp_.im.data());
+    if (head_.amp_stale) {  // hi is the double nearest hi + lo
+      std::copy_n(head_.dd.re_hi.data(), head_.size, amp_.re.data());
+      std::copy_n(head_.dd.im_hi.data(), head_.size, amp_.im.data());
       return;
     }
   }
-  for (std::size_t j = 0; j < head_; ++j) {
-    amp_.re[j] = static_cast<Real>(head_amp_.re[j]);
-    amp_.im[j] = static_cast<Real>(head_amp_.im[j]);
+  for (std::size_t j = 0; j < head_.size; ++j) {
+    amp_.re[j] = static_cast<Real>(head_.amp.re[j]);
+    amp_.im[j] = static_cast<Real>(head_.amp.im[j]);
   }
 }
 
 template <class Real>
 void ModalState<Real>::sync_head() const {
-  if (!head_amp_stale_) return;
-  for (std::size_t j = 0; j < head_; ++j) {
-    head_amp_.re[j] = static_cast<Wide>(head_dd_.re_hi[j]) + head_dd_.re_lo[j];
-    head_amp_.im[j] = static_cast<Wide>(head_dd_.im_hi[j]) + head_dd_.im_lo[j];
+  if (!head_.amp_stale) return;
+  for (std::size_t j = 0; j < head_.size; ++j) {
+    head_.amp.re[j] = static_cast<Wide>(head_.dd.re_hi[j]) + head_.dd.re_lo[j];
+    head_.amp.im[j] = static_cast<Wide>(head_.dd.im_hi[j]) + head_.dd.im_lo[j];
   }
-  head_amp_stale_ = false;
+  head_.amp_stale = false;
 }
 
 template <class Real>
 Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
                                              const std::array<Wide, 4>& sums) {
   phases_.tau = std::numeric_limits<Real>::quiet_NaN();  // the reference time moved
-  head_phases_.tau = std::numeric_limits<Wide>::quiet_NaN();
+  head_.phases.tau = std::numeric_limits<Wide>::quiet_NaN();
   cm_position_ += cm_velocity_ * static_cast<Wide>(tau);
   cm_velocity_ += 2 * first_mass_ * static_cast<Wide>(speed) / total_mass_;
-  if (models_) {  // centres 0 and tau_B of the new flight; the c.m. terms added here
-    model_0_.center = 0;
-    model_b_.center = static_cast<Wide>(anchor_.tau_b);
-    for (Model* m : {&model_0_, &model_b_}) {
+  if (fast_.models) {  // centres 0 and tau_B of the new flight; the c.m. terms added here
+    fast_.model_0.center = 0;
+    fast_.model_b.center = static_cast<Wide>(fast_.anchor.tau_b);
+    for (Model* m : {&fast_.model_0, &fast_.model_b}) {
       m->coeff[0] += cm_position_ + cm_velocity_ * m->center;
       m->coeff[1] += cm_velocity_;
-      if (m != &model_0_ || model_0_full_) round_model(*m);  // else complete_model_0 does it
+      if (m != &fast_.model_0 || fast_.model_0_full)
+        round_model(*m);  // else complete_model_0 does it
     }
     // Model B stands in for an accurate pass where the remainders of y and of y' (which gives
     // the impact speed) are below what such a pass actually errs by: one ulp of the double tail's
@@ -435,11 +421,12 @@ Flight<Real> ModalState<Real>::finish_impact(Real tau, Real speed,
     // 9th and 8th roots per impact cost more than the comparisons.)
     constexpr int K = model_order;
     const Wide eps = static_cast<Wide>(std::numeric_limits<Real>::epsilon());
-    reach_limit_ = static_cast<Wide>(anchor_series_limit) / static_cast<Wide>(modes_.omega_max);
-    reach_pow_[0] = reach_pow_[1] = std::numeric_limits<Wide>::infinity();
-    if (top_bound_ > 0) {
-      reach_pow_[0] = factorial(K + 1) * eps * tail_bound_[0] / top_bound_;
-      reach_pow_[1] = factorial(K) * eps * tail_bound_[1] / top_bound_;
+    fast_.reach_limit =
+        static_cast<Wide>(anchor_series_limit) / static_cast<Wide>(modes_.omega_max);
+    fast_.reach_pow[0] = fast_.reach_pow[1] = std::numeric_limits<Wide>::infinity();
+    if (fast_.top_bound > 0) {
+      fast_.reach_pow[0] = factorial(K + 1) * eps * fast_.tail_bound[0] / fast_.top_bound;
+      fast_.reach_pow[1] = factorial(K) * eps * fast_.tail_bound[1] / fast_.top_bound;
     }
   }
   Flight<Real> f;
@@ -456,24 +443,24 @@ template <class Real>
 double ModalState<Real>::amplitude_re(std::size_t j) const noexcept {
   if (j == 0) return 0.0;
   sync_head();
-  return j - 1 < head_ ? static_cast<double>(head_amp_.re[j - 1])
-                       : static_cast<double>(amp_.re[j - 1]);
+  return j - 1 < head_.size ? static_cast<double>(head_.amp.re[j - 1])
+                            : static_cast<double>(amp_.re[j - 1]);
 }
 
 template <class Real>
 double ModalState<Real>::amplitude_im(std::size_t j) const noexcept {
   if (j == 0) return 0.0;
   sync_head();
-  return j - 1 < head_ ? static_cast<double>(head_amp_.im[j - 1])
-                       : static_cast<double>(amp_.im[j - 1]);
+  return j - 1 < head_.size ? static_cast<double>(head_.amp.im[j - 1])
+                            : static_cast<double>(amp_.im[j - 1]);
 }
 
 template <class Real>
 double ModalState<Real>::mode_energy(std::size_t j) const noexcept {
   if (j == 0) return static_cast<double>(total_mass_ * cm_velocity_ * cm_velocity_ / 2);
   sync_head();
-  const Wide re = j - 1 < head_ ? head_amp_.re[j - 1] : amp_.re[j - 1];
-  const Wide im = j - 1 < head_ ? head_amp_.im[j - 1] : amp_.im[j - 1];
+  const Wide re = j - 1 < head_.size ? head_.amp.re[j - 1] : amp_.re[j - 1];
+  const Wide im = j - 1 < head_.size ? head_.amp.im[j - 1] : amp_.im[j - 1];
   return static_cast<double>((re * re + im * im) / 2);
 }
 
@@ -482,8 +469,8 @@ double ModalState<Real>::internal_energy() const noexcept {
   sync_head();
   Wide sum = 0;
   for (std::size_t j = 1; j < size(); ++j) {
-    const Wide re = j - 1 < head_ ? head_amp_.re[j - 1] : amp_.re[j - 1];
-    const Wide im = j - 1 < head_ ? head_amp_.im[j - 1] : amp_.im[j - 1];
+    const Wide re = j - 1 < head_.size ? head_.amp.re[j - 1] : amp_.re[j - 1];
+    const Wide im = j - 1 < head_.size ? head_.amp.im[j - 1] : amp_.im[j - 1];
     sum += (re * re + im * im) / 2;
   }
   return static_cast<double>(sum);

@@ -95,39 +95,45 @@ class ModalState {
 
   const std::vector<double>* omega_;
   ModeArrays<Real> modes_;  // every internal mode: fast passes, and the tail
-  Amplitudes<Real> amp_;    // every internal amplitude; the head entries mirror head_amp_
+  Amplitudes<Real> amp_;    // every internal amplitude; the head entries mirror head_.amp
   Phases<Real> phases_;     // tail phases from the last accurate pass; tau = NaN when stale
-  std::size_t head_ = 0;    // internal modes [0, head_) are carried in Wide
-  ModeArrays<Wide> head_modes_;
-  // The head in double-double for the fast path's impulse (kick_head_dd, where the CPU has FMA):
-  // its amplitudes are the master copy while head_dd_valid_, head_amp_ their long-double
-  // rounding, refreshed only when read (sync_head: head_amp_stale_ says it is behind), not at
-  // every impact (the x87 conversions are slow).
-  DoubleDoubleHead head_dd_;
-  bool head_dd_valid_ = true;
-  mutable bool head_amp_stale_ = false;
-  mutable Amplitudes<Wide> head_amp_;
-  Phases<Wide> head_phases_;
   Wide cm_position_ = 0, cm_velocity_ = 0;
   Wide total_mass_ = 0, first_mass_ = 0;
   std::array<Wide, 4> bound_{};  // B_0..B_3 of the current amplitudes (mode_sums.hpp)
   std::size_t passes_ = 0;
 
-  // The fast path.
-  bool fast_ = true;
-  bool anchored_ = false;     // anchor phases valid for tau_B
-  Anchor<Real> anchor_;       // tail
-  Anchor<Wide> head_anchor_;  // head (only where the CPU lacks FMA: else the double anchor serves)
-  bool models_ = false;       // the models describe the current flight
-  Model model_0_, model_b_;
-  bool model_0_full_ = false;         // model 0's k >= 4 summed (else only k < 4: complete_model_0)
-  bool model_0_used_ = false;         // a search step of this flight used model 0
-  Wide top_bound_ = 0;                // B_{K+1} of the current amplitudes
-  std::array<Wide, 2> tail_bound_{};  // B_0, B_1 of the double tail alone (its rounding scale)
-  // Model B is as accurate as a pass within r <= reach_limit_ where r^(K+1) <= reach_pow_[0]
-  // and r^K <= reach_pow_[1] (within_reach).
-  Wide reach_limit_ = 0;
-  std::array<Wide, 2> reach_pow_{};
+  // The head: internal modes [0, size) carried in Wide (the why: above).
+  struct Head {
+    std::size_t size = 0;
+    ModeArrays<Wide> modes;
+    mutable Amplitudes<Wide> amp;
+    Phases<Wide> phases;
+    Anchor<Wide> anchor;  // only where the CPU lacks FMA (else the double anchor serves)
+    // In double-double for the fast path's impulse (kick_head_dd, where the CPU has FMA): its
+    // amplitudes are the master copy while dd_valid, `amp` their long-double rounding, refreshed
+    // only when read (sync_head: amp_stale says it is behind), not at every impact (the x87
+    // conversions are slow).
+    DoubleDoubleHead dd;
+    bool dd_valid = true;
+    mutable bool amp_stale = false;
+  } head_;
+
+  // The fast path: anchor phases and the Taylor models of the current flight.
+  struct FastPath {
+    bool on = true;
+    bool anchored = false;  // anchor phases valid for tau_B
+    Anchor<Real> anchor;    // the tail's (and the head's, where the CPU has FMA)
+    bool models = false;    // the models describe the current flight
+    Model model_0, model_b;
+    bool model_0_full = false;  // model 0's k >= 4 summed (else only k < 4: complete_model_0)
+    bool model_0_used = false;  // a search step of this flight used model 0
+    Wide top_bound = 0;         // B_{K+1} of the current amplitudes
+    std::array<Wide, 2> tail_bound{};  // B_0, B_1 of the double tail alone (its rounding scale)
+    // Model B is as accurate as a pass within r <= reach_limit where r^(K+1) <= reach_pow[0]
+    // and r^K <= reach_pow[1] (within_reach).
+    Wide reach_limit = 0;
+    std::array<Wide, 2> reach_pow{};
+  } fast_;
 
   Jet<Real> make_jet(const std::array<Wide, 4>& sums, Wide tau) const;
   // chose_0: model 0 was the one to use (false is then returned if its k >= 4 are missing).

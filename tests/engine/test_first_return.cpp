@@ -237,3 +237,16 @@ TEST(FirstReturn, RecedesAndGivesUpHonestly) {
   EXPECT_EQ(r.outcome, ReturnOutcome::horizon);
   EXPECT_EQ(r.passes, 500u);
 }
+
+// exp_upper bounds e^x from above without libm: never below it over the range the models' scales
+// meet (omega_max r up to ~700), and tight where it matters (a few % for x <= 30).
+TEST(FirstReturn, ExpUpperBoundsTheExponential) {
+  double worst_tight = 0;
+  for (int i = 0; i <= 700000; ++i) {
+    const double x = i * 1e-3;
+    const double bound = exp_upper(x), e = std::exp(x);
+    ASSERT_GE(bound, e) << "x = " << x;
+    if (x <= 30) worst_tight = std::max(worst_tight, bound / e - 1);
+  }
+  EXPECT_LT(worst_tight, 0.03) << worst_tight;
+}
