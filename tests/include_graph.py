@@ -3,7 +3,8 @@
 - every public header (include/restitution/*.hpp) compiles on its own and reaches no file of the
   engine room (src/);
 - MD (md.hpp, src/md.cpp) does not reach the modal engine it cross-checks;
-- reading a chain file (chain_file.hpp) needs only the chain.
+- reading a chain file (chain_file.hpp) needs only the chain;
+- every public header has its test file, tests/test_<header>.cpp.
 
 Prints the depth of each public header's include tree (the longest chain of project headers)."""
 import argparse
@@ -71,6 +72,9 @@ def main():
     extra = [f.name for f in chain_file if f.name not in ("chain_file.hpp", "chain.hpp")]
     if extra:
         failures.append(f"chain_file.hpp needs more than the chain: {extra}")
+    for h in headers:
+        if not (a.source / "tests" / f"test_{h.stem}.cpp").exists():
+            failures.append(f"{h.name} has no tests/test_{h.stem}.cpp")
     print("include depth of the public headers (project headers on the longest chain):")
     for name, d in sorted(depth.items(), key=lambda kv: -kv[1]):
         print(f"  {d}  {name}")
