@@ -54,6 +54,7 @@ add_library(restitution_core
   src/schema.cpp
   src/io.cpp
   src/stats.cpp
+  src/threads.cpp
   src/engine/sturm_laguerre.cpp
   src/engine/mode_sums_simd.cpp
   src/engine/modal_state.cpp

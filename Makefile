@@ -42,7 +42,7 @@ bench: build
 
 bench-large: build
 	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution --sizes 1000000 --repeat 1 \
-	  --peers-n 0 --spectrum-n 0 --md-sizes ""
+	  --peers-n 0 --spectrum-n 0 --md-sizes "" --load-sizes ""
 
 format: deps
 	scripts/format.sh

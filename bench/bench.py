@@ -215,6 +215,38 @@ def md_versus_modes(exe, sizes):
     print("(EC error: |eta_EC - eta_NM|; NM error: |eta_NM - eta with --precision extended|)")
 
 
+def busy_loops(count):
+    """Other processes holding cores: `count` shell busy loops (stopped by the caller)."""
+    return [subprocess.Popen(["sh", "-c", "while :; do :; done"]) for _ in range(count)]
+
+
+def under_load(exe, sizes, loops_list, repeat):
+    """Threads that never hurt: the default thread count (adaptive) against one thread, with other
+    processes busy; whole-process wall time, the two configurations alternated, best of `repeat`."""
+    print("\nthreads under load: default (adaptive) against --threads 1, n homogeneous, "
+          f"{os.cpu_count()} CPU(s); busy loops beside (target: default / one <= 1.1)")
+    print(f"{'n':>8} {'busy loops':>10} {'default s':>10} {'one thread s':>12} {'ratio':>6} "
+          f"{'threads used':>12}")
+    for loops in loops_list:
+        for n in sizes:
+            busy = busy_loops(loops)
+            try:
+                time.sleep(0.5)
+                default, one = [], []
+                for _ in range(repeat):
+                    default.append(run_case(exe, ["hard", "--n", str(n)]))
+                    one.append(run_case(exe, ["hard", "--n", str(n), "--threads", "1"]))
+            finally:
+                for p in busy:
+                    p.kill()
+                    p.wait()
+            d = min(x["wall_s"] for x in default)
+            o = min(x["wall_s"] for x in one)
+            assert len({x["eta"] for x in default + one}) == 1, "eta depends on the threads"
+            print(f"{n:>8} {loops:>10} {d:>10.2f} {o:>12.2f} {d / o:>6.2f} "
+                  f"{max(x['threads_used'] for x in default):>12}", flush=True)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--exe", default="build/restitution")
@@ -229,6 +261,10 @@ def main():
                         help="n for the two general solvers side by side (0: skip)")
     parser.add_argument("--md-sizes", default="100,1000",
                         help="n for the paper's MD comparison ('' to skip)")
+    parser.add_argument("--load-sizes", default="30000,100000",
+                        help="n for the threads-under-load rows ('' to skip)")
+    parser.add_argument("--load-loops", default="0,1,2",
+                        help="busy loops beside the runs under load")
     opts = parser.parse_args()
 
     scaling(opts.exe, [int(s) for s in opts.sizes.split(",") if s], opts.repeat)
@@ -239,6 +275,9 @@ def main():
         general_spectrum(opts.exe, opts.spectrum_n, opts.lapack_n)
     if opts.md_sizes:
         md_versus_modes(opts.exe, [int(s) for s in opts.md_sizes.split(",")])
+    if opts.load_sizes:
+        under_load(opts.exe, [int(s) for s in opts.load_sizes.split(",")],
+                   [int(s) for s in opts.load_loops.split(",")], 1)
 
 
 if __name__ == "__main__":

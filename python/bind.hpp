@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "restitution/errors.hpp"
 #include "restitution/schema.hpp"
+#include "restitution/threads.hpp"
 #include "restitution/vocabulary.hpp"
 
 namespace restitution::python {
@@ -76,6 +78,21 @@ void bind_fields(py::class_<Holder>& cls, Get get) {
 // for '-'), then the example.
 std::string docstring(const std::string& summary, OptionGroup group,
                       const std::vector<std::string>& names, const std::string& example);
+
+// threads=: the most threads for the duration of one call (0: the default), restored after.
+class ThreadScope {
+ public:
+  explicit ThreadScope(int threads) : saved_(max_threads()) {
+    if (threads < 0) throw InputError("threads", "must be 0 (automatic) or positive");
+    set_max_threads(threads);
+  }
+  ~ThreadScope() { set_max_threads(saved_); }
+  ThreadScope(const ThreadScope&) = delete;
+  ThreadScope& operator=(const ThreadScope&) = delete;
+
+ private:
+  int saved_;
+};
 
 // Parses an enum's name, naming the Python keyword in the error.
 template <NamedEnum E>

@@ -49,8 +49,9 @@ std::vector<std::size_t> chosen_modes(const py::object& modes, std::size_t n) {
 HardWallRun run(const Chain& chain, double velocity, const std::vector<std::string>& record,
                 const py::object& modes, std::optional<double> record_dt,
                 const std::string& precision, bool reference, const std::string& engine,
-                const std::string& solver, std::size_t max_impacts) {
+                const std::string& solver, std::size_t max_impacts, int threads) {
   validate(chain);
+  const ThreadScope scope(threads);
   for (const std::string& r : record) {
     if (r != "impacts" && r != "modes" && r != "trajectory")
       throw InputError("record", "must name impacts, modes or trajectory, not '" + r + "'");
@@ -146,11 +147,11 @@ void bind_hard_wall(py::module_& m) {
         py::arg("record") = std::vector<std::string>{}, py::arg("modes") = py::none(),
         py::arg("record_dt") = py::none(), py::arg("precision") = "double",
         py::arg("reference") = false, py::arg("engine") = "auto", py::arg("solver") = "auto",
-        py::arg("max_impacts") = 0,
+        py::arg("max_impacts") = 0, py::arg("threads") = 0,
         docstring("The chain hits a hard wall; exact normal-mode dynamics (paper Eqs. 8-13).",
                   OptionGroup::hard,
                   {"velocity", "record", "modes", "record-dt", "precision", "reference", "engine",
-                   "max-impacts"},
+                   "max-impacts", "threads"},
                   R"(>>> chain = restitution.homogeneous(9, k=8.0)
 >>> r = restitution.hard_wall(chain, record=["modes"], modes=[1, 2])
 >>> r.mode_energies.shape, int(r.mode_energies[:, 1].argmax())

@@ -39,8 +39,9 @@ True
   m.def(
       "soft_wall",
       [](const Chain& c, double zeta, double velocity, std::size_t max_impacts,
-         const std::string& solver) {
+         const std::string& solver, int threads) {
         validate(c);
+        const ThreadScope scope(threads);
         SoftWallOptions o;
         o.zeta = zeta;
         o.velocity = velocity;
@@ -50,10 +51,10 @@ True
         return soft_wall(c, spectrum(c, s), o);
       },
       py::arg("chain"), py::arg("zeta"), py::arg("velocity") = 1.0, py::arg("max_impacts") = 0,
-      py::arg("solver") = "auto",
+      py::arg("solver") = "auto", py::arg("threads") = 0,
       docstring("The exact one-sided soft wall: force -zeta x_1 while x_1 < 0 (piecewise "
                 "harmonic).",
-                OptionGroup::soft, {"zeta", "velocity", "max-impacts"},
+                OptionGroup::soft, {"zeta", "velocity", "max-impacts", "threads"},
                 R"(>>> r = restitution.soft_wall(restitution.homogeneous(30), zeta=1e4)
 >>> r.collisions == restitution.hard_wall(restitution.homogeneous(30)).collisions
 True

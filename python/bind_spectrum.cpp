@@ -24,14 +24,15 @@ void bind_spectrum(py::module_& m) {
       .def("size", &Spectrum::size);
   m.def(
       "spectrum",
-      [](const Chain& c, const std::string& solver) {
+      [](const Chain& c, const std::string& solver, int threads) {
         const SpectrumSolver s = parse<SpectrumSolver>(solver, "solver");
+        const ThreadScope scope(threads);
         py::gil_scoped_release release;
         return spectrum(c, s);
       },
-      py::arg("chain"), py::arg("solver") = "auto",
+      py::arg("chain"), py::arg("solver") = "auto", py::arg("threads") = 0,
       docstring("Frequencies omega_j and first components g_j of the mass-weighted eigenvectors.",
-                OptionGroup::chain, {"solver"},
+                OptionGroup::chain, {"solver", "threads"},
                 R"(>>> s = restitution.spectrum(restitution.homogeneous(4), solver="general")
 >>> round(s.omega[1], 12) == round(2 * __import__("math").sin(__import__("math").pi / 8), 12)
 True

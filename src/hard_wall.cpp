@@ -1,22 +1,19 @@
 #include "restitution/hard_wall.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "engine/hard_wall_engines.hpp"
-#include "engine/mode_blocks.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/stats.hpp"
 
 namespace restitution {
 namespace engine {
 
-HardWallOptions resolved(const HardWallOptions& options, std::size_t n) {
+HardWallOptions resolved(const HardWallOptions& options, const Chain& chain) {
   HardWallOptions out = options;
-  if (out.max_impacts == 0) out.max_impacts = 100 * n + 1000;
+  if (out.max_impacts == 0) out.max_impacts = default_max_impacts(chain);
   if (out.max_passes == 0) out.max_passes = 1000000;
   if (out.engine == HardWallEngine::automatic) out.engine = HardWallEngine::modes;
   return out;
@@ -46,6 +43,13 @@ void finish(HardWallResult& result, const Chain& chain, double velocity, double 
 
 }  // namespace engine
 
+std::size_t default_max_impacts(const Chain& chain) {
+  const double cap =
+      100.0 * (static_cast<double>(chain.size()) + chain.total_mass() / chain.masses.front()) +
+      1000.0;
+  return cap < 1e18 ? static_cast<std::size_t>(cap) : static_cast<std::size_t>(1e18);
+}
+
 HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
                          const HardWallOptions& options, Observer* observer) {
   validate(chain);
@@ -55,14 +59,10 @@ HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
                                      " particles");
   }
   require_positive(options.velocity, "velocity");
-  const HardWallOptions opt = engine::resolved(options, chain.size());
+  const HardWallOptions opt = engine::resolved(options, chain);
   return opt.precision == Precision::extended
              ? engine::modes_engine<long double>(chain, spectrum, opt, observer)
              : engine::modes_engine<double>(chain, spectrum, opt, observer);
-}
-
-int hard_wall_threads(std::size_t n) {
-  return engine::mode_blocks(0, n) >= engine::parallel_blocks ? omp_get_max_threads() : 1;
 }
 
 }  // namespace restitution

@@ -124,12 +124,15 @@ constexpr OptionDoc chain_docs[] = {
     {"solver", "",
      "spectrum solver: auto (closed form for homogeneous chains), closed-form, general, lapack "
      "(LAPACK dqds + dlar1v: slower, a cross-check of general)"},
+    {"threads", "",
+     "most threads for the long loops (0: OMP_NUM_THREADS or all cores, fewer while other "
+     "processes hold them); results are bit-identical for any count"},
 };
 
 constexpr OptionDoc hard_docs[] = {
     {"velocity", "a/t0", "approach speed v_c; eta does not depend on it"},
     {"max-impacts", "",
-     "stop after this many impacts (0: 100 n + 1000); the result is then not final"},
+     "stop after this many impacts (0: 100 (n + M/m_1) + 1000); the result is then not final"},
     {"precision", "",
      "double, or extended: the whole mapping in long double (64-bit mantissa), ~40x slower; a "
      "check of the double result's digits"},
@@ -145,6 +148,7 @@ constexpr OptionDoc hard_docs[] = {
      "modes for mode_energies.csv, 1-based (1 = c.m.), e.g. 1,2,3,4 or all (default: all for "
      "n <= 64, else 1..10)"},
     {"record-dt", "t0", "trajectory time step (default: 1/20 of the fastest mode's period)"},
+    {"threads", "", "most threads for the long loops (0: automatic); bit-identical for any count"},
 };
 
 constexpr OptionDoc soft_docs[] = {
@@ -153,7 +157,9 @@ constexpr OptionDoc soft_docs[] = {
      "one-sided (force -zeta x_1 while x_1 < 0, the physical wall) or well (zeta x_1^2 / 2 on "
      "both sides, the paper's model)"},
     {"velocity", "a/t0", "approach speed v_c"},
-    {"max-impacts", "", "stop after this many contact phases (0: 100 n + 1000); not final then"},
+    {"max-impacts", "",
+     "stop after this many contact phases (0: 100 (n + M/m_1) + 1000); not final then"},
+    {"threads", "", "most threads for the long loops (0: automatic); bit-identical for any count"},
 };
 
 constexpr OptionDoc md_docs[] = {

@@ -12,6 +12,7 @@
 
 #include "engine/accurate_trig.hpp"
 #include "engine/sturm_laguerre.hpp"
+#include "engine/threads.hpp"
 #include "restitution/errors.hpp"
 
 // LAPACK's twisted-factorisation kernel (auxiliary routine, exported by liblapack; no LAPACKE
@@ -85,7 +86,7 @@ struct Factored {
     double max_off = 0.0;
     for (double x : ld) max_off = std::max(max_off, std::abs(x));
     pivmin = DBL_MIN * std::max(1.0, max_off * max_off);
-#pragma omp parallel
+#pragma omp parallel num_threads(engine::loop_threads())
     {
       std::vector<double> z(d.size()), work(4 * d.size());
 #pragma omp for schedule(dynamic, 64)
@@ -345,6 +346,28 @@ NormalModes normal_modes(const Chain& chain) {
     }
   }
   return modes;
+}
+
+double highest_frequency(const Chain& chain, double zeta) {
+  validate(chain);
+  const std::size_t n = chain.size();
+  std::vector<double> diag(n), off(n - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double left = i > 0 ? chain.springs[i - 1] : (zeta > 0 ? zeta : 0.0);
+    const double right = i + 1 < n ? chain.springs[i] : 0.0;
+    diag[i] = (left + right) / chain.masses[i];
+    if (i + 1 < n) off[i] = -chain.springs[i] / std::sqrt(chain.masses[i] * chain.masses[i + 1]);
+  }
+  lapack_int found = 0, blocks = 0, info = 0;
+  std::vector<double> w(n);
+  std::vector<lapack_int> block(n), split(n);
+  const lapack_int top = static_cast<lapack_int>(n);
+  info = LAPACKE_dstebz('I', 'E', top, 0.0, 0.0, top, top, 0.0, diag.data(), off.data(), &found,
+                        &blocks, w.data(), block.data(), split.data());
+  if (info != 0 || found != 1 || !(w[0] >= 0.0))
+    throw std::runtime_error("highest_frequency: LAPACK dstebz failed, info = " +
+                             std::to_string(info));
+  return std::sqrt(w[0]);
 }
 
 }  // namespace restitution

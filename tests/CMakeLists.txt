@@ -23,6 +23,7 @@ add_executable(restitution_tests
   test_schema.cpp
   test_io.cpp
   test_stats.cpp
+  test_threads.cpp
   engine/test_accurate_trig.cpp
   engine/test_simd.cpp
   engine/test_first_return.cpp

@@ -27,7 +27,7 @@ inline constexpr std::size_t automatic_extended_modes = static_cast<std::size_t>
 
 struct HardWallOptions {
   double velocity = 1.0;        // v_c > 0: initial speed of every particle towards the wall (a/t0)
-  std::size_t max_impacts = 0;  // stop after this many impacts; 0: automatic, 100 n + 1000
+  std::size_t max_impacts = 0;  // stop after this many impacts; 0: default_max_impacts(chain)
   std::size_t max_passes = 0;   // evaluations per return search; 0: automatic, 10^6
   Precision precision = Precision::standard;  // extended: the mapping in long double (~40x slower)
   // The reference search (~5 passes over the modes per impact) instead of the fast path (anchored
@@ -61,13 +61,18 @@ struct HardWallResult {
   std::vector<double> impact_speeds;  // v_p = -xdot_1(t_p^-), p = 1..f (a/t0); v_1 = v_c
 };
 
+// The default cap on impacts: 100 (n + M / m_1) + 1000. Why it is generous: each impact raises
+// the c.m. velocity by 2 m_1 v_p / M, and over a collision V rises by at most 2 v_c (from -v_c to
+// at most +v_c), so sum_p v_p <= M v_c / m_1: more impacts than 100 (n + M / m_1) mean a mean
+// impact speed below v_c / 100, far slower than any chain measured (a heavy-backed chain, masses
+// [1, 1e6], takes 88371 impacts against a cap of 1.0e8). A run that reaches it stops with
+// StopReason::max_impacts, not final.
+std::size_t default_max_impacts(const Chain& chain);
+
 // The paper's experiment (Sec. II): the chain unstrained, every particle moving at -v_c,
 // particle 1 at the wall at t = 0. `spectrum` must be the chain's (spectrum.hpp) and outlive the
 // call. Throws InputError for a bad chain, spectrum or option.
 HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
                          const HardWallOptions& options = {}, Observer* observer = nullptr);
-
-// The OpenMP threads a run of n particles uses: the passes fork only for long chains.
-int hard_wall_threads(std::size_t n);
 
 }  // namespace restitution

@@ -5,6 +5,7 @@
 #include "restitution/chain_file.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/schema.hpp"
+#include "restitution/threads.hpp"
 
 namespace restitution::cli {
 
@@ -60,6 +61,11 @@ void ChainOptions::add_to(CLI::App& app) {
        {preset_opt, n_opt, k_opt, ratio_opt, seed_opt, spread_opt, mass_spread_opt}) {
     file->excludes(o);
   }
+  // Also accepted before the subcommand (main.cpp).
+  app.add_option_function<int>(
+         "--threads", [](const int& t) { set_max_threads(t); }, help("threads"))
+      ->check(CLI::Range(0, 1024))
+      ->group("Run");
   app.add_option("--solver", solver, help("solver"))
       ->check(CLI::IsMember(enum_names<SpectrumSolver>()))
       ->default_str("auto")

@@ -1,6 +1,5 @@
 // `restitution hard`: a chain hitting a hard wall, exact normal-mode dynamics (hard_wall.hpp).
 #include <fmt/core.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -19,6 +18,7 @@
 #include "restitution/io.hpp"
 #include "restitution/recorders.hpp"
 #include "restitution/schema.hpp"
+#include "restitution/threads.hpp"
 
 namespace restitution::cli {
 
@@ -178,8 +178,8 @@ class HardCommand : public Command {
       doc["precision"] = precision_;
       doc["search"] = options.reference ? "reference" : "fast";
       doc["engine"] = "modes";
-      doc["threads"] = omp_get_max_threads();
-      doc["threads_used"] = hard_wall_threads(chain.size());
+      doc["threads"] = max_threads();
+      doc["threads_used"] = threads_used();
       doc["timing"] = {
           {"spectrum_s", spectrum_s},
           {"dynamics_s", dynamics_s},

@@ -1,7 +1,5 @@
 // build/restitution: the command-line front end. Bad input gives one line on stderr,
 // "error: <field>: <message>", and exit code 2.
-#include <omp.h>
-
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -10,6 +8,8 @@
 
 #include "commands.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/schema.hpp"
+#include "restitution/threads.hpp"
 #include "restitution/version.hpp"
 
 int main(int argc, char** argv) {
@@ -23,12 +23,11 @@ int main(int argc, char** argv) {
       "restitution"};
   app.set_version_flag("--version",
                        std::string("restitution ") + version + " (isa: " + instruction_set() + ")");
-  int threads = 0;
-  app.add_option(
-         "--threads", threads,
-         "Threads for the passes over modes (default: all cores, or OMP_NUM_THREADS); results "
-         "are bit-identical for any count")
-      ->check(CLI::Range(1, 1024));
+  app.add_option_function<int>(
+         "--threads", [](const int& t) { set_max_threads(t); },
+         option_help(OptionGroup::chain, "threads"))
+      ->check(CLI::Range(0, 1024));
+  app.fallthrough();  // --threads after the subcommand too
   app.require_subcommand(1);
   std::vector<std::unique_ptr<cli::Command>> commands;
   commands.push_back(cli::make_hard_command(app));
@@ -48,7 +47,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return 2;
   }
-  if (threads > 0) omp_set_num_threads(threads);
   try {
     for (auto& command : commands) {
       if (command->app()->parsed()) return command->run();

@@ -7,8 +7,8 @@
 
 namespace restitution::engine {
 
-// The options with their automatic values filled in for a chain of n particles.
-HardWallOptions resolved(const HardWallOptions& options, std::size_t n);
+// The options with their automatic values filled in for the chain.
+HardWallOptions resolved(const HardWallOptions& options, const Chain& chain);
 
 // The scalars of a result from its impact lists and the final state.
 void finish(HardWallResult& result, const Chain& chain, double velocity, double energy_start,

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/aligned_vector.hpp"
+#include "engine/threads.hpp"
 
 namespace restitution::engine {
 
@@ -99,8 +100,11 @@ Part block_sum(std::size_t begin, std::size_t end, const Body& body) {
     const std::size_t first = begin + b * mode_block;
     slot[b] = body(first, std::min(end, first + mode_block));
   };
-  if (blocks >= parallel_blocks) {  // (an OpenMP `if` clause would still cost a fork per pass)
-#pragma omp parallel for schedule(static)
+  // Dynamic chunks: a thread that loses its core for a while delays its own block, not a share
+  // fixed in advance. Each block writes its own slot, summed below in a fixed order.
+  const int threads = blocks >= parallel_blocks ? loop_threads() : 1;
+  if (threads > 1) {  // (an OpenMP `if` clause would still cost a fork per pass)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (std::size_t b = 0; b < blocks; ++b) run(b);
   } else {
     for (std::size_t b = 0; b < blocks; ++b) run(b);

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/threads.hpp"
+
 namespace restitution::engine {
 namespace {
 
@@ -185,7 +187,7 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
   const double* b = f.b.data();
   const std::size_t groups = (which.size() + L - 1) / L;
   std::atomic<std::size_t> done{0};
-#pragma omp parallel
+#pragma omp parallel num_threads(loop_threads())
   {
     std::vector<double> stored((m + 1) * L);  // q at every position, per lane
 #pragma omp for schedule(dynamic, 1)
@@ -316,7 +318,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
   std::atomic<std::size_t> found{0};
   std::atomic<bool> stuck{false};
 
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(loop_threads())
   for (std::size_t group = 0; group < groups; ++group) {
     Lane lanes[kLanes];
     alignas(64) double x[kLanes];
@@ -421,7 +423,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
   }
   for (std::size_t j = first; j < n; ++j)
     if (status[j] == kLongDouble) out.long_double.push_back(j);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(loop_threads())
   for (std::size_t i = 0; i < out.long_double.size(); ++i) {
     const std::size_t j = out.long_double[i];
     const PoleFit<long double> fit = long_double_fit(f, pivmin, last_x[j]);

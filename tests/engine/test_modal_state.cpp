@@ -88,31 +88,6 @@ TEST(FastPath, EngagesOnThePlateau) {
       5.0);
 }
 
-// Blocks run on threads for n >= 12288, combined in a fixed order: bit-identical eta.
-TEST(FastPath, BitIdenticalForAnyThreadCount) {
-  const Chain c = homogeneous(16000);
-  ASSERT_GE(mode_blocks(0, c.size()), parallel_blocks);
-  const Spectrum s = spectrum(c);
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-  const HardWallResult one = hard_wall(c, s);
-  omp_set_num_threads(2);
-  const HardWallResult two = hard_wall(c, s);
-  omp_set_num_threads(saved);
-  EXPECT_EQ(one.eta, two.eta);
-  EXPECT_EQ(one.impact_times, two.impact_times);
-  EXPECT_EQ(one.impact_speeds, two.impact_speeds);
-  // The general spectrum: fixed blocks of eigenvalue indices on the threads, whichever runs them.
-  const Chain r = random_chain(3000, 3, 0.5, 0.5);
-  omp_set_num_threads(1);
-  const Spectrum a = general_spectrum(r);
-  omp_set_num_threads(2);
-  const Spectrum b = general_spectrum(r);
-  omp_set_num_threads(saved);
-  EXPECT_EQ(a.g, b.g);
-  EXPECT_EQ(a.omega, b.omega);
-}
-
 // The long-double head's impulse (double-double where the CPU has FMA, kick_head_dd; else x87)
 // against the state carried wholly in long double, both driven through the same impacts (times
 // and speeds given, not searched): a head mode's amplitude depends on nothing else, so the two
