@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -46,7 +47,8 @@ void validate(const Chain& chain) {
   }
   auto check_positive = [](const std::vector<double>& values, const char* field) {
     for (std::size_t i = 0; i < values.size(); ++i) {
-      require_positive(values[i], std::string(field) + "[" + std::to_string(i) + "]");
+      if (!(values[i] > 0.0 && values[i] < std::numeric_limits<double>::infinity()))  // (cheap)
+        require_positive(values[i], std::string(field) + "[" + std::to_string(i) + "]");
     }
   };
   check_positive(chain.masses, "masses");

@@ -10,6 +10,7 @@
 #include "engine/mode_sums.hpp"
 #include "engine/wall_modes.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/hard_wall.hpp"
 
 namespace restitution {
 namespace {
@@ -201,7 +202,7 @@ SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWal
   require_positive(options.zeta, "zeta");
   require_positive(options.velocity, "velocity");
   const std::size_t max_impacts =
-      options.max_impacts ? options.max_impacts : 100 * chain.size() + 1000;
+      options.max_impacts ? options.max_impacts : default_max_impacts(chain);
   const std::size_t max_passes = options.max_passes ? options.max_passes : 1000000;
   PiecewiseState state(chain, free, options.zeta, options.velocity);
   SoftWallResult r;

@@ -71,6 +71,18 @@ struct MdResult {
 double first_particle_compliance(const Chain& chain);
 // The paper's step, 0.001 sqrt(m/k), with the lightest mass and stiffest spring (and wall).
 double default_md_step(const Chain& chain, const MdOptions& options);
+// About how many steps of `options.dt` the collision takes: twice a bound of the contact time
+// (2 n sqrt(m_max / k_min), plus pi sqrt(M / zeta) for a soft wall).
+double expected_md_steps(const Chain& chain, const MdOptions& options);
+
+// Caps. md() refuses before it starts (InputError) a collision expected to need more than
+// max_md_steps steps or max_md_particle_steps particle-steps (~3 h at 1 ns each), and a step at
+// or beyond the stability limit 2 / omega_max (highest_frequency(), spectrum.hpp). A run stops
+// with StopReason::horizon after max_md_steps steps or at `duration`, and with
+// StopReason::unstable when its state becomes non-finite or its energy drifts by more than 100 %
+// (a step near the stability limit).
+inline constexpr std::size_t max_md_steps = 10'000'000'000;
+inline constexpr double max_md_particle_steps = 1e13;
 
 // Harmonic springs (the chain's k_i). Throws InputError for a bad step, a zeta that does not
 // fit the wall, or a bad duration.

@@ -10,6 +10,7 @@
 //               describes exactly, t_end = +infinity after the last impact
 //   on_sample   particle solvers (MD): every sample_interval() of time
 //   on_finish   after the end (proved, or the stop reason says why not)
+//   keep_going  polled between events; false stops the run (StopReason::interrupted)
 //
 // The state of a normal-mode solver is its modes at the reference time (paper Eqs. 5-7):
 //   y(t) = Y + V (t - t_ref) + M^{-1/2} sum_{j>=2} e_j Re[C_j e^{-i omega_j (t - t_ref)}] / omega_j
@@ -53,6 +54,10 @@ class Observer {
   virtual double sample_interval() const { return 0; }
   virtual void on_sample(const State& /*state*/) {}
   virtual void on_finish(const State& /*state*/) {}
+  // Asked between events (each impact; every few hundred MD steps): false stops the run with
+  // StopReason::interrupted and its result so far (how the CLI's signals and Python's Ctrl-C stop
+  // a long call).
+  virtual bool keep_going() { return true; }
 };
 
 }  // namespace restitution

@@ -26,7 +26,7 @@ namespace restitution {
 struct SoftWallOptions {
   double zeta = 0.0;            // wall stiffness zeta > 0 (m/t0^2)
   double velocity = 1.0;        // v_c (a/t0)
-  std::size_t max_impacts = 0;  // stop after this many contact phases; 0: 100 n + 1000
+  std::size_t max_impacts = 0;  // stop after this many contact phases; 0: default_max_impacts
   std::size_t max_passes = 0;   // evaluations per switch search; 0: 10^6
 };
 

@@ -59,6 +59,11 @@ Spectrum wall_spectrum(const Chain& chain, double zeta,
                        SpectrumSolver solver = SpectrumSolver::general,
                        const SpectrumProgress& progress = {});
 
+// omega_max, the highest normal-mode frequency of the chain (zeta = 0) or of K' with the wall
+// spring zeta on particle 1 (zeta > 0), by bisection (LAPACK dstebz), O(n log(1/eps)) time:
+// MD's stability limit is 2 / omega_max.
+double highest_frequency(const Chain& chain, double zeta = 0.0);
+
 // Full eigenvectors, O(n^2) memory: only for what needs every particle (trajectories, tests).
 struct NormalModes {
   std::size_t n = 0;

@@ -28,6 +28,8 @@ enum class StopReason {
   horizon,      // a search or a time limit ran out without a proof either way; eta is not final
   duration,     // ran the requested time (MD in the harmonic well)
   half_period,  // exact harmonic well: half a period of its lowest mode (paper Sec. V)
+  unstable,     // MD: the state became non-finite or the energy drifted beyond 100 %; not final
+  interrupted,  // stopped on request (a signal, KeyboardInterrupt); not final
 };
 // Whether a run that stopped for this reason has its final answer.
 constexpr bool is_final(StopReason reason) noexcept {
@@ -70,12 +72,14 @@ template <class E>
 struct EnumNames;
 template <>
 struct EnumNames<StopReason> {
-  static constexpr std::array<std::pair<StopReason, const char*>, 5> table{
+  static constexpr std::array<std::pair<StopReason, const char*>, 7> table{
       {{StopReason::receded, "receded"},
        {StopReason::max_impacts, "max_impacts"},
        {StopReason::horizon, "horizon"},
        {StopReason::duration, "duration"},
-       {StopReason::half_period, "half_period"}}};
+       {StopReason::half_period, "half_period"},
+       {StopReason::unstable, "unstable"},
+       {StopReason::interrupted, "interrupted"}}};
 };
 template <>
 struct EnumNames<WallKind> {
@@ -146,7 +150,8 @@ E from_string(std::string_view text, const std::string& field) {
   std::string choices;
   for (const auto& [v, name] : EnumNames<E>::table) {
     if (text == name) return v;
-    choices += (choices.empty() ? "" : ", ") + std::string(name);
+    if (!choices.empty()) choices += ", ";
+    choices += name;
   }
   throw InputError(field, "must be one of " + choices + "; got '" + std::string(text) + "'");
 }

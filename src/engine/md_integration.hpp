@@ -66,8 +66,20 @@ class Integration {
         euler_cromer_step(h);
       }
       ++result_.steps;
+      // A step beyond the stability limit, or a bond that gives way, shows first in particle 1.
+      if (!std::isfinite(x_[0]) || !std::isfinite(v_[0])) {
+        result_.stop_reason = StopReason::unstable;
+        break;
+      }
       track_contact();
-      if (result_.steps % opt_.energy_every == 0) sample_energy();
+      if (result_.steps % opt_.energy_every == 0 && !sample_energy()) {
+        result_.stop_reason = StopReason::unstable;
+        break;
+      }
+      if (observer_ && result_.steps % 512 == 0 && !observer_->keep_going()) {
+        result_.stop_reason = StopReason::interrupted;
+        break;
+      }
       if (sample_every && result_.steps % sample_every == 0) observer_->on_sample(view_);
       if (opt_.wall == WallKind::well) {
         if (time_ >= opt_.duration * (1.0 - 1e-15)) {
@@ -77,12 +89,13 @@ class Integration {
       } else if (result_.steps % opt_.end_check_every == 0 && no_further_contact()) {
         result_.stop_reason = StopReason::receded;
         break;
-      } else if (time_ >= opt_.duration) {
+      } else if (time_ >= opt_.duration || result_.steps >= max_md_steps) {
         result_.stop_reason = StopReason::horizon;
         break;
       }
     }
-    sample_energy();
+    if (!sample_energy() && result_.stop_reason != StopReason::interrupted)
+      result_.stop_reason = StopReason::unstable;
     finish();
     if (observer_) observer_->on_finish(view_);
     return result_;
@@ -281,8 +294,16 @@ class Integration {
     return static_cast<double>(kinetic + potential + wall_energy(x_[0]));
   }
 
-  void sample_energy() {
-    result_.energy_drift = std::max(result_.energy_drift, std::abs(energy() / energy0_ - 1.0));
+  // Records the drift; false when the energy is no longer finite or has drifted by more than
+  // its own size (an integration that far off describes no collision).
+  bool sample_energy() {
+    const double drift = std::abs(energy() / energy0_ - 1.0);
+    if (!std::isfinite(drift)) {
+      result_.energy_drift = std::numeric_limits<double>::infinity();
+      return false;
+    }
+    result_.energy_drift = std::max(result_.energy_drift, drift);
+    return drift <= 1.0;
   }
 
   double cm_position() const {  // Y = sum m_i y_i / M
