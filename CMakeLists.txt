@@ -105,6 +105,7 @@ add_executable(restitution
   src/cli/main.cpp
   src/cli/chain_options.cpp
   src/cli/output.cpp
+  src/cli/progress.cpp
   src/cli/hard_command.cpp
   src/cli/md_command.cpp
   src/cli/soft_command.cpp

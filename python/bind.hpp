@@ -6,11 +6,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
 #include "restitution/errors.hpp"
+#include "restitution/observer.hpp"
 #include "restitution/schema.hpp"
+#include "restitution/spectrum.hpp"
 #include "restitution/threads.hpp"
 #include "restitution/vocabulary.hpp"
 
@@ -93,6 +96,35 @@ class ThreadScope {
  private:
   int saved_;
 };
+
+// Ctrl-C during a long call: the call runs without the GIL, so Python's own handler cannot run;
+// every 0.1 s this observer takes the GIL and runs the pending signal handlers. When one raises
+// (KeyboardInterrupt), the run stops (StopReason::interrupted) and raise_if_interrupted(), called
+// with the GIL once the run returned, lets that exception propagate. It also serves the spectrum
+// solver (spectrum_callback).
+class PythonInterrupt : public Observer {
+ public:
+  bool keep_going(const State&) override { return poll(); }
+  SpectrumProgress spectrum_callback() {
+    return [this](const char*, std::size_t, std::size_t) { return poll(); };
+  }
+  void raise_if_interrupted() const {
+    if (raised_) throw py::error_already_set();
+  }
+
+ private:
+  bool poll();
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  bool raised_ = false;
+};
+
+// The spectrum of a chain, interruptible by Ctrl-C (the caller has released the GIL).
+Spectrum interruptible_spectrum(const Chain& chain, SpectrumSolver solver,
+                                PythonInterrupt& interrupt);
+
+// A result that is not final (stopped before its end was proved): a NotFinalWarning, which the
+// caller can turn into an error with the warnings module (the CLI's exit code 3).
+void warn_if_not_final(StopReason reason, const char* what);
 
 // Parses an enum's name, naming the Python keyword in the error.
 template <NamedEnum E>

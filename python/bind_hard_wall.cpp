@@ -82,17 +82,21 @@ HardWallRun run(const Chain& chain, double velocity, const std::vector<std::stri
     energies.emplace(zero_based);
     final_modes.emplace();
   }
+  PythonInterrupt interrupt;
   {
     py::gil_scoped_release release;
-    const Spectrum s = spectrum(chain, spectrum_solver);
+    const Spectrum s = interruptible_spectrum(chain, spectrum_solver, interrupt);
     if (want_traj) {
       trajectory.emplace(chain,
                          record_dt ? *record_dt : 2.0 * std::numbers::pi / s.omega.back() / 20.0);
     }
-    ObserverList observers{energies ? &*energies : nullptr, final_modes ? &*final_modes : nullptr,
+    ObserverList observers{&interrupt, energies ? &*energies : nullptr,
+                           final_modes ? &*final_modes : nullptr,
                            trajectory ? &*trajectory : nullptr};
-    out.result = hard_wall(chain, s, options, observers.empty() ? nullptr : &observers);
+    out.result = hard_wall(chain, s, options, &observers);
   }
+  interrupt.raise_if_interrupted();
+  warn_if_not_final(out.result.stop_reason, "hard_wall");
   if (energies) out.mode_energies = energies->energies();
   if (final_modes) {
     out.final_energies = final_modes->energies();

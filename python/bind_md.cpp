@@ -32,8 +32,15 @@ void bind_md(py::module_& m) {
         o.zeta = zeta;
         o.velocity = velocity;
         o.duration = duration;
-        py::gil_scoped_release release;
-        return md(c, o);
+        PythonInterrupt interrupt;
+        MdResult r;
+        {
+          py::gil_scoped_release release;
+          r = md(c, o, &interrupt);
+        }
+        interrupt.raise_if_interrupted();
+        warn_if_not_final(r.stop_reason, "md");
+        return r;
       },
       py::arg("chain"), py::arg("integrator") = "velocity-verlet", py::arg("dt") = 0.0,
       py::arg("wall") = "hard", py::arg("zeta") = 0.0, py::arg("velocity") = 1.0,

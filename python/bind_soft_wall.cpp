@@ -47,8 +47,15 @@ True
         o.velocity = velocity;
         o.max_impacts = max_impacts;
         const SpectrumSolver s = parse<SpectrumSolver>(solver, "solver");
-        py::gil_scoped_release release;
-        return soft_wall(c, spectrum(c, s), o);
+        PythonInterrupt interrupt;
+        SoftWallResult r;
+        {
+          py::gil_scoped_release release;
+          r = soft_wall(c, interruptible_spectrum(c, s, interrupt), o, &interrupt);
+        }
+        interrupt.raise_if_interrupted();
+        warn_if_not_final(r.stop_reason, "soft_wall");
+        return r;
       },
       py::arg("chain"), py::arg("zeta"), py::arg("velocity") = 1.0, py::arg("max_impacts") = 0,
       py::arg("solver") = "auto", py::arg("threads") = 0,

@@ -27,8 +27,9 @@ void bind_spectrum(py::module_& m) {
       [](const Chain& c, const std::string& solver, int threads) {
         const SpectrumSolver s = parse<SpectrumSolver>(solver, "solver");
         const ThreadScope scope(threads);
+        PythonInterrupt interrupt;
         py::gil_scoped_release release;
-        return spectrum(c, s);
+        return interruptible_spectrum(c, s, interrupt);
       },
       py::arg("chain"), py::arg("solver") = "auto", py::arg("threads") = 0,
       docstring("Frequencies omega_j and first components g_j of the mass-weighted eigenvectors.",

@@ -20,6 +20,37 @@ std::string docstring(const std::string& summary, OptionGroup group,
   return doc + "\n" + example;
 }
 
+bool PythonInterrupt::poll() {
+  if (raised_) return false;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_ < std::chrono::milliseconds(100)) return true;
+  last_ = now;
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) raised_ = true;  // the exception stays set for the caller
+  return !raised_;
+}
+
+Spectrum interruptible_spectrum(const Chain& chain, SpectrumSolver solver,
+                                PythonInterrupt& interrupt) {
+  try {
+    return spectrum(chain, solver, interrupt.spectrum_callback());
+  } catch (const Interrupted&) {
+    py::gil_scoped_acquire gil;
+    throw py::error_already_set();
+  }
+}
+
+namespace {
+PyObject* not_final_warning = nullptr;
+}
+
+void warn_if_not_final(StopReason reason, const char* what) {
+  if (is_final(reason) || reason == StopReason::interrupted) return;
+  const std::string message = std::string(what) + " stopped (" + to_string(reason) +
+                              ") before the interaction was proved over; eta is not final";
+  if (PyErr_WarnEx(not_final_warning, message.c_str(), 2) != 0) throw py::error_already_set();
+}
+
 }  // namespace restitution::python
 
 PYBIND11_MODULE(restitution, m) {
@@ -43,6 +74,11 @@ ratio of translational kinetic energy after and before (units m = a = v_c = 1 by
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
+  not_final_warning =
+      PyErr_NewExceptionWithDoc("restitution.NotFinalWarning",
+                                "A run stopped before its end was proved (stop_reason says why).",
+                                PyExc_RuntimeWarning, nullptr);
+  m.attr("NotFinalWarning") = py::handle(not_final_warning);
   bind_chain(m);
   bind_spectrum(m);
   bind_hard_wall(m);

@@ -122,5 +122,10 @@ void ObserverList::on_sample(const State& s) {
 void ObserverList::on_finish(const State& s) {
   for (Observer* o : list_) o->on_finish(s);
 }
+bool ObserverList::keep_going(const State& s) {
+  bool go = true;
+  for (Observer* o : list_) go = o->keep_going(s) && go;
+  return go;
+}
 
 }  // namespace restitution

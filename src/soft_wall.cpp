@@ -226,6 +226,10 @@ SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWal
           next.outcome == ReturnOutcome::receded ? StopReason::receded : StopReason::horizon;
       break;
     }
+    if (observer && !observer->keep_going(view)) {
+      r.stop_reason = StopReason::interrupted;
+      break;
+    }
     time += next.tau;
     const bool leaving = state.in_contact();
     state.switch_at(next.tau);  // O(n^2): the basis change

@@ -92,7 +92,7 @@ OwnThreads own_threads() {
 // The decision, shared by the process's threads (loops are called from one thread at a time in
 // practice; the atomics keep concurrent callers safe, not coordinated).
 struct Controller {
-  std::atomic<int> current{0};       // threads the next loop uses; 0: not decided yet
+  std::atomic<int> current{0};        // threads the next loop uses; 0: not decided yet
   std::atomic<long long> next_ns{0};  // when to look again (steady clock, ns)
   long long window_start_ns = 0;
   long long window_wait_ns = 0;
@@ -145,8 +145,8 @@ int decide(int requested) {
   if (next > requested) next = requested;
   static const bool log = std::getenv("RESTITUTION_THREADS_LOG") != nullptr;
   if (log && next != current) {
-    std::fprintf(stderr, "threads: %d -> %d at %.3f s (own wait in window %.1f ms)\n", current, next,
-                 static_cast<double>(now % 1000000000000LL) * 1e-9,
+    std::fprintf(stderr, "threads: %d -> %d at %.3f s (own wait in window %.1f ms)\n", current,
+                 next, static_cast<double>(now % 1000000000000LL) * 1e-9,
                  static_cast<double>(own.wait_ns - c.window_wait_ns) * 1e-6);
   }
   c.window_start_ns = now;
@@ -159,13 +159,21 @@ int decide(int requested) {
 
 }  // namespace
 
-void set_max_threads(int threads) { requested_threads = std::max(0, threads); }
+void set_max_threads(int threads) {
+  requested_threads = std::max(0, threads);
+}
 
-int max_threads() { return requested_threads > 0 ? requested_threads : omp_get_max_threads(); }
+int max_threads() {
+  return requested_threads > 0 ? requested_threads : omp_get_max_threads();
+}
 
-int threads_used() { return most_used.load(std::memory_order_relaxed); }
+int threads_used() {
+  return most_used.load(std::memory_order_relaxed);
+}
 
-void set_adaptive_threads(bool on) { adaptive.store(on, std::memory_order_relaxed); }
+void set_adaptive_threads(bool on) {
+  adaptive.store(on, std::memory_order_relaxed);
+}
 
 namespace engine {
 

@@ -21,6 +21,14 @@ class InputError : public std::invalid_argument {
   std::string field_;
 };
 
+// A long computation stopped on request (a progress callback returned false) before it had a
+// result to give: the spectrum solver's loops. (Solvers that have a partial result return it
+// with StopReason::interrupted instead.)
+class Interrupted : public std::runtime_error {
+ public:
+  explicit Interrupted(const std::string& what) : std::runtime_error(what + ": interrupted") {}
+};
+
 // The shortest text that reads back as x ("1e-300", "0.1", "inf").
 std::string format_number(double x);
 

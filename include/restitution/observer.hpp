@@ -54,10 +54,10 @@ class Observer {
   virtual double sample_interval() const { return 0; }
   virtual void on_sample(const State& /*state*/) {}
   virtual void on_finish(const State& /*state*/) {}
-  // Asked between events (each impact; every few hundred MD steps): false stops the run with
-  // StopReason::interrupted and its result so far (how the CLI's signals and Python's Ctrl-C stop
-  // a long call).
-  virtual bool keep_going() { return true; }
+  // Asked between events (after each impact or switch; every 512 MD steps), shown the state
+  // then: false stops the run with StopReason::interrupted and its result so far (how the CLI's
+  // signals and Python's Ctrl-C stop a long call; progress lines read the state here too).
+  virtual bool keep_going(const State& /*state*/) { return true; }
 };
 
 }  // namespace restitution

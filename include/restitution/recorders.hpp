@@ -106,6 +106,7 @@ class ObserverList : public Observer {
   double sample_interval() const override;  // the smallest positive one
   void on_sample(const State& s) override;
   void on_finish(const State& s) override;
+  bool keep_going(const State& s) override;  // every member asked; false if any says stop
 
  private:
   std::vector<Observer*> list_;

@@ -34,9 +34,10 @@ struct Spectrum {
 
 // Called now and then by the general solver's long loops, from one thread: the phase
 // ("eigenvalues", then "tiny g_j" where some modes need the twisted factorisation), the work
-// done and its total. Empty: no reports.
+// done and its total; returning false stops the solver, which then throws Interrupted
+// (errors.hpp). Empty: no reports.
 using SpectrumProgress =
-    std::function<void(const char* phase, std::size_t done, std::size_t total)>;
+    std::function<bool(const char* phase, std::size_t done, std::size_t total)>;
 
 Spectrum closed_form_spectrum(const Chain& chain);
 // Any chain, O(n) memory, O(n^2) time (src/sturm_laguerre.hpp): every lambda_j = omega_j^2 by

@@ -149,7 +149,7 @@ class HardCommand : public Command {
           record_dt_ > 0 ? record_dt_ : 2.0 * std::numbers::pi / spectrum.omega.back() / 20.0;
       as_flag_error([&] { return &trajectory.emplace(chain, dt); });
     }
-    ProgressObserver progress(chain.size());
+    RunProgress progress("hard wall", velocity_);
     ObserverList observers{&progress, mode_energies ? &*mode_energies : nullptr,
                            final_modes ? &*final_modes : nullptr,
                            trajectory ? &*trajectory : nullptr};

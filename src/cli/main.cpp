@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/schema.hpp"
 #include "restitution/threads.hpp"
@@ -14,6 +15,7 @@
 
 int main(int argc, char** argv) {
   using namespace restitution;
+  cli::install_signal_handlers();
   CLI::App app{
       "restitution: the coefficient of restitution of one-dimensional harmonic chains hitting a\n"
       "wall, computed exactly by normal-mode dynamics (paper: \"Coefficient of restitution for\n"
@@ -54,6 +56,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+  } catch (const Interrupted& e) {  // before a solver had a result to print
+    std::fprintf(stderr, "%s (signal %d)\n", e.what(), cli::interrupt_signal());
+    return 130;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: internal: %s\n", e.what());
     return 1;

@@ -97,7 +97,7 @@ class MdCommand : public Command {
       const double step = dt_ > 0 ? dt_ : default_md_step(chain, options);
       trajectory.emplace(chain, record_dt_ > 0 ? record_dt_ : 100.0 * step);
     }
-    ProgressObserver progress(chain.size());
+    RunProgress progress("md", velocity_);
     ObserverList observers{&progress, trajectory ? &*trajectory : nullptr};
 
     const Stopwatch clock;
@@ -140,6 +140,7 @@ class MdCommand : public Command {
         doc["eta_exact"] = exact->eta;
         doc["eta_difference"] = result.eta - exact->eta;
         doc["collisions_exact"] = exact->collisions;
+        doc["stop_reason_exact"] = to_string(exact->stop_reason);
         doc["exact_model"] = exact->model;
         doc["timing"]["exact_s"] = exact_s;
       }
@@ -151,11 +152,16 @@ class MdCommand : public Command {
                  rule, chain.name);
       print_summary(result);
       if (exact) {
-        fmt::print("  eta_exact                    {:.15g}   {} (difference {:.3e})\n", exact->eta,
-                   exact->model, result.eta - exact->eta);
+        fmt::print("  eta_exact                    {:.15g}   {} (difference {:.3e}; {})\n",
+                   exact->eta, exact->model, result.eta - exact->eta,
+                   to_string(exact->stop_reason));
       }
       fmt::print("  time: md {:.3f} s{}\n", md_s,
                  exact ? fmt::format(", exact {:.3f} s", exact_s) : "");
+    }
+    // Both answers must be final: a comparison with an unfinished exact run is no comparison.
+    if (exact && !is_final(exact->stop_reason) && is_final(result.stop_reason)) {
+      return exit_code(exact->stop_reason, "the exact solver (--compare)");
     }
     return exit_code(result.stop_reason);
   }

@@ -52,12 +52,13 @@ nlohmann::json metadata(const Chain& chain, double velocity) {
           {"units", units_json()}};
 }
 
-int exit_code(StopReason reason) {
+int exit_code(StopReason reason, const char* what) {
   if (is_final(reason)) return 0;
   std::fprintf(stderr,
-               "warning: stopped (%s) before the interaction was proved over; eta is not final\n",
-               to_string(reason));
-  return 3;
+               "warning: %s stopped (%s) before the interaction was proved over; eta is not "
+               "final\n",
+               what, to_string(reason));
+  return reason == StopReason::interrupted ? 130 : 3;
 }
 
 }  // namespace restitution::cli

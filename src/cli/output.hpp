@@ -27,9 +27,9 @@ double peak_memory_mb();
 // units, peak_memory_mb (and the command's own, added by the command).
 nlohmann::json metadata(const Chain& chain, double velocity);
 
-// The exit code of a finished run: 0 when the result is final, else 3 after one warning line on
-// stderr ("stopped (<reason>) before ...; eta is not final").
-int exit_code(StopReason reason);
+// The exit code of a finished run: 0 when the result is final, else one warning line on stderr
+// ("<what> stopped (<reason>) before ...; eta is not final") and 3 (130 when interrupted).
+int exit_code(StopReason reason, const char* what = "the run");
 
 // Seconds since construction.
 class Stopwatch {

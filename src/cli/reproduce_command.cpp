@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "paths.hpp"
+#include "progress.hpp"
 #include "reproduce/reproduce.hpp"
 #include "restitution/errors.hpp"
 
@@ -93,7 +94,19 @@ class ReproduceCommand : public Command {
                                                                        std::to_string(total)
                                                                  : std::string()));
     };
-    const Reproduction result = reproduce(settings, write_all);
+    struct StopOnSignal : Observer {
+      bool keep_going(const State&) override { return !interrupted(); }
+    } stop_on_signal;
+    settings.observer = &stop_on_signal;
+    const Reproduction result = [&] {
+      try {
+        return reproduce(settings, write_all);
+      } catch (const Interrupted&) {
+        std::fprintf(stderr, "interrupted: %s holds the stages finished before the signal\n",
+                     (dir / "claims.md").c_str());
+        throw;
+      }
+    }();
     int agree = 0, disagree = 0;
     for (const auto& row : result.claims) {
       agree += row["status"] == "agrees";
@@ -103,7 +116,11 @@ class ReproduceCommand : public Command {
                 result.claims.size(), agree, disagree,
                 result.claims.size() - static_cast<std::size_t>(agree + disagree),
                 (dir / "claims.md").c_str());
-    if (no_figures_) return 0;
+    for (const std::string& run : result.not_final)
+      std::fprintf(stderr, "warning: not final: %s (the claims resting on it are not proved)\n",
+                   run.c_str());
+    const int status_of_runs = result.not_final.empty() ? 0 : 3;
+    if (no_figures_) return status_of_runs;
     const char* env = std::getenv("RESTITUTION_PYTHON");
     const std::string python = env ? env : python_executable;
     const std::string command =
@@ -118,7 +135,7 @@ class ReproduceCommand : public Command {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("figures: %s/fig01.png .. fig11.png, soft_wall_crossover.png (%.0f s in all)\n",
                 dir.c_str(), s);
-    return 0;
+    return status_of_runs;
   }
 
  private:

@@ -121,7 +121,8 @@ class SoftCommand : public Command {
       o.zeta = zeta;
       o.velocity = velocity_;
       o.max_impacts = max_impacts_;
-      row.one_sided = soft_wall(chain, free, o);
+      RunProgress progress("soft wall", velocity_);
+      row.one_sided = soft_wall(chain, free, o, &progress);
     }
     if (well) row.well = harmonic_well(chain, free, zeta);
     row.theory = perturbation_theory(chain, free, zeta);
@@ -168,13 +169,16 @@ class SoftCommand : public Command {
            "inelasticity_well,inelasticity_eq20,inelasticity_eq21\n";
     out.precision(17);
     bool all_proved = true;
+    ProgressLine line("zeta scan");
     for (std::size_t i = 0; i < scan.count; ++i) {
+      if (interrupted()) return exit_code(StopReason::interrupted, "the scan");
       const double zeta =
           scan.count == 1
               ? scan.from
               : scan.from * std::pow(scan.to / scan.from,
                                      static_cast<double>(i) / static_cast<double>(scan.count - 1));
       const Row row = solve(chain, free, zeta, true, true);
+      if (interrupted()) return exit_code(StopReason::interrupted, "the scan");  // (no half row)
       all_proved = all_proved && is_final(row.one_sided.stop_reason);
       out << zeta << ',' << row.one_sided.eta << ',' << row.one_sided.inelasticity << ','
           << row.one_sided.collisions << ',' << row.one_sided.contact_time << ',' << row.well.eta
@@ -186,9 +190,9 @@ class SoftCommand : public Command {
       }
       out << '\n';
       out.flush();  // a killed scan keeps every finished row
-      if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rzeta %zu of %zu   ", i + 1, scan.count);
+      line.update(static_cast<double>(i + 1) / static_cast<double>(scan.count),
+                  "zeta " + std::to_string(i + 1) + " of " + std::to_string(scan.count));
     }
-    if (isatty(STDERR_FILENO)) std::fputs("\n", stderr);
     return exit_code(all_proved ? StopReason::receded : StopReason::horizon);
   }
 };

@@ -76,7 +76,7 @@ class Integration {
         result_.stop_reason = StopReason::unstable;
         break;
       }
-      if (observer_ && result_.steps % 512 == 0 && !observer_->keep_going()) {
+      if (observer_ && result_.steps % 512 == 0 && !observer_->keep_going(view_)) {
         result_.stop_reason = StopReason::interrupted;
         break;
       }

@@ -78,6 +78,10 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
           next.outcome == ReturnOutcome::receded ? StopReason::receded : StopReason::horizon;
       break;
     }
+    if (observer && !observer->keep_going(view)) {
+      result.stop_reason = StopReason::interrupted;
+      break;
+    }
     if (result.impact_times.size() >= opt.max_impacts) {
       result.stop_reason = StopReason::max_impacts;
       break;

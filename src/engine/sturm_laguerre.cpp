@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/threads.hpp"
+#include "restitution/errors.hpp"
 
 namespace restitution::engine {
 namespace {
@@ -187,11 +188,13 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
   const double* b = f.b.data();
   const std::size_t groups = (which.size() + L - 1) / L;
   std::atomic<std::size_t> done{0};
+  std::atomic<bool> cancelled{false};
 #pragma omp parallel num_threads(loop_threads())
   {
     std::vector<double> stored((m + 1) * L);  // q at every position, per lane
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t group = 0; group < groups; ++group) {
+      if (cancelled.load(std::memory_order_relaxed)) continue;
       alignas(64) double x[L], p[L], norm[L], best[L], twist[L], far[L], near[L], rho[L], power[L];
       for (std::size_t l = 0; l < L; ++l)
         x[l] = lambda[which[std::min(group * L + l, which.size() - 1)]];
@@ -280,10 +283,12 @@ void twisted_components(const PivotRecurrence& f, double pivmin, const std::vect
             std::ldexp(1.0 / (rho_r[l] * std::sqrt(total)), -static_cast<int>(power_r[l]));
       }
       const std::size_t finished = done.fetch_add(L, std::memory_order_relaxed) + L;
-      if (progress && omp_get_thread_num() == 0)
-        progress("tiny g_j", std::min(finished, which.size()), which.size());
+      if (progress && omp_get_thread_num() == 0 &&
+          !progress("tiny g_j", std::min(finished, which.size()), which.size()))
+        cancelled.store(true, std::memory_order_relaxed);
     }
   }
+  if (cancelled.load()) throw Interrupted("spectrum");
 }
 
 }  // namespace
@@ -317,9 +322,11 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
   std::vector<Status> status(n, kDouble);
   std::atomic<std::size_t> found{0};
   std::atomic<bool> stuck{false};
+  std::atomic<bool> cancelled{false};
 
 #pragma omp parallel for schedule(dynamic, 1) num_threads(loop_threads())
   for (std::size_t group = 0; group < groups; ++group) {
+    if (cancelled.load(std::memory_order_relaxed)) continue;
     Lane lanes[kLanes];
     alignas(64) double x[kLanes];
     Evaluation e;
@@ -340,8 +347,10 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
       }
       if (!any) break;
       sweep(f, pivmin, x, e);
-      if (progress && omp_get_thread_num() == 0)
-        progress("eigenvalues", found.load(std::memory_order_relaxed), wanted);
+      if (progress && omp_get_thread_num() == 0 &&
+          !progress("eigenvalues", found.load(std::memory_order_relaxed), wanted))
+        cancelled.store(true, std::memory_order_relaxed);
+      if (cancelled.load(std::memory_order_relaxed)) break;
       for (std::size_t l = 0; l < kLanes; ++l) {
         Lane& lane = lanes[l];
         if (!lane.active()) continue;
@@ -417,6 +426,7 @@ TridiagonalRoots tridiagonal_roots(const PivotRecurrence& f, std::size_t first,
       }
     }
   }
+  if (cancelled.load()) throw Interrupted("spectrum");
   if (stuck.load()) {
     throw std::runtime_error("spectrum: an eigenvalue search did not converge in " +
                              std::to_string(kMaxEvaluations) + " sweeps");

@@ -38,8 +38,9 @@ struct TridiagonalRoots {
 
 // Eigenvalues lambda_first .. lambda_{n-1} (0-based ascending order) and |e_j[r]|.
 // Deterministic: the result does not depend on the number of OpenMP threads.
-// `progress` (may be empty) is called from one thread with (phase, done, total).
-using RootsProgress = std::function<void(const char*, std::size_t, std::size_t)>;
+// `progress` (may be empty) is called from one thread with (phase, done, total); when it returns
+// false the loops stop and Interrupted (errors.hpp) is thrown.
+using RootsProgress = std::function<bool(const char*, std::size_t, std::size_t)>;
 TridiagonalRoots tridiagonal_roots(const PivotRecurrence& form, std::size_t first,
                                    const RootsProgress& progress = {});
 

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <numeric>
+#include <utility>
 
+#include "restitution/errors.hpp"
 #include "restitution/stats.hpp"
 
 namespace restitution::reproduction {
@@ -43,8 +45,31 @@ std::string g6(double x) {
   return fmt::format("{:.6g}", x);
 }
 
+namespace {
+std::vector<std::string> unfinished;  // (reproduce runs its stages on one thread)
+Observer* observer = nullptr;
+}  // namespace
+
+Observer* run_observer() {
+  return observer;
+}
+void set_run_observer(Observer* o) {
+  observer = o;
+}
+
+void require_final(StopReason reason, const std::string& what) {
+  if (reason == StopReason::interrupted) throw Interrupted("reproduce");
+  if (!is_final(reason)) unfinished.push_back(what + ": " + to_string(reason));
+}
+
+std::vector<std::string> take_not_final() {
+  return std::exchange(unfinished, {});
+}
+
 HardWallResult hard(const Chain& chain) {
-  return hard_wall(chain, spectrum(chain));
+  HardWallResult r = hard_wall(chain, spectrum(chain), {}, run_observer());
+  require_final(r.stop_reason, "hard wall, " + chain.name);
+  return r;
 }
 
 std::vector<double> intervals(const HardWallResult& r) {  // dt_p = t_{p+1} - t_p, p = 1..f-1

@@ -48,7 +48,16 @@ std::string g6(double x);  // 6 significant digits
 std::vector<double> log_space(double from, double to, std::size_t count);
 std::vector<std::size_t> log_sizes(std::size_t from, std::size_t to, std::size_t count);
 
-HardWallResult hard(const Chain& chain);                 // the default run
+// The observer every run is shown (ReproduceSettings::observer; may be null).
+Observer* run_observer();
+void set_run_observer(Observer* observer);
+// Notes a run that did not reach a final result (reproduce.hpp, Reproduction::not_final);
+// throws Interrupted for one that was stopped on request.
+void require_final(StopReason reason, const std::string& what);
+// The runs noted so far (reproduce() moves them into its result).
+std::vector<std::string> take_not_final();
+
+HardWallResult hard(const Chain& chain);  // the default run, its result required final
 std::vector<double> intervals(const HardWallResult& r);  // dt_p = t_{p+1} - t_p, p = 1..f-1
 std::vector<std::size_t> all_modes(const Chain& c);      // 0-based, c.m. mode first
 // E_j^(p), p = 0..f, of recorded mode column j.

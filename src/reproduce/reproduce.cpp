@@ -12,6 +12,7 @@ Reproduction reproduce(const ReproduceSettings& settings, const ReproduceCheckpo
   Reproduction out;
   reproduction::Context ctx{settings, out, reproduction::Claims(out.claims)};
   using namespace reproduction;
+  set_run_observer(settings.observer);
   const std::vector<std::pair<std::string, void (*)(Context&)>> stages = {
       {"homogeneous chains (Fig. 1, Eq. 16)", section3_homogeneous},
       {"n = 9 chain (Figs. 2-4)", section3_nine},
@@ -28,6 +29,7 @@ Reproduction reproduce(const ReproduceSettings& settings, const ReproduceCheckpo
     if (checkpoint) checkpoint(out, i + 1, total);
   }
   if (settings.progress) settings.progress("done", total, total);
+  out.not_final = reproduction::take_not_final();
   return out;
 }
 

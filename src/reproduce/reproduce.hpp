@@ -10,10 +10,16 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "restitution/observer.hpp"
 
 namespace restitution {
 
 struct ReproduceSettings {
+  // Shown every run (may be null): its keep_going() stops a run, and reproduce() then throws
+  // Interrupted (errors.hpp) after the stages it finished were handed to the checkpoint.
+  Observer* observer = nullptr;
   bool quick = false;  // smaller sweeps and largest n (the test suite's run)
   // Called before each stage: its name, stages done, stages in all.
   std::function<void(const std::string&, int, int)> progress;
@@ -25,6 +31,9 @@ using ReproduceCheckpoint = std::function<void(const Reproduction&, int done, in
 
 struct Reproduction {
   nlohmann::json claims = nlohmann::json::array();
+  // Runs whose result was not final (stopped before the end was proved): their claims rest on
+  // unfinished numbers, so the command does not report success.
+  std::vector<std::string> not_final;
   std::map<std::string, nlohmann::json> figures;  // "fig01" .. "fig11", "soft_wall_crossover"
 };
 

@@ -22,7 +22,8 @@ void section2_md(Context& ctx) {
     MdOptions o;
     o.integrator = Integrator::euler_cromer;
     o.energy_every = 1;
-    const MdResult r = md(ch, o);
+    const MdResult r = md(ch, o, run_observer());
+    require_final(r.stop_reason, "md, " + ch.name);
     drifts[ch.name] = r.energy_drift;
     worst = std::max(worst, r.energy_drift);
   }

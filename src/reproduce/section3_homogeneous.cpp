@@ -151,8 +151,9 @@ void section3_nine(Context& ctx) {
   const Chain c = homogeneous(9, 8.0);
   ModeEnergyRecorder energies(all_modes(c));
   TrajectoryRecorder trajectory(c, 0.01, 0.25);
-  ObserverList rec{&energies, &trajectory};
+  ObserverList rec{&energies, &trajectory, run_observer()};
   const HardWallResult r = hard_wall(c, spectrum(c), {}, &rec);
+  require_final(r.stop_reason, "hard wall, " + c.name);
   const std::string cmd = "build/restitution hard --n 9 --k 8 --record modes,impacts,trajectory";
   const double unit = std::sqrt(1.0 / 8.0);
 
@@ -199,7 +200,9 @@ void section3_nine(Context& ctx) {
 void section3_fig5(Context& ctx) {
   const Chain c = homogeneous(1001, 1000.0);
   FinalModeRecorder final_modes;
-  const HardWallResult r = hard_wall(c, spectrum(c), {}, &final_modes);
+  ObserverList rec{&final_modes, run_observer()};
+  const HardWallResult r = hard_wall(c, spectrum(c), {}, &rec);
+  require_final(r.stop_reason, "hard wall, " + c.name);
   const auto& E = final_modes.energies();
   const auto& w = final_modes.omega();
   const double n = 1001, root_k = std::sqrt(1000.0);

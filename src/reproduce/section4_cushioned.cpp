@@ -77,8 +77,9 @@ void section4_cushion33(Context& ctx) {
   ModeEnergyRecorder energies(all_modes(c));
   FinalModeRecorder final_modes;
   TrajectoryRecorder trajectory(c, 0.02, 0.25);
-  ObserverList rec{&energies, &final_modes, &trajectory};
+  ObserverList rec{&energies, &final_modes, &trajectory, run_observer()};
   const HardWallResult r = hard_wall(c, spectrum(c), {}, &rec);
+  require_final(r.stop_reason, "hard wall, " + c.name);
   const std::string cmd =
       "build/restitution hard --preset cushioned --n 33 --ratio 0.2 --record impacts,modes";
   const double k_w = c.springs.front();

@@ -28,7 +28,9 @@ double window_average(double zeta, int samples, F&& value) {
 double one_sided_inelasticity(const Chain& c, const Spectrum& free, double zeta) {
   SoftWallOptions o;
   o.zeta = zeta;
-  return soft_wall(c, free, o).inelasticity;
+  const SoftWallResult r = soft_wall(c, free, o, run_observer());
+  require_final(r.stop_reason, "one-sided soft wall, " + c.name);
+  return r.inelasticity;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ import os
 import re
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -170,3 +171,54 @@ def test_result_attributes_have_units_in_their_docs():
     assert rs.HardWallResult.contact_time.__doc__.endswith("(t0)")
     assert rs.HardWallResult.impulse.__doc__.endswith("(m a/t0)")
     assert "Eq. 1" in rs.HardWallResult.eta.__doc__
+
+
+def run_script(code, **popen):
+    env = {**os.environ, "PYTHONPATH": str(BUILD / "python")}
+    return subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, **popen)
+
+
+@pytest.mark.parametrize("call", ["rs.hard_wall(rs.homogeneous(40000))",
+                                  "rs.spectrum(rs.random_chain(40000, 1))"])
+def test_ctrl_c_raises_keyboard_interrupt_within_half_a_second(call):
+    import signal
+    p = run_script(
+        "import restitution as rs, sys\n"
+        "print('ready', flush=True)\n"
+        f"try:\n    {call}\n    print('finished')\nexcept KeyboardInterrupt:\n"
+        "    print('KeyboardInterrupt')\n",
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(1.0)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert out.strip() == "KeyboardInterrupt", (out, err)
+    assert time.monotonic() - sent < 0.5
+
+
+def test_fork_child_after_a_threaded_run_does_not_hang():
+    # The parent's threaded run (n >= 12288: the passes fork) and then a fork child's.
+    p = run_script(
+        "import multiprocessing as mp, restitution as rs\n"
+        "def child(n):\n    return rs.hard_wall(rs.homogeneous(n), threads=2).eta\n"
+        "if __name__ == '__main__':\n"
+        "    parent = rs.hard_wall(rs.homogeneous(13000), threads=2).eta\n"
+        "    with mp.get_context('fork').Pool(1) as pool:\n"
+        "        print(pool.apply_async(child, (13000,)).get(timeout=120) == parent)\n")
+    out, err = p.communicate(timeout=200)
+    assert out.strip() == "True", (out, err)
+
+
+def test_not_final_is_a_warning():
+    with pytest.warns(rs.NotFinalWarning, match="max_impacts"):
+        r = rs.hard_wall(rs.homogeneous(50), max_impacts=3)
+    assert r.stop_reason == "max_impacts" and r.collisions == 3
+
+
+def test_threads_keyword_gives_the_same_bits():
+    c = rs.homogeneous(13000)
+    assert rs.hard_wall(c, threads=1).eta == rs.hard_wall(c, threads=2).eta
+    with pytest.raises(ValueError, match="threads"):
+        rs.hard_wall(c, threads=-1)
