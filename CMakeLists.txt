@@ -60,6 +60,7 @@ add_library(restitution_core
   src/engine/modal_state.cpp
   src/engine/modes_engine.cpp
   src/engine/wall_modes.cpp
+  src/engine/scaling.cpp
 )
 add_library(restitution::core ALIAS restitution_core)
 set_target_properties(restitution_core PROPERTIES EXPORT_NAME core OUTPUT_NAME restitution
@@ -101,8 +102,9 @@ target_include_directories(restitution_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(restitution_reproduce PUBLIC restitution::core fmt::fmt)
 
 # ---- the command-line tool: build/restitution ----
-add_executable(restitution
-  src/cli/main.cpp
+# The CLI as a library (the executable's main, and the option-parsing fuzzer, link it).
+add_library(restitution_cli STATIC
+  src/cli/app.cpp
   src/cli/chain_options.cpp
   src/cli/output.cpp
   src/cli/progress.cpp
@@ -113,10 +115,13 @@ add_executable(restitution
   src/cli/reproduce_command.cpp
   src/cli/schema_command.cpp
 )
-target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS})
-target_include_directories(restitution PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
-target_link_libraries(restitution PRIVATE restitution::core restitution_reproduce CLI11::CLI11
+target_compile_options(restitution_cli PRIVATE ${RESTITUTION_WARNINGS})
+target_include_directories(restitution_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
+target_link_libraries(restitution_cli PUBLIC restitution::core restitution_reproduce CLI11::CLI11
                       fmt::fmt)
+add_executable(restitution src/cli/main.cpp)
+target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS})
+target_link_libraries(restitution PRIVATE restitution_cli)
 set_target_properties(restitution PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # ---- the Python module `restitution` (pybind11), in build/python ----

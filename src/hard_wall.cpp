@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/hard_wall_engines.hpp"
+#include "engine/scaling.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/stats.hpp"
 
@@ -60,9 +61,27 @@ HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
   }
   require_positive(options.velocity, "velocity");
   const HardWallOptions opt = engine::resolved(options, chain);
-  return opt.precision == Precision::extended
-             ? engine::modes_engine<long double>(chain, spectrum, opt, observer)
-             : engine::modes_engine<double>(chain, spectrum, opt, observer);
+  const auto run = [&](const Chain& c, const Spectrum& s, const HardWallOptions& o, Observer* obs) {
+    return o.precision == Precision::extended ? engine::modes_engine<long double>(c, s, o, obs)
+                                              : engine::modes_engine<double>(c, s, o, obs);
+  };
+  const engine::Scaling scale = engine::scaling_for(chain, opt.velocity);
+  if (scale.identity()) return run(chain, spectrum, opt, observer);
+  // Extreme springs, masses or speed: the same run in units where they are ordinary.
+  HardWallOptions o = opt;
+  o.velocity = std::ldexp(opt.velocity, scale.velocity_exp);
+  engine::ScaledObserver scaled_observer(observer, scale, spectrum.omega);
+  HardWallResult r = run(engine::scaled(chain, scale), engine::scaled(spectrum, scale), o,
+                         observer ? &scaled_observer : nullptr);
+  const double t = scale.time(), v = scale.speed();
+  r.contact_time *= t;
+  r.plateau_interval *= t;
+  for (double& x : r.impact_times) x *= t;
+  r.cm_velocity *= v;
+  r.plateau_speed *= v;
+  for (double& x : r.impact_speeds) x *= v;
+  r.impulse *= scale.mass() * v;
+  return r;
 }
 
 }  // namespace restitution

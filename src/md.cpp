@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/md_integration.hpp"
+#include "engine/scaling.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/spectrum.hpp"
 
@@ -107,8 +108,31 @@ template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const 
 }  // namespace engine
 
 MdResult md(const Chain& chain, const MdOptions& options, Observer* observer) {
-  const MdOptions opt = engine::resolved(chain, options);
-  return engine::run_md(chain, engine::HarmonicBond{chain.springs.data()}, opt, observer);
+  validate(chain);
+  require_positive(options.velocity, "velocity");
+  const engine::Scaling scale =
+      engine::scaling_for(chain, options.velocity,
+                          options.wall != WallKind::hard && options.zeta > 0 ? options.zeta : 0.0);
+  if (scale.identity()) {
+    const MdOptions opt = engine::resolved(chain, options);
+    return engine::run_md(chain, engine::HarmonicBond{chain.springs.data()}, opt, observer);
+  }
+  // Extreme units: the same run where they are ordinary (engine/scaling.hpp).
+  const Chain c = engine::scaled(chain, scale);
+  MdOptions o = options;
+  const double t = scale.time();
+  o.velocity = std::ldexp(options.velocity, scale.velocity_exp);
+  o.zeta = std::ldexp(options.zeta, scale.spring_exp);
+  o.dt = options.dt / t;
+  o.duration = options.duration / t;
+  const MdOptions opt = engine::resolved(c, o);
+  engine::ScaledObserver scaled_observer(observer, scale, {});
+  MdResult r = engine::run_md(c, engine::HarmonicBond{c.springs.data()}, opt,
+                              observer ? &scaled_observer : nullptr);
+  for (double* x : {&r.contact_time, &r.end_time, &r.dt, &r.duration}) *x *= t;
+  for (double& x : r.impact_times) x *= t;
+  for (double& x : r.impact_speeds) x *= scale.speed();
+  return r;
 }
 
 }  // namespace restitution

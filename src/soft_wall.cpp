@@ -1,5 +1,6 @@
 #include "restitution/soft_wall.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -8,6 +9,7 @@
 
 #include "engine/first_return.hpp"
 #include "engine/mode_sums.hpp"
+#include "engine/scaling.hpp"
 #include "engine/wall_modes.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
@@ -195,12 +197,39 @@ class PiecewiseView final : public State {
 
 }  // namespace
 
+void check_wall_stiffness(const Chain& chain, double zeta) {
+  const auto [lo, hi] = std::minmax_element(chain.springs.begin(), chain.springs.end());
+  const double low = 1e-12 * *lo, high = 1e12 * *hi;
+  if (!(zeta >= low && zeta <= high)) {
+    throw InputError("zeta", "must lie in [1e-12 k_min, 1e12 k_max] = [" + format_number(low) +
+                                 ", " + format_number(high) + "] for this chain, got " +
+                                 format_number(zeta));
+  }
+}
+
 SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
                          Observer* observer) {
   validate(chain);
   if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
   require_positive(options.zeta, "zeta");
   require_positive(options.velocity, "velocity");
+  check_wall_stiffness(chain, options.zeta);
+  const Scaling scale = scaling_for(chain, options.velocity, options.zeta);
+  if (!scale.identity()) {  // extreme units: the same run where they are ordinary
+    SoftWallOptions o = options;
+    o.zeta = std::ldexp(options.zeta, scale.spring_exp);
+    o.velocity = std::ldexp(options.velocity, scale.velocity_exp);
+    ScaledObserver scaled_observer(observer, scale, free.omega);
+    SoftWallResult r = soft_wall(scaled(chain, scale), scaled(free, scale), o,
+                                 observer ? &scaled_observer : nullptr);
+    const double t = scale.time(), v = scale.speed();
+    r.contact_time *= t;
+    for (auto* times : {&r.impact_times, &r.contact_ends})
+      for (double& x : *times) x *= t;
+    r.cm_velocity *= v;
+    for (double& x : r.impact_speeds) x *= v;
+    return r;
+  }
   const std::size_t max_impacts =
       options.max_impacts ? options.max_impacts : default_max_impacts(chain);
   const std::size_t max_passes = options.max_passes ? options.max_passes : 1000000;
@@ -262,6 +291,14 @@ SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWal
 WellResult harmonic_well(const Chain& chain, const Spectrum& free, double zeta) {
   validate(chain);
   require_positive(zeta, "zeta");
+  check_wall_stiffness(chain, zeta);
+  if (const Scaling scale = scaling_for(chain, 1.0, zeta); !scale.identity()) {
+    WellResult r = harmonic_well(scaled(chain, scale), scaled(free, scale),
+                                 std::ldexp(zeta, scale.spring_exp));
+    r.half_period *= scale.time();
+    r.lowest_frequency *= scale.frequency();
+    return r;
+  }
   const WallModes walls(free, zeta / chain.masses[0]);
   const Spectrum& s = walls.spectrum();
   WellResult r;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "engine/accurate_trig.hpp"
+#include "engine/scaling.hpp"
 #include "engine/sturm_laguerre.hpp"
 #include "engine/threads.hpp"
 #include "restitution/errors.hpp"
@@ -183,7 +184,7 @@ Spectrum wall_spectrum_lapack(const std::vector<double>& diagonal, const std::ve
 
 }  // namespace
 
-Spectrum closed_form_spectrum(const Chain& chain) {
+static Spectrum closed_form_raw(const Chain& chain) {
   validate(chain);
   if (!chain.homogeneous()) {
     throw InputError(
@@ -231,7 +232,7 @@ Spectrum closed_form_spectrum(const Chain& chain) {
   return s;
 }
 
-Spectrum lapack_spectrum(const Chain& chain) {
+static Spectrum lapack_raw(const Chain& chain) {
   validate(chain);
   const std::size_t n = chain.size();
   const Bidiagonal b = bidiagonal_factor(chain);
@@ -247,7 +248,7 @@ Spectrum lapack_spectrum(const Chain& chain) {
   return s;
 }
 
-Spectrum general_spectrum(const Chain& chain, const SpectrumProgress& progress) {
+static Spectrum general_raw(const Chain& chain, const SpectrumProgress& progress) {
   validate(chain);
   const std::size_t n = chain.size();
   const Bidiagonal b = bidiagonal_factor(chain);
@@ -271,8 +272,8 @@ Spectrum general_spectrum(const Chain& chain, const SpectrumProgress& progress) 
 
 // D' = L'^T L', L' lower bidiagonal: row 0 the wall spring, row i spring i-1: diagonal
 // d_0 = sqrt(zeta / m_1), d_i = sqrt(k_{i-1} / m_i); subdiagonal e_i = sqrt(k_{i-1} / m_{i-1}).
-Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver,
-                       const SpectrumProgress& progress) {
+static Spectrum wall_raw(const Chain& chain, double zeta, SpectrumSolver solver,
+                         const SpectrumProgress& progress) {
   validate(chain);
   require_positive(zeta, "zeta");
   if (solver == SpectrumSolver::closed_form)
@@ -315,7 +316,7 @@ Spectrum spectrum(const Chain& chain, SpectrumSolver solver, const SpectrumProgr
   return chain.homogeneous() ? closed_form_spectrum(chain) : general_spectrum(chain, progress);
 }
 
-NormalModes normal_modes(const Chain& chain) {
+static NormalModes normal_modes_raw(const Chain& chain) {
   validate(chain);
   const std::size_t n = chain.size();
   if (n > max_normal_modes_size) {
@@ -348,7 +349,7 @@ NormalModes normal_modes(const Chain& chain) {
   return modes;
 }
 
-double highest_frequency(const Chain& chain, double zeta) {
+static double highest_frequency_raw(const Chain& chain, double zeta) {
   validate(chain);
   const std::size_t n = chain.size();
   std::vector<double> diag(n), off(n - 1);
@@ -368,6 +369,80 @@ double highest_frequency(const Chain& chain, double zeta) {
     throw std::runtime_error("highest_frequency: LAPACK dstebz failed, info = " +
                              std::to_string(info));
   return std::sqrt(w[0]);
+}
+
+// ---- in the caller's units: extreme springs or masses are scaled by powers of two first
+// (engine/scaling.hpp), the frequencies scaled back exactly ----
+
+namespace {
+
+// omega in the caller's units: the scaled run's times the exact factor, which must stay finite.
+void unscale_frequencies(std::vector<double>& omega, const engine::Scaling& s) {
+  const double f = s.frequency();
+  for (double& w : omega) {
+    w *= f;
+    if (!std::isfinite(w)) {
+      throw InputError("springs", "give frequencies beyond the range of double precision");
+    }
+  }
+}
+
+}  // namespace
+
+Spectrum closed_form_spectrum(const Chain& chain) {
+  validate(chain);
+  const engine::Scaling s = engine::scaling_for(chain, 1.0);
+  if (s.identity()) return closed_form_raw(chain);
+  Spectrum out = closed_form_raw(engine::scaled(chain, s));
+  unscale_frequencies(out.omega, s);
+  return out;
+}
+
+Spectrum lapack_spectrum(const Chain& chain) {
+  validate(chain);
+  const engine::Scaling s = engine::scaling_for(chain, 1.0);
+  if (s.identity()) return lapack_raw(chain);
+  Spectrum out = lapack_raw(engine::scaled(chain, s));
+  unscale_frequencies(out.omega, s);
+  return out;
+}
+
+Spectrum general_spectrum(const Chain& chain, const SpectrumProgress& progress) {
+  validate(chain);
+  const engine::Scaling s = engine::scaling_for(chain, 1.0);
+  if (s.identity()) return general_raw(chain, progress);
+  Spectrum out = general_raw(engine::scaled(chain, s), progress);
+  unscale_frequencies(out.omega, s);
+  return out;
+}
+
+Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver,
+                       const SpectrumProgress& progress) {
+  validate(chain);
+  require_positive(zeta, "zeta");
+  const engine::Scaling s = engine::scaling_for(chain, 1.0, zeta);
+  if (s.identity()) return wall_raw(chain, zeta, solver, progress);
+  Spectrum out =
+      wall_raw(engine::scaled(chain, s), std::ldexp(zeta, s.spring_exp), solver, progress);
+  unscale_frequencies(out.omega, s);
+  return out;
+}
+
+NormalModes normal_modes(const Chain& chain) {
+  validate(chain);
+  const engine::Scaling s = engine::scaling_for(chain, 1.0);
+  if (s.identity()) return normal_modes_raw(chain);
+  NormalModes out = normal_modes_raw(engine::scaled(chain, s));
+  unscale_frequencies(out.omega, s);
+  return out;
+}
+
+double highest_frequency(const Chain& chain, double zeta) {
+  validate(chain);
+  const engine::Scaling s = engine::scaling_for(chain, 1.0, zeta);
+  if (s.identity()) return highest_frequency_raw(chain, zeta);
+  return highest_frequency_raw(engine::scaled(chain, s), std::ldexp(zeta, s.spring_exp)) *
+         s.frequency();
 }
 
 }  // namespace restitution

@@ -47,6 +47,12 @@ struct SoftWallResult {
   std::vector<double> impact_speeds;  // -xdot_1 at each contact start (a/t0)
 };
 
+// The usable wall stiffness: zeta in [1e-12 k_min, 1e12 k_max]. Beyond it the modes of K' cannot
+// be told from the free ones (or from a clamped particle 1) in double precision and the results
+// lose their meaning (the well's eta turned NaN below 1e-14 k and drifted at 1e30 k; the
+// one-sided wall stopped at its search horizon). Throws InputError("zeta") outside.
+void check_wall_stiffness(const Chain& chain, double zeta);
+
 // The one-sided wall. Observers see on_start, on_impact at each contact start (the state then in
 // contact: no free modes), and on_finish.
 SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,

@@ -1,6 +1,8 @@
 #include "chain_options.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include "restitution/chain_file.hpp"
 #include "restitution/errors.hpp"
@@ -23,13 +25,29 @@ CLI::Validator number_in(double lo, double hi, bool lo_closed, bool hi_closed) {
         } catch (const std::exception&) {
           used = 0;
         }
+        if (text.size() > 40) text = text.substr(0, 40) + "...";  // (the message, not the value)
         const bool ok = used == text.size() && std::isfinite(x) && (lo_closed ? x >= lo : x > lo) &&
                         (hi_closed ? x <= hi : x < hi);
         const std::string want =
             range.front() == 'p' ? "a positive finite number" : "a number in " + range;
-        return ok ? std::string() : "must be " + want + ", got '" + text + "'";
+        const std::string shown = text.size() > 40 ? text.substr(0, 40) + "..." : text;
+        return ok ? std::string() : "must be " + want + ", got '" + shown + "'";
       },
       "", "NUMBER");
+}
+
+CLI::Validator unsigned_integer(std::uint64_t max) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 20 &&
+                            text.find_first_not_of("0123456789") == std::string::npos;
+        errno = 0;
+        const unsigned long long x = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+        if (digits && errno == 0 && x <= max) return std::string();
+        const std::string shown = text.size() > 40 ? text.substr(0, 40) + "..." : text;
+        return "must be a whole number from 0 to " + std::to_string(max) + ", got '" + shown + "'";
+      },
+      "", "INT");
 }
 
 void ChainOptions::add_to(CLI::App& app) {
@@ -40,6 +58,7 @@ void ChainOptions::add_to(CLI::App& app) {
                    ->default_str("homogeneous")
                    ->group(group);
   n_opt = app.add_option("--n", n, help("n") + " (default 100)")
+              ->check(unsigned_integer())
               ->check(CLI::Range(std::size_t{2}, std::size_t{100'000'000}))
               ->group(group);
   k_opt =
@@ -47,7 +66,9 @@ void ChainOptions::add_to(CLI::App& app) {
   ratio_opt = app.add_option("--ratio", ratio, help("ratio") + " (default 0.2)")
                   ->check(number_in(0.0, 1.0, false, true))
                   ->group(group);
-  seed_opt = app.add_option("--seed", seed, help("seed") + " (default 1)")->group(group);
+  seed_opt = app.add_option("--seed", seed, help("seed") + " (default 1)")
+                 ->check(unsigned_integer())
+                 ->group(group);
   spread_opt = app.add_option("--spread", spread, help("spread") + " (default 0.5)")
                    ->check(number_in(0.0, 1.0, true, false))
                    ->group(group);
@@ -72,8 +93,9 @@ void ChainOptions::add_to(CLI::App& app) {
       ->group(group);
 }
 
-Chain ChainOptions::chain() const {
-  if (!chain_file.empty()) return chain_from_file(chain_file);
+void ChainOptions::check() const {
+  spectrum_solver();
+  if (!chain_file.empty()) return;
   auto only_for = [&](CLI::Option* opt, const char* wanted) {
     if (opt->count() > 0 && preset != wanted) {
       throw InputError(opt->get_name(), std::string("applies only to --preset ") + wanted +
@@ -85,6 +107,11 @@ Chain ChainOptions::chain() const {
   only_for(seed_opt, "random");
   only_for(spread_opt, "random");
   only_for(mass_spread_opt, "random");
+}
+
+Chain ChainOptions::chain() const {
+  check();
+  if (!chain_file.empty()) return chain_from_file(chain_file);
   try {
     if (preset == "cushioned") return cushioned(n, ratio);
     if (preset == "random") return random_chain(n, seed, spread, mass_spread);

@@ -12,6 +12,9 @@ namespace restitution::cli {
 
 // A number with lo < x < hi (or <= where closed), finite; one readable line when not.
 CLI::Validator number_in(double lo, double hi, bool lo_closed, bool hi_closed);
+// A whole number 0 <= x <= max, digits only: CLI11 would read "-1" into an unsigned type as
+// 2^64 - 1.
+CLI::Validator unsigned_integer(std::uint64_t max = std::numeric_limits<std::uint64_t>::max());
 inline CLI::Validator positive_finite() {
   return number_in(0.0, std::numeric_limits<double>::infinity(), false, false);
 }
@@ -36,6 +39,7 @@ struct ChainOptions {
   CLI::Option* mass_spread_opt = nullptr;
 
   void add_to(CLI::App& app);
+  void check() const;   // the options' combinations, without building the chain
   Chain chain() const;  // throws InputError naming the flag
   SpectrumSolver spectrum_solver() const;
 };

@@ -10,7 +10,11 @@ class Command {
  public:
   virtual ~Command() = default;
   virtual CLI::App* app() const = 0;
-  virtual int run() = 0;  // 0 ok; 2 bad input (thrown as InputError); 3 not proved over
+  // The options together: every combination and choice the parse alone cannot judge, without
+  // reading files or building chains (throws InputError). run() does it first.
+  virtual void check() const = 0;
+  // 0 ok; 2 bad input (thrown as InputError); 3 not proved over; 130 interrupted.
+  virtual int run() = 0;
 };
 
 std::unique_ptr<Command> make_hard_command(CLI::App& parent);

@@ -97,18 +97,31 @@ class HardCommand : public Command {
     app_->add_option("--engine", engine_, help("engine") + " (default auto)")
         ->check(CLI::IsMember(enum_names<HardWallEngine>()));
     app_->add_option("--max-impacts", max_impacts_, help("max-impacts"))
+        ->check(unsigned_integer())
         ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
   }
 
   CLI::App* app() const override { return app_; }
 
-  int run() override {
-    const bool want_impacts = wants("impacts"), want_modes = wants("modes"),
-               want_traj = wants("trajectory");
+  void check() const override {
+    const bool want_modes = wants("modes"), want_traj = wants("trajectory");
     if (out_opt_->count() > 0 && record_.empty()) throw InputError("--out", "needs --record");
     if (modes_opt_->count() > 0 && !want_modes) throw InputError("--modes", "needs --record modes");
     if (dt_opt_->count() > 0 && !want_traj)
       throw InputError("--record-dt", "needs --record trajectory");
+    from_string<HardWallEngine>(engine_, "--engine");
+    if (from_string<Precision>(precision_, "--precision") == Precision::extended &&
+        (want_modes || want_traj)) {
+      throw InputError("--precision",
+                       "extended runs record impacts only (not modes or trajectory)");
+    }
+    chain_.check();
+  }
+
+  int run() override {
+    check();
+    const bool want_impacts = wants("impacts"), want_modes = wants("modes"),
+               want_traj = wants("trajectory");
     HardWallOptions options;
     options.velocity = velocity_;
     options.max_impacts = max_impacts_;
@@ -116,12 +129,9 @@ class HardCommand : public Command {
     options.engine = from_string<HardWallEngine>(engine_, "--engine");
     // Extended precision checks the digits of the double result on the reference search.
     options.reference = reference_ || options.precision == Precision::extended;
-    if (options.precision == Precision::extended && (want_modes || want_traj)) {
-      throw InputError("--precision",
-                       "extended runs record impacts only (not modes or trajectory)");
-    }
 
     const Chain chain = chain_.chain();
+    announce_large_run(chain.size(), options.precision == Precision::extended);
     if (chain_.spectrum_solver() == SpectrumSolver::closed_form && !chain.homogeneous()) {
       throw InputError("--solver",
                        "closed-form needs a homogeneous chain (equal masses and springs)");

@@ -67,26 +67,34 @@ class MdCommand : public Command {
 
   CLI::App* app() const override { return app_; }
 
-  int run() override {
-    const bool want_impacts = wants("impacts"), want_traj = wants("trajectory");
+  void check() const override {
     if (out_opt_->count() > 0 && record_.empty()) throw InputError("--out", "needs --record");
-    if (record_dt_opt_->count() > 0 && !want_traj)
+    if (record_dt_opt_->count() > 0 && !wants("trajectory"))
       throw InputError("--record-dt", "needs --record trajectory");
+    from_string<Integrator>(integrator_, "--integrator");
+    const WallKind wall = from_string<WallKind>(wall_, "--wall");
+    const ImpactRule impact = from_string<ImpactRule>(impact_, "--impact");
+    if (wall == WallKind::hard && zeta_opt_->count() > 0) {
+      throw InputError("--zeta", "applies only to --wall soft or well");
+    }
+    if (wall != WallKind::hard && zeta_opt_->count() == 0) {
+      throw InputError("--zeta", "--wall " + wall_ + " needs a stiffness --zeta");
+    }
+    if (wall == WallKind::well && impact != ImpactRule::automatic) {
+      throw InputError("--impact",
+                       "applies only to --wall hard or soft (the well has no crossing)");
+    }
+    chain_.check();
+  }
+
+  int run() override {
+    check();
+    const bool want_impacts = wants("impacts"), want_traj = wants("trajectory");
     const Chain chain = chain_.chain();
     MdOptions options;
     options.integrator = from_string<Integrator>(integrator_, "--integrator");
     options.wall = from_string<WallKind>(wall_, "--wall");
     options.impact = from_string<ImpactRule>(impact_, "--impact");
-    if (options.wall == WallKind::hard && zeta_opt_->count() > 0) {
-      throw InputError("--zeta", "applies only to --wall soft or well");
-    }
-    if (options.wall != WallKind::hard && zeta_opt_->count() == 0) {
-      throw InputError("--zeta", "--wall " + wall_ + " needs a stiffness --zeta");
-    }
-    if (options.wall == WallKind::well && options.impact != ImpactRule::automatic) {
-      throw InputError("--impact",
-                       "applies only to --wall hard or soft (the well has no crossing)");
-    }
     options.zeta = options.wall == WallKind::hard ? 0.0 : zeta_;
     options.velocity = velocity_;
     options.dt = dt_;

@@ -44,6 +44,48 @@ double peak_memory_mb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+namespace {
+
+// MemAvailable of /proc/meminfo (bytes); 0 if unknown.
+double available_memory() {
+  std::FILE* f = std::fopen("/proc/meminfo", "r");
+  if (f == nullptr) return 0;
+  char line[256];
+  long long kib = 0;
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    if (std::sscanf(line, "MemAvailable: %lld kB", &kib) == 1) break;
+  }
+  std::fclose(f);
+  return static_cast<double>(kib) * 1024.0;
+}
+
+std::string duration_text(double seconds) {
+  if (seconds < 3600) return fmt::format("{:.0f} min", seconds / 60);
+  if (seconds < 86400 * 2) return fmt::format("{:.1f} h", seconds / 3600);
+  return fmt::format("{:.0f} days", seconds / 86400);
+}
+
+}  // namespace
+
+void announce_large_run(std::size_t n, bool extended) {
+  const double dn = static_cast<double>(n);
+  const double bytes = (extended ? 240.0 : 120.0) * dn;
+  const double available = available_memory();
+  if (available > 0 && bytes > available) {
+    throw InputError("--n", fmt::format("n = {} needs ~{:.1f} GB of memory, {:.1f} GB available", n,
+                                        bytes * 1e-9, available * 1e-9));
+  }
+  const double steps = 0.87 * dn * dn * (extended ? 40.0 : 1.0);
+  const double fastest = 2e-9 * steps, slowest = 10e-9 * steps;
+  if (fastest > 60) {
+    std::fprintf(stderr,
+                 "note: n = %zu: ~%.2g impact-mode steps, about %s to %s, ~%.1f GB of memory "
+                 "(O(n^2) time, O(n) memory)\n",
+                 n, steps, duration_text(fastest).c_str(), duration_text(slowest).c_str(),
+                 bytes * 1e-9);
+  }
+}
+
 nlohmann::json metadata(const Chain& chain, double velocity) {
   return {{"chain", chain.name},
           {"velocity", velocity},

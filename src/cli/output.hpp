@@ -31,6 +31,13 @@ nlohmann::json metadata(const Chain& chain, double velocity);
 // ("<what> stopped (<reason>) before ...; eta is not final") and 3 (130 when interrupted).
 int exit_code(StopReason reason, const char* what = "the run");
 
+// Before a hard-wall run of n particles: refuses (InputError naming --n) when its memory
+// estimate exceeds what the machine has available, and says on stderr how long and how much it
+// will take when that is more than a minute: the normal-mode engine takes ~0.87 n^2 impact-mode
+// steps of 2-10 ns each (docs/performance.md), ~120 bytes per mode (twice that in extended
+// precision).
+void announce_large_run(std::size_t n, bool extended);
+
 // Seconds since construction.
 class Stopwatch {
  public:

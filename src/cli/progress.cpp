@@ -1,5 +1,6 @@
 #include "progress.hpp"
 
+#include <fmt/core.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,15 +8,15 @@
 #include <csignal>
 #include <cstdio>
 
-#include <fmt/core.h>
-
 namespace restitution::cli {
 namespace {
 
 std::atomic<int> received{0};
 static_assert(std::atomic<int>::is_always_lock_free);
 
-extern "C" void on_signal(int signal) { received.store(signal, std::memory_order_relaxed); }
+extern "C" void on_signal(int signal) {
+  received.store(signal, std::memory_order_relaxed);
+}
 
 }  // namespace
 
@@ -28,8 +29,12 @@ void install_signal_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-bool interrupted() { return received.load(std::memory_order_relaxed) != 0; }
-int interrupt_signal() { return received.load(std::memory_order_relaxed); }
+bool interrupted() {
+  return received.load(std::memory_order_relaxed) != 0;
+}
+int interrupt_signal() {
+  return received.load(std::memory_order_relaxed);
+}
 
 ProgressLine::ProgressLine(std::string what)
     : what_(std::move(what)),
@@ -65,8 +70,8 @@ void ProgressLine::update(double fraction, const std::string& detail) {
   rate_fraction_ = fraction;
   std::string left = "time left unknown";
   if (rate_ > 0 && fraction < 1) left = fmt::format("~{:.0f} s left", (1 - fraction) / rate_);
-  std::fprintf(stderr, "\r\033[K%s: %s, %.0f%%, %.0f s elapsed, %s", what_.c_str(),
-               detail.c_str(), 100 * fraction, elapsed, left.c_str());
+  std::fprintf(stderr, "\r\033[K%s: %s, %.0f%%, %.0f s elapsed, %s", what_.c_str(), detail.c_str(),
+               100 * fraction, elapsed, left.c_str());
   std::fflush(stderr);
   shown_ = true;
 }

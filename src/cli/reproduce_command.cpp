@@ -68,6 +68,8 @@ class ReproduceCommand : public Command {
 
   CLI::App* app() const override { return app_; }
 
+  void check() const override {}
+
   int run() override {
     const fs::path dir = record_directory(out_);
     record_directory((dir / "data").string());

@@ -42,6 +42,7 @@ class SchemaCommand : public Command {
         ->check(CLI::IsMember({"hard", "soft", "well", "md", "perturbative"}));
   }
   CLI::App* app() const override { return app_; }
+  void check() const override {}
   int run() override {
     const std::map<std::string, std::string (*)()> tables = {
         {"hard", table<HardWallResult>},

@@ -75,6 +75,7 @@ class SoftCommand : public Command {
     app_->add_option("--velocity", velocity_, help("velocity") + " (default 1)")
         ->check(positive_finite());
     app_->add_option("--max-impacts", max_impacts_, help("max-impacts"))
+        ->check(unsigned_integer())
         ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
     app_->add_flag("--json", json_, "Print one JSON object on stdout instead of the summary");
     scan_opt_ =
@@ -86,7 +87,7 @@ class SoftCommand : public Command {
 
   CLI::App* app() const override { return app_; }
 
-  int run() override {
+  void check() const override {
     const bool scanning = scan_opt_->count() > 0;
     if (scanning && zeta_opt_->count() > 0)
       throw InputError("--zeta", "conflicts with --zeta-scan");
@@ -95,6 +96,14 @@ class SoftCommand : public Command {
     if (out_opt_->count() > 0 && !scanning) throw InputError("--out", "needs --zeta-scan");
     if (scanning && json_)
       throw InputError("--json", "conflicts with --zeta-scan (which writes CSV)");
+    if (scanning) parse_scan(scan_);
+    from_string<SoftModel>(model_, "--model");
+    chain_.check();
+  }
+
+  int run() override {
+    check();
+    const bool scanning = scan_opt_->count() > 0;
     const Chain chain = chain_.chain();
     const Spectrum free = [&] {
       SpectrumProgressLine line;
@@ -163,6 +172,13 @@ class SoftCommand : public Command {
       const std::filesystem::path path = record_directory(out_) / "zeta_scan.csv";
       file.open(path);
       if (!file) throw InputError("--out", "cannot write " + path.string());
+    }
+    for (const double zeta : {scan.from, scan.to}) {  // refused before any row is written
+      try {
+        check_wall_stiffness(chain, zeta);
+      } catch (const InputError& e) {
+        throw InputError("--zeta-scan", e.message());
+      }
     }
     std::ostream& out = file.is_open() ? static_cast<std::ostream&>(file) : std::cout;
     out << "zeta[m/t0^2],eta_one_sided,inelasticity_one_sided,collisions,contact_time[t0],eta_well,"

@@ -41,13 +41,18 @@ class SpectrumCommand : public Command {
 
   CLI::App* app() const override { return app_; }
 
-  int run() override {
+  void check() const override {
     if (!json_ && out_opt_->count() == 0)
       throw InputError("--out", "give --out FILE.csv or --json");
-    const Chain chain = chain_.chain();
     if (zeta_opt_->count() > 0 && chain_.solver == "closed-form") {
       throw InputError("--solver", "the wall spectrum has no closed form; use general or lapack");
     }
+    chain_.check();
+  }
+
+  int run() override {
+    check();
+    const Chain chain = chain_.chain();
     if (chain_.spectrum_solver() == SpectrumSolver::closed_form && !chain.homogeneous()) {
       throw InputError("--solver",
                        "closed-form needs a homogeneous chain (equal masses and springs)");

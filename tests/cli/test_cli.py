@@ -108,7 +108,7 @@ def test_bad_flags_give_one_line_and_exit_2(args, field):
 
 
 BAD_FILES = [
-    ('{"springs": [1, 1', "chain.json: malformed JSON: parse error at line 1"),
+    ('{"springs": [1, 1', "chain.json: malformed JSON at line 1, column"),
     ('{"springs": [1, -1]}', "springs[1]"),
     ('{"springs": [1, 1], "masses": [1, 1]}', "masses"),
     ('{"springs": [1, 1], "masses": [1, 0, 1]}', "masses[1]"),
