@@ -55,12 +55,14 @@ add_library(restitution_core
   src/io.cpp
   src/stats.cpp
   src/threads.cpp
+  src/checkpoint.cpp
   src/engine/sturm_laguerre.cpp
   src/engine/mode_sums_simd.cpp
   src/engine/modal_state.cpp
   src/engine/modes_engine.cpp
   src/engine/wall_modes.cpp
   src/engine/scaling.cpp
+  src/engine/checkpoint_io.cpp
 )
 add_library(restitution::core ALIAS restitution_core)
 set_target_properties(restitution_core PROPERTIES EXPORT_NAME core OUTPUT_NAME restitution

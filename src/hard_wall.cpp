@@ -51,28 +51,27 @@ std::size_t default_max_impacts(const Chain& chain) {
   return cap < 1e18 ? static_cast<std::size_t>(cap) : static_cast<std::size_t>(1e18);
 }
 
-HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
-                         const HardWallOptions& options, Observer* observer) {
-  validate(chain);
-  if (spectrum.size() != chain.size() || spectrum.g.size() != chain.size()) {
-    throw InputError("spectrum", "has " + std::to_string(spectrum.size()) +
-                                     " modes for a chain of " + std::to_string(chain.size()) +
-                                     " particles");
-  }
-  require_positive(options.velocity, "velocity");
-  const HardWallOptions opt = engine::resolved(options, chain);
-  const auto run = [&](const Chain& c, const Spectrum& s, const HardWallOptions& o, Observer* obs) {
-    return o.precision == Precision::extended ? engine::modes_engine<long double>(c, s, o, obs)
-                                              : engine::modes_engine<double>(c, s, o, obs);
+namespace {
+
+// The run the header describes, fresh or resumed: in the engine's units (scaled when the inputs
+// are extreme), the result converted back.
+HardWallResult run(const engine::CheckpointHeader& h, Observer* observer,
+                   engine::CheckpointReader* resume) {
+  const HardWallOptions& opt = h.hard;
+  const auto dispatch = [&](const Chain& c, const Spectrum& s, const HardWallOptions& o,
+                            Observer* obs) {
+    return o.precision == Precision::extended
+               ? engine::modes_engine<long double>(c, s, o, obs, h, resume)
+               : engine::modes_engine<double>(c, s, o, obs, h, resume);
   };
-  const engine::Scaling scale = engine::scaling_for(chain, opt.velocity);
-  if (scale.identity()) return run(chain, spectrum, opt, observer);
+  const engine::Scaling& scale = h.scaling;
+  if (scale.identity()) return dispatch(*h.chain, *h.spectrum, opt, observer);
   // Extreme springs, masses or speed: the same run in units where they are ordinary.
   HardWallOptions o = opt;
   o.velocity = std::ldexp(opt.velocity, scale.velocity_exp);
-  engine::ScaledObserver scaled_observer(observer, scale, spectrum.omega);
-  HardWallResult r = run(engine::scaled(chain, scale), engine::scaled(spectrum, scale), o,
-                         observer ? &scaled_observer : nullptr);
+  engine::ScaledObserver scaled_observer(observer, scale, h.spectrum->omega);
+  HardWallResult r = dispatch(engine::scaled(*h.chain, scale), engine::scaled(*h.spectrum, scale),
+                              o, observer ? &scaled_observer : nullptr);
   const double t = scale.time(), v = scale.speed();
   r.contact_time *= t;
   r.plateau_interval *= t;
@@ -82,6 +81,41 @@ HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
   for (double& x : r.impact_speeds) x *= v;
   r.impulse *= scale.mass() * v;
   return r;
+}
+
+}  // namespace
+
+HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
+                         const HardWallOptions& options, Observer* observer) {
+  validate(chain);
+  if (spectrum.size() != chain.size() || spectrum.g.size() != chain.size()) {
+    throw InputError("spectrum", "has " + std::to_string(spectrum.size()) +
+                                     " modes for a chain of " + std::to_string(chain.size()) +
+                                     " particles");
+  }
+  require_positive(options.velocity, "velocity");
+  if (!options.checkpoint.empty()) require_positive(options.checkpoint_every, "checkpoint_every");
+  engine::CheckpointHeader header;
+  header.solver = "hard";
+  header.chain = &chain;
+  header.spectrum = &spectrum;
+  header.hard = engine::resolved(options, chain);
+  header.scaling = engine::scaling_for(chain, header.hard.velocity);
+  return run(header, observer, nullptr);
+}
+
+HardWallResult resume_hard_wall(const std::filesystem::path& file,
+                                const std::filesystem::path& checkpoint, double checkpoint_every,
+                                Observer* observer) {
+  engine::CheckpointReader reader(file);
+  engine::LoadedCheckpoint loaded;
+  engine::read_header(reader, loaded);
+  if (loaded.header.solver != "hard")
+    throw InputError("--resume",
+                     file.string() + " is a checkpoint of `" + loaded.header.solver + "`");
+  loaded.header.hard.checkpoint = checkpoint.empty() ? file : checkpoint;
+  if (checkpoint_every > 0) loaded.header.hard.checkpoint_every = checkpoint_every;
+  return run(loaded.header, observer, &reader);
 }
 
 }  // namespace restitution

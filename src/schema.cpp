@@ -149,6 +149,11 @@ constexpr OptionDoc hard_docs[] = {
      "n <= 64, else 1..10)"},
     {"record-dt", "t0", "trajectory time step (default: 1/20 of the fastest mode's period)"},
     {"threads", "", "most threads for the long loops (0: automatic); bit-identical for any count"},
+    {"checkpoint", "",
+     "checkpoint file, rewritten atomically every --checkpoint-every seconds and when the run "
+     "is interrupted; --resume continues from it, bit for bit"},
+    {"checkpoint-every", "s", "seconds between checkpoints"},
+    {"resume", "", "continue the run of this checkpoint file (its inputs come from the file)"},
 };
 
 constexpr OptionDoc soft_docs[] = {

@@ -1,12 +1,14 @@
 #include "restitution/soft_wall.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <limits>
 #include <numbers>
 #include <span>
 
+#include "engine/checkpoint_io.hpp"
 #include "engine/first_return.hpp"
 #include "engine/mode_sums.hpp"
 #include "engine/scaling.hpp"
@@ -102,6 +104,35 @@ class PiecewiseState {
   const std::vector<double>& free_omega() const { return free_omega_; }
   std::complex<double> amplitude(std::size_t k) const { return {amp_.re[k], amp_.im[k]}; }
   double entry_speed() const { return flight_.start.dy; }  // -xdot_1 at contact start
+
+  // What changes during a run, for a checkpoint (the wall's modes and the mode arrays are
+  // recomputed from the chain, deterministically).
+  void save(CheckpointWriter& w) const {
+    w.put(contact_);
+    w.put(amp_.re);
+    w.put(amp_.im);
+    w.put(phases_.cos);
+    w.put(phases_.sin);
+    w.put(phases_.tau);
+    w.put(cm_position_);
+    w.put(cm_velocity_);
+    w.put(energy0_);
+    w.put(bound_);
+    w.put(flight_);
+  }
+  void load(CheckpointReader& r) {
+    r.get(contact_);
+    r.get(amp_.re);
+    r.get(amp_.im);
+    r.get(phases_.cos);
+    r.get(phases_.sin);
+    r.get(phases_.tau);
+    r.get(cm_position_);
+    r.get(cm_velocity_);
+    r.get(energy0_);
+    r.get(bound_);
+    r.get(flight_);
+  }
 
  private:
   WallModes walls_;
@@ -207,29 +238,13 @@ void check_wall_stiffness(const Chain& chain, double zeta) {
   }
 }
 
-SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
-                         Observer* observer) {
-  validate(chain);
-  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
-  require_positive(options.zeta, "zeta");
-  require_positive(options.velocity, "velocity");
-  check_wall_stiffness(chain, options.zeta);
-  const Scaling scale = scaling_for(chain, options.velocity, options.zeta);
-  if (!scale.identity()) {  // extreme units: the same run where they are ordinary
-    SoftWallOptions o = options;
-    o.zeta = std::ldexp(options.zeta, scale.spring_exp);
-    o.velocity = std::ldexp(options.velocity, scale.velocity_exp);
-    ScaledObserver scaled_observer(observer, scale, free.omega);
-    SoftWallResult r = soft_wall(scaled(chain, scale), scaled(free, scale), o,
-                                 observer ? &scaled_observer : nullptr);
-    const double t = scale.time(), v = scale.speed();
-    r.contact_time *= t;
-    for (auto* times : {&r.impact_times, &r.contact_ends})
-      for (double& x : *times) x *= t;
-    r.cm_velocity *= v;
-    for (double& x : r.impact_speeds) x *= v;
-    return r;
-  }
+namespace {
+
+// The one-sided wall in the engine's units. A checkpoint holds the state at the top of the loop
+// (after a switch, before the search for the next): resuming there repeats nothing.
+SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
+                             const SoftWallOptions& options, Observer* observer,
+                             const CheckpointHeader& header, CheckpointReader* resume) {
   const std::size_t max_impacts =
       options.max_impacts ? options.max_impacts : default_max_impacts(chain);
   const std::size_t max_passes = options.max_passes ? options.max_passes : 1000000;
@@ -238,13 +253,50 @@ SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWal
   r.n = chain.size();
   long double time = 0;
   const PiecewiseView view(state, time);
-  r.impact_times.push_back(0.0);
-  r.impact_speeds.push_back(options.velocity);
-  if (observer) {
-    observer->on_start(view);
-    observer->on_impact({1, 0.0, options.velocity}, view);
+  const auto save = [&] {
+    CheckpointWriter w;
+    write_header(w, header);
+    state.save(w);
+    w.put(time);
+    w.put(r.impact_times);
+    w.put(r.contact_ends);
+    w.put(r.impact_speeds);
+    w.put(r.passes);
+    w.put(r.grazes);
+    w.commit(options.checkpoint);
+  };
+  if (resume != nullptr) {
+    state.load(*resume);
+    resume->get(time);
+    resume->get(r.impact_times);
+    resume->get(r.contact_ends);
+    resume->get(r.impact_speeds);
+    resume->get(r.passes);
+    resume->get(r.grazes);
+    if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
+  } else {
+    r.impact_times.push_back(0.0);
+    r.impact_speeds.push_back(options.velocity);
+    if (observer) {
+      observer->on_start(view);
+      observer->on_impact({1, 0.0, options.velocity}, view);
+    }
   }
+  const bool checkpointing = !options.checkpoint.empty();
+  // The first at once, so that a run that has started always has a file to resume from.
+  auto last_checkpoint = std::chrono::steady_clock::now() - std::chrono::hours(24 * 365);
   while (true) {
+    if (checkpointing &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
+            options.checkpoint_every) {
+      save();
+      last_checkpoint = std::chrono::steady_clock::now();
+    }
+    if (observer && !observer->keep_going(view)) {
+      r.stop_reason = StopReason::interrupted;
+      if (checkpointing) save();
+      break;
+    }
     const Return<double> next =
         first_return<double>([&](double t, bool accurate) { return state.jet(t, accurate); },
                              state.flight().start, state.flight().bounds, max_passes);
@@ -253,10 +305,6 @@ SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWal
     if (next.outcome != ReturnOutcome::impact) {
       r.stop_reason =
           next.outcome == ReturnOutcome::receded ? StopReason::receded : StopReason::horizon;
-      break;
-    }
-    if (observer && !observer->keep_going(view)) {
-      r.stop_reason = StopReason::interrupted;
       break;
     }
     time += next.tau;
@@ -286,6 +334,59 @@ SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWal
   r.energy_error = std::abs(state.energy() / state.energy0() - 1.0);
   if (observer) observer->on_finish(view);
   return r;
+}
+
+// The run the header describes, fresh or resumed, in the engine's units.
+SoftWallResult run(const CheckpointHeader& h, Observer* observer, CheckpointReader* resume) {
+  const Scaling& scale = h.scaling;
+  if (scale.identity()) return piecewise_run(*h.chain, *h.spectrum, h.soft, observer, h, resume);
+  // Extreme units: the same run where they are ordinary.
+  SoftWallOptions o = h.soft;
+  o.zeta = std::ldexp(h.soft.zeta, scale.spring_exp);
+  o.velocity = std::ldexp(h.soft.velocity, scale.velocity_exp);
+  ScaledObserver scaled_observer(observer, scale, h.spectrum->omega);
+  SoftWallResult r = piecewise_run(scaled(*h.chain, scale), scaled(*h.spectrum, scale), o,
+                                   observer ? &scaled_observer : nullptr, h, resume);
+  const double t = scale.time(), v = scale.speed();
+  r.contact_time *= t;
+  for (auto* times : {&r.impact_times, &r.contact_ends})
+    for (double& x : *times) x *= t;
+  r.cm_velocity *= v;
+  for (double& x : r.impact_speeds) x *= v;
+  return r;
+}
+
+}  // namespace
+
+SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
+                         Observer* observer) {
+  validate(chain);
+  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
+  require_positive(options.zeta, "zeta");
+  require_positive(options.velocity, "velocity");
+  check_wall_stiffness(chain, options.zeta);
+  if (!options.checkpoint.empty()) require_positive(options.checkpoint_every, "checkpoint_every");
+  CheckpointHeader header;
+  header.solver = "soft";
+  header.chain = &chain;
+  header.spectrum = &free;
+  header.soft = options;
+  header.scaling = scaling_for(chain, options.velocity, options.zeta);
+  return run(header, observer, nullptr);
+}
+
+SoftWallResult resume_soft_wall(const std::filesystem::path& file,
+                                const std::filesystem::path& checkpoint, double checkpoint_every,
+                                Observer* observer) {
+  CheckpointReader reader(file);
+  LoadedCheckpoint loaded;
+  read_header(reader, loaded);
+  if (loaded.header.solver != "soft")
+    throw InputError("--resume",
+                     file.string() + " is a checkpoint of `" + loaded.header.solver + "`");
+  loaded.header.soft.checkpoint = checkpoint.empty() ? file : checkpoint;
+  if (checkpoint_every > 0) loaded.header.soft.checkpoint_every = checkpoint_every;
+  return run(loaded.header, observer, &reader);
 }
 
 WellResult harmonic_well(const Chain& chain, const Spectrum& free, double zeta) {

@@ -24,6 +24,7 @@ add_executable(restitution_tests
   test_io.cpp
   test_stats.cpp
   test_threads.cpp
+  test_checkpoint.cpp
   engine/test_accurate_trig.cpp
   engine/test_simd.cpp
   engine/test_first_return.cpp

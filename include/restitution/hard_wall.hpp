@@ -14,6 +14,7 @@
 // hard_wall() is the entry point; it dispatches to an engine (HardWallOptions::engine). Today's
 // engine is event-driven normal modes (O(n) per impact, O(n^2) per run, O(n) memory).
 #include <cstddef>
+#include <filesystem>
 #include <vector>
 
 #include "restitution/chain.hpp"
@@ -37,6 +38,10 @@ struct HardWallOptions {
   // The lowest internal modes carried in long double with the c.m.; automatic: none below
   // n = 256, then n / 128 (at least 8, at most 2048) in whole SIMD vectors (docs/numerics.md).
   std::size_t extended_modes = automatic_extended_modes;
+  // A checkpoint file, rewritten atomically every `checkpoint_every` seconds of the run and when
+  // it is interrupted (empty: none): resume_hard_wall() continues the run from it, bit for bit.
+  std::filesystem::path checkpoint;
+  double checkpoint_every = 60.0;  // (s)
 };
 
 struct HardWallResult {
@@ -60,6 +65,14 @@ struct HardWallResult {
   std::vector<double> impact_times;   // t_p, p = 1..f (t0); t_1 = 0
   std::vector<double> impact_speeds;  // v_p = -xdot_1(t_p^-), p = 1..f (a/t0); v_1 = v_c
 };
+
+// Continues the run a checkpoint file holds (HardWallOptions::checkpoint) to the end, bit for
+// bit as if it had never stopped; its checkpoints then go to `checkpoint` (empty: the same file)
+// every `checkpoint_every` seconds (0: as before). The observer sees the events after the resume
+// only. Throws InputError("--resume") for a file that is not a whole checkpoint of this solver.
+HardWallResult resume_hard_wall(const std::filesystem::path& file,
+                                const std::filesystem::path& checkpoint = {},
+                                double checkpoint_every = 0.0, Observer* observer = nullptr);
 
 // The default cap on impacts: 100 (n + M / m_1) + 1000. Why it is generous: each impact raises
 // the c.m. velocity by 2 m_1 v_p / M, and over a collision V rises by at most 2 v_c (from -v_c to

@@ -14,6 +14,7 @@
 // V(t) = -v_c sum_j c_j^2 cos(omega'_j t). The collision is half a period of the lowest mode
 // (paper Sec. V), so eta = (V(pi / omega'_1) / v_c)^2.
 #include <cstddef>
+#include <filesystem>
 #include <vector>
 
 #include "restitution/chain.hpp"
@@ -28,6 +29,9 @@ struct SoftWallOptions {
   double velocity = 1.0;        // v_c (a/t0)
   std::size_t max_impacts = 0;  // stop after this many contact phases; 0: default_max_impacts
   std::size_t max_passes = 0;   // evaluations per switch search; 0: 10^6
+  // A checkpoint file (empty: none), as for the hard wall: resume_soft_wall() continues from it.
+  std::filesystem::path checkpoint;
+  double checkpoint_every = 60.0;  // (s)
 };
 
 struct SoftWallResult {
@@ -57,6 +61,10 @@ void check_wall_stiffness(const Chain& chain, double zeta);
 // contact: no free modes), and on_finish.
 SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
                          Observer* observer = nullptr);
+// Continues the run of a checkpoint file (SoftWallOptions::checkpoint), as resume_hard_wall().
+SoftWallResult resume_soft_wall(const std::filesystem::path& file,
+                                const std::filesystem::path& checkpoint = {},
+                                double checkpoint_every = 0.0, Observer* observer = nullptr);
 
 struct WellResult {
   std::size_t n = 0;          // number of particles

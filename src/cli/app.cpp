@@ -23,7 +23,8 @@ std::string one_line(std::string message) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
   }
   constexpr std::size_t most = 400;
-  if (message.size() > most) message = message.substr(0, 300) + " ... " + message.substr(message.size() - 80);
+  if (message.size() > most)
+    message = message.substr(0, 300) + " ... " + message.substr(message.size() - 80);
   return message;
 }
 

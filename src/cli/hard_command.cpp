@@ -13,12 +13,14 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "progress.hpp"
+#include "restitution/checkpoint.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
 #include "restitution/io.hpp"
 #include "restitution/recorders.hpp"
 #include "restitution/schema.hpp"
 #include "restitution/threads.hpp"
+#include "restitution/version.hpp"
 
 namespace restitution::cli {
 
@@ -99,6 +101,11 @@ class HardCommand : public Command {
     app_->add_option("--max-impacts", max_impacts_, help("max-impacts"))
         ->check(unsigned_integer())
         ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
+    checkpoint_opt_ = app_->add_option("--checkpoint", checkpoint_, help("checkpoint"));
+    every_opt_ = app_->add_option("--checkpoint-every", checkpoint_every_,
+                                  help("checkpoint-every") + " (default 60)")
+                     ->check(positive_finite());
+    resume_opt_ = app_->add_option("--resume", resume_, help("resume"))->check(CLI::ExistingFile);
   }
 
   CLI::App* app() const override { return app_; }
@@ -115,11 +122,29 @@ class HardCommand : public Command {
       throw InputError("--precision",
                        "extended runs record impacts only (not modes or trajectory)");
     }
+    if (every_opt_->count() > 0 && checkpoint_opt_->count() == 0 && resume_opt_->count() == 0)
+      throw InputError("--checkpoint-every", "needs --checkpoint or --resume");
+    if ((checkpoint_opt_->count() > 0 || resume_opt_->count() > 0) && (want_modes || want_traj))
+      throw InputError("--record",
+                       "with a checkpoint, records impacts only (not modes or "
+                       "trajectory: they would miss the part before a resume)");
+    if (resume_opt_->count() > 0) {
+      // The run's inputs come from the file.
+      for (const char* name :
+           {"--preset", "--n", "--k", "--ratio", "--seed", "--spread", "--mass-spread", "--chain",
+            "--solver", "--velocity", "--precision", "--reference", "--engine", "--max-impacts"}) {
+        if (app_->get_option(name)->count() > 0) {
+          throw InputError(name, "comes from the checkpoint with --resume");
+        }
+      }
+      return;
+    }
     chain_.check();
   }
 
   int run() override {
     check();
+    if (resume_opt_->count() > 0) return run_resumed();
     const bool want_impacts = wants("impacts"), want_modes = wants("modes"),
                want_traj = wants("trajectory");
     HardWallOptions options;
@@ -129,6 +154,8 @@ class HardCommand : public Command {
     options.engine = from_string<HardWallEngine>(engine_, "--engine");
     // Extended precision checks the digits of the double result on the reference search.
     options.reference = reference_ || options.precision == Precision::extended;
+    options.checkpoint = checkpoint_;
+    options.checkpoint_every = checkpoint_every_;
 
     const Chain chain = chain_.chain();
     announce_large_run(chain.size(), options.precision == Precision::extended);
@@ -167,41 +194,12 @@ class HardCommand : public Command {
         as_flag_error([&] { return hard_wall(chain, spectrum, options, &observers); });
     const double dynamics_s = clock.seconds() - spectrum_s;
 
-    if (!record_.empty()) {
-      const std::filesystem::path dir = record_directory(out_);
-      if (want_impacts) {
-        write_impacts_csv(dir / "impacts.csv", result.impact_times, result.impact_speeds, chain,
-                          velocity_);
-      }
-      if (want_modes) {
-        write_mode_energies_csv(dir / "mode_energies.csv", *mode_energies);
-        write_final_modes_csv(dir / "final_modes.csv", *final_modes, spectrum);
-      }
-      if (want_traj) write_trajectory_csv(dir / "trajectory.csv", trajectory->trajectory());
-    }
-
-    if (json_) {
-      const double impacts = static_cast<double>(result.collisions);
-      nlohmann::json doc = to_json(result);
-      doc.update(metadata(chain, velocity_));
-      doc["spectrum_solver"] = spectrum.solver;
-      doc["precision"] = precision_;
-      doc["search"] = options.reference ? "reference" : "fast";
-      doc["engine"] = "modes";
-      doc["threads"] = max_threads();
-      doc["threads_used"] = threads_used();
-      doc["timing"] = {
-          {"spectrum_s", spectrum_s},
-          {"dynamics_s", dynamics_s},
-          {"ns_per_impact_mode", dynamics_s * 1e9 / (impacts * static_cast<double>(chain.size()))},
-          {"passes_per_impact", static_cast<double>(result.passes) / impacts}};
-      std::puts(doc.dump(2).c_str());
-    } else {
-      fmt::print("hard wall: {}\n", chain.name);
-      print_summary(result);
-      fmt::print("  time: spectrum ({}) {:.3f} s, dynamics {:.3f} s\n", spectrum.solver, spectrum_s,
-                 dynamics_s);
-    }
+    Report report{chain,      velocity_, spectrum.solver, precision_, options.reference,
+                  spectrum_s, dynamics_s};
+    write_records(result, chain, velocity_, mode_energies ? &*mode_energies : nullptr,
+                  final_modes ? &*final_modes : nullptr, &spectrum,
+                  trajectory ? &trajectory->trajectory() : nullptr);
+    print(result, report);
     return exit_code(result.stop_reason);
   }
 
@@ -217,11 +215,87 @@ class HardCommand : public Command {
   std::size_t max_impacts_ = 0;
   std::string precision_ = "double", engine_ = "auto";
   bool reference_ = false;
+  std::string checkpoint_, resume_;
+  double checkpoint_every_ = 60.0;
+  CLI::Option *checkpoint_opt_ = nullptr, *every_opt_ = nullptr, *resume_opt_ = nullptr;
   CLI::Option *record_opt_ = nullptr, *out_opt_ = nullptr, *modes_opt_ = nullptr,
               *dt_opt_ = nullptr;
 
   bool wants(const char* name) const {
     return std::find(record_.begin(), record_.end(), name) != record_.end();
+  }
+
+  struct Report {  // what the output says about the run besides its result
+    const Chain& chain;
+    double velocity;
+    std::string spectrum_solver, precision;
+    bool reference;
+    double spectrum_s, dynamics_s;
+  };
+
+  void write_records(const HardWallResult& result, const Chain& chain, double velocity,
+                     const ModeEnergyRecorder* mode_energies, const FinalModeRecorder* final_modes,
+                     const Spectrum* spectrum, const Trajectory* trajectory) const {
+    if (record_.empty()) return;
+    const std::filesystem::path dir = record_directory(out_);
+    if (wants("impacts")) {
+      write_impacts_csv(dir / "impacts.csv", result.impact_times, result.impact_speeds, chain,
+                        velocity);
+    }
+    if (mode_energies) {
+      write_mode_energies_csv(dir / "mode_energies.csv", *mode_energies);
+      write_final_modes_csv(dir / "final_modes.csv", *final_modes, *spectrum);
+    }
+    if (trajectory) write_trajectory_csv(dir / "trajectory.csv", *trajectory);
+  }
+
+  void print(const HardWallResult& result, const Report& r) const {
+    const Chain& chain = r.chain;
+    const double spectrum_s = r.spectrum_s, dynamics_s = r.dynamics_s;
+    if (json_) {
+      const double impacts = static_cast<double>(result.collisions);
+      nlohmann::json doc = to_json(result);
+      doc.update(metadata(chain, r.velocity));
+      doc["spectrum_solver"] = r.spectrum_solver;
+      doc["precision"] = r.precision;
+      doc["search"] = r.reference ? "reference" : "fast";
+      doc["engine"] = "modes";
+      doc["threads"] = max_threads();
+      doc["threads_used"] = threads_used();
+      doc["timing"] = {
+          {"spectrum_s", spectrum_s},
+          {"dynamics_s", dynamics_s},
+          {"ns_per_impact_mode", dynamics_s * 1e9 / (impacts * static_cast<double>(chain.size()))},
+          {"passes_per_impact", static_cast<double>(result.passes) / impacts}};
+      std::puts(doc.dump(2).c_str());
+    } else {
+      fmt::print("hard wall: {}\n", chain.name);
+      print_summary(result);
+      fmt::print("  time: spectrum ({}) {:.3f} s, dynamics {:.3f} s\n", r.spectrum_solver,
+                 spectrum_s, dynamics_s);
+    }
+  }
+
+  // --resume FILE: the checkpoint's run, continued; its inputs come from the file.
+  int run_resumed() {
+    const CheckpointInfo info = read_checkpoint(resume_);
+    if (info.solver != "hard")
+      throw InputError("--resume", resume_ + " is a checkpoint of `" + info.solver + "`");
+    if (info.isa != instruction_set() || info.version != std::string(version)) {
+      std::fprintf(stderr,
+                   "warning: %s was written by restitution %s (isa: %s); this is %s (isa: "
+                   "%s): the result may differ from the uninterrupted run in the last bits\n",
+                   resume_.c_str(), info.version.c_str(), info.isa.c_str(), version,
+                   instruction_set());
+    }
+    const Stopwatch clock;
+    RunProgress progress("hard wall (resumed)", info.velocity);
+    const HardWallResult result = resume_hard_wall(
+        resume_, checkpoint_, every_opt_->count() > 0 ? checkpoint_every_ : 0.0, &progress);
+    write_records(result, info.chain, info.velocity, nullptr, nullptr, nullptr, nullptr);
+    print(result, Report{info.chain, info.velocity, info.spectrum_solver, to_string(info.precision),
+                         info.reference, 0.0, clock.seconds()});
+    return exit_code(result.stop_reason);
   }
 };
 

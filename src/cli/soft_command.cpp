@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "progress.hpp"
+#include "restitution/checkpoint.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/io.hpp"
 #include "restitution/perturbation.hpp"
@@ -74,6 +75,14 @@ class SoftCommand : public Command {
         ->default_str("one-sided");
     app_->add_option("--velocity", velocity_, help("velocity") + " (default 1)")
         ->check(positive_finite());
+    checkpoint_opt_ =
+        app_->add_option("--checkpoint", checkpoint_, option_help(OptionGroup::hard, "checkpoint"));
+    every_opt_ =
+        app_->add_option("--checkpoint-every", checkpoint_every_,
+                         option_help(OptionGroup::hard, "checkpoint-every") + " (default 60)")
+            ->check(positive_finite());
+    resume_opt_ = app_->add_option("--resume", resume_, option_help(OptionGroup::hard, "resume"))
+                      ->check(CLI::ExistingFile);
     app_->add_option("--max-impacts", max_impacts_, help("max-impacts"))
         ->check(unsigned_integer())
         ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
@@ -89,6 +98,22 @@ class SoftCommand : public Command {
 
   void check() const override {
     const bool scanning = scan_opt_->count() > 0;
+    const bool well = from_string<SoftModel>(model_, "--model") == SoftModel::well;
+    if (every_opt_->count() > 0 && checkpoint_opt_->count() == 0 && resume_opt_->count() == 0)
+      throw InputError("--checkpoint-every", "needs --checkpoint or --resume");
+    if ((checkpoint_opt_->count() > 0 || resume_opt_->count() > 0) && (scanning || well))
+      throw InputError(checkpoint_opt_->count() > 0 ? "--checkpoint" : "--resume",
+                       "applies to one one-sided run (the well and the scan are closed forms)");
+    if (resume_opt_->count() > 0) {
+      for (const char* name :
+           {"--preset", "--n", "--k", "--ratio", "--seed", "--spread", "--mass-spread", "--chain",
+            "--solver", "--velocity", "--zeta", "--max-impacts"}) {
+        if (app_->get_option(name)->count() > 0) {
+          throw InputError(name, "comes from the checkpoint with --resume");
+        }
+      }
+      return;
+    }
     if (scanning && zeta_opt_->count() > 0)
       throw InputError("--zeta", "conflicts with --zeta-scan");
     if (!scanning && zeta_opt_->count() == 0)
@@ -103,6 +128,7 @@ class SoftCommand : public Command {
 
   int run() override {
     check();
+    if (resume_opt_->count() > 0) return run_resumed();
     const bool scanning = scan_opt_->count() > 0;
     const Chain chain = chain_.chain();
     const Spectrum free = [&] {
@@ -117,6 +143,9 @@ class SoftCommand : public Command {
   ChainOptions chain_;
   double zeta_ = 0, velocity_ = 1.0;
   std::size_t max_impacts_ = 0;
+  std::string checkpoint_, resume_;
+  double checkpoint_every_ = 60.0;
+  CLI::Option *checkpoint_opt_ = nullptr, *every_opt_ = nullptr, *resume_opt_ = nullptr;
   std::string model_ = "one-sided", scan_, out_;
   bool json_ = false;
   CLI::Option *zeta_opt_ = nullptr, *scan_opt_ = nullptr, *out_opt_ = nullptr;
@@ -130,6 +159,8 @@ class SoftCommand : public Command {
       o.zeta = zeta;
       o.velocity = velocity_;
       o.max_impacts = max_impacts_;
+      o.checkpoint = checkpoint_;
+      o.checkpoint_every = checkpoint_every_;
       RunProgress progress("soft wall", velocity_);
       row.one_sided = soft_wall(chain, free, o, &progress);
     }
@@ -142,19 +173,24 @@ class SoftCommand : public Command {
     const bool well = from_string<SoftModel>(model_, "--model") == SoftModel::well;
     const Stopwatch clock;
     const Row row = solve(chain, free, zeta_, !well, well);
-    const double seconds = clock.seconds();
+    return report(chain, free.solver, row, well, clock.seconds());
+  }
+
+  // One run's output: JSON or the summary, and the exit code.
+  int report(const Chain& chain, const std::string& solver, const Row& row, bool well,
+             double seconds) const {
     const StopReason stop = well ? row.well.stop_reason : row.one_sided.stop_reason;
     if (json_) {
       nlohmann::json doc = well ? to_json(row.well) : to_json(row.one_sided);
       doc.update(to_json(row.theory));
       doc.update(metadata(chain, velocity_));
       doc["model"] = model_;
-      doc["zeta"] = zeta_;
-      doc["spectrum_solver"] = free.solver;
+      doc["zeta"] = row.zeta;
+      doc["spectrum_solver"] = solver;
       doc["timing"] = {{"solve_s", seconds}};
       std::puts(doc.dump(2).c_str());
     } else {
-      fmt::print("soft wall ({}, zeta = {}): {}\n", model_, zeta_, chain.name);
+      fmt::print("soft wall ({}, zeta = {}): {}\n", model_, row.zeta, chain.name);
       if (well) {
         print_summary(row.well);
       } else {
@@ -164,6 +200,22 @@ class SoftCommand : public Command {
       fmt::print("  time: {:.3f} s\n", seconds);
     }
     return exit_code(stop);
+  }
+
+  // --resume FILE: the checkpoint's one-sided run, continued.
+  int run_resumed() {
+    const CheckpointInfo info = read_checkpoint(resume_);
+    if (info.solver != "soft")
+      throw InputError("--resume", resume_ + " is a checkpoint of `" + info.solver + "`");
+    velocity_ = info.velocity;
+    const Stopwatch clock;
+    RunProgress progress("soft wall (resumed)", info.velocity);
+    Row row;
+    row.zeta = info.zeta;
+    row.one_sided = resume_soft_wall(resume_, checkpoint_,
+                                     every_opt_->count() > 0 ? checkpoint_every_ : 0.0, &progress);
+    row.theory = perturbation_theory(info.chain, spectrum(info.chain), info.zeta);
+    return report(info.chain, info.spectrum_solver, row, false, clock.seconds());
   }
 
   int run_scan(const Chain& chain, const Spectrum& free, const Scan& scan) {

@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "engine/checkpoint_io.hpp"
 #include "engine/fast_pass.hpp"
 #include "engine/first_return.hpp"
 #include "engine/head.hpp"
@@ -55,6 +56,11 @@ class ModalState {
   // Advances the reference time by tau and applies the wall's impulse at speed v (Eq. 11):
   // C_j <- C_j e^{-i omega_j tau} + 2 i sqrt(m_1) g_j v, Y <- Y + V tau, V <- V + 2 m_1 v / M.
   Flight<Real> impact(Real tau, Real speed);
+
+  // Everything the state holds, for a checkpoint; load() restores it into a state constructed
+  // for the same chain, spectrum and options, which then continues bit for bit.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
 
   std::size_t passes() const noexcept { return passes_; }  // passes over all modes so far
   std::size_t size() const noexcept { return omega_->size(); }

@@ -1,12 +1,14 @@
 // The normal-mode engine of the hard wall: impact (Eq. 11), provably first return (Eq. 13),
 // impact, ... until a bound proves the chain has left.
 #include <algorithm>
+#include <chrono>
 #include <complex>
 #include <limits>
 
 #include "engine/first_return.hpp"
 #include "engine/hard_wall_engines.hpp"
 #include "engine/modal_state.hpp"
+#include "restitution/errors.hpp"
 
 namespace restitution::engine {
 namespace {
@@ -36,9 +38,10 @@ class ModalView final : public State {
 
 template <class Real>
 HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
-                            const HardWallOptions& opt, Observer* observer) {
+                            const HardWallOptions& opt, Observer* observer,
+                            const CheckpointHeader& header, CheckpointReader* resume) {
   ModalState<Real> state(chain, spectrum, opt.velocity, opt.extended_modes, !opt.reference);
-  const double energy_start = state.total_energy();
+  double energy_start = state.total_energy();
   HardWallResult result;
   // Room for a typical run (f ~ 0.87 n impacts on a homogeneous chain): growing by doubling
   // would touch twice the pages. Pages reserved but never written are never touched.
@@ -47,12 +50,56 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
   result.impact_speeds.reserve(expected);
   long double time = 0;  // t_p, accumulated in extended precision (only records use it)
   const ModalView<Real> view(state, time);
-  if (observer) observer->on_start(view);
-
   Real tau = 0, speed = static_cast<Real>(opt.velocity);
   const Real two_m1 = 2 * static_cast<Real>(chain.masses.front());
   Real impulse = 0;
+
+  // A checkpoint holds the state at the top of the loop: the next impact (tau, speed) found,
+  // not yet applied. Resuming there repeats nothing and skips nothing.
+  const auto save = [&] {
+    CheckpointWriter w;
+    write_header(w, header);
+    w.put(static_cast<std::uint32_t>(sizeof(Real)));
+    state.save(w);
+    w.put(time);
+    w.put(tau);
+    w.put(speed);
+    w.put(impulse);
+    w.put(energy_start);
+    w.put(result.impact_times);
+    w.put(result.impact_speeds);
+    w.put(result.grazes);
+    w.put(result.evaluations);
+    w.commit(opt.checkpoint);
+  };
+  if (resume != nullptr) {
+    if (resume->get<std::uint32_t>() != sizeof(Real))
+      throw InputError("--resume", "the checkpoint was written in another precision");
+    state.load(*resume);
+    resume->get(time);
+    resume->get(tau);
+    resume->get(speed);
+    resume->get(impulse);
+    resume->get(energy_start);
+    resume->get(result.impact_times);
+    resume->get(result.impact_speeds);
+    resume->get(result.grazes);
+    resume->get(result.evaluations);
+    if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
+  } else if (observer) {
+    observer->on_start(view);
+  }
+  const bool checkpointing = !opt.checkpoint.empty();
+  // The first at once, so that a run that has started always has a file to resume from.
+  auto last_checkpoint = std::chrono::steady_clock::now() - std::chrono::hours(24 * 365);
+
   while (true) {
+    if (checkpointing &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
+            opt.checkpoint_every) {
+      save();
+      last_checkpoint = std::chrono::steady_clock::now();
+    }
     const Flight<Real> flight = state.impact(tau, speed);
     time += tau;
     impulse += two_m1 * speed;
@@ -78,16 +125,17 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
           next.outcome == ReturnOutcome::receded ? StopReason::receded : StopReason::horizon;
       break;
     }
+    tau = next.tau;
+    speed = next.speed;
     if (observer && !observer->keep_going(view)) {
       result.stop_reason = StopReason::interrupted;
+      if (checkpointing) save();  // resumable from exactly here
       break;
     }
     if (result.impact_times.size() >= opt.max_impacts) {
       result.stop_reason = StopReason::max_impacts;
       break;
     }
-    tau = next.tau;
-    speed = next.speed;
   }
   result.impulse = static_cast<double>(impulse);
   result.passes = state.passes();
@@ -98,8 +146,9 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
 }
 
 template HardWallResult modes_engine<double>(const Chain&, const Spectrum&, const HardWallOptions&,
-                                             Observer*);
+                                             Observer*, const CheckpointHeader&, CheckpointReader*);
 template HardWallResult modes_engine<long double>(const Chain&, const Spectrum&,
-                                                  const HardWallOptions&, Observer*);
+                                                  const HardWallOptions&, Observer*,
+                                                  const CheckpointHeader&, CheckpointReader*);
 
 }  // namespace restitution::engine

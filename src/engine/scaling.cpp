@@ -9,10 +9,12 @@
 namespace restitution::engine {
 namespace {
 
-constexpr int window = 40;  // no scaling while every k, m, zeta, v lies in [2^-40, 2^40]
+constexpr int window = 40;   // no scaling while every k, m, zeta, v lies in [2^-40, 2^40]
 constexpr int usable = 100;  // after scaling, every k, m, zeta in [2^-100, 2^100] (~1e+-30)
 
-bool inside(double x, int exp) { return x >= std::ldexp(1.0, -exp) && x <= std::ldexp(1.0, exp); }
+bool inside(double x, int exp) {
+  return x >= std::ldexp(1.0, -exp) && x <= std::ldexp(1.0, exp);
+}
 
 // The even power of two that brings the geometric middle of [lo, hi] nearest 1.
 int even_exponent(double lo, double hi) {
@@ -22,19 +24,31 @@ int even_exponent(double lo, double hi) {
 
 }  // namespace
 
-double Scaling::time() const noexcept { return std::ldexp(1.0, (spring_exp - mass_exp) / 2); }
-double Scaling::frequency() const noexcept { return std::ldexp(1.0, (mass_exp - spring_exp) / 2); }
-double Scaling::speed() const noexcept { return std::ldexp(1.0, -velocity_exp); }
-double Scaling::length() const noexcept { return speed() * time(); }
-double Scaling::mass() const noexcept { return std::ldexp(1.0, -mass_exp); }
-double Scaling::energy() const noexcept { return mass() * speed() * speed(); }
+double Scaling::time() const noexcept {
+  return std::ldexp(1.0, (spring_exp - mass_exp) / 2);
+}
+double Scaling::frequency() const noexcept {
+  return std::ldexp(1.0, (mass_exp - spring_exp) / 2);
+}
+double Scaling::speed() const noexcept {
+  return std::ldexp(1.0, -velocity_exp);
+}
+double Scaling::length() const noexcept {
+  return speed() * time();
+}
+double Scaling::mass() const noexcept {
+  return std::ldexp(1.0, -mass_exp);
+}
+double Scaling::energy() const noexcept {
+  return mass() * speed() * speed();
+}
 
 Scaling scaling_for(const Chain& chain, double velocity, double zeta) {
   const auto [k_lo, k_hi] = std::minmax_element(chain.springs.begin(), chain.springs.end());
   const auto [m_lo, m_hi] = std::minmax_element(chain.masses.begin(), chain.masses.end());
-  const bool ordinary = inside(*k_lo, window) && inside(*k_hi, window) &&
-                        inside(*m_lo, window) && inside(*m_hi, window) &&
-                        inside(velocity, window) && (zeta == 0.0 || inside(zeta, window));
+  const bool ordinary = inside(*k_lo, window) && inside(*k_hi, window) && inside(*m_lo, window) &&
+                        inside(*m_hi, window) && inside(velocity, window) &&
+                        (zeta == 0.0 || inside(zeta, window));
   if (ordinary) return {};
   Scaling s;
   s.spring_exp = even_exponent(*k_lo, *k_hi);
@@ -105,16 +119,24 @@ class ScaledObserver::View final : public State {
   }
 };
 
-void ScaledObserver::on_start(const State& state) { inner_->on_start(View(state, *this)); }
+void ScaledObserver::on_start(const State& state) {
+  inner_->on_start(View(state, *this));
+}
 void ScaledObserver::on_impact(const ImpactEvent& e, const State& state) {
   inner_->on_impact({e.p, e.time * s_.time(), e.speed * s_.speed()}, View(state, *this));
 }
 void ScaledObserver::on_flight(const State& state, double t_begin, double t_end) {
   inner_->on_flight(View(state, *this), t_begin * s_.time(), t_end * s_.time());
 }
-double ScaledObserver::sample_interval() const { return inner_->sample_interval() / s_.time(); }
-void ScaledObserver::on_sample(const State& state) { inner_->on_sample(View(state, *this)); }
-void ScaledObserver::on_finish(const State& state) { inner_->on_finish(View(state, *this)); }
+double ScaledObserver::sample_interval() const {
+  return inner_->sample_interval() / s_.time();
+}
+void ScaledObserver::on_sample(const State& state) {
+  inner_->on_sample(View(state, *this));
+}
+void ScaledObserver::on_finish(const State& state) {
+  inner_->on_finish(View(state, *this));
+}
 bool ScaledObserver::keep_going(const State& state) {
   return inner_->keep_going(View(state, *this));
 }

@@ -1,0 +1,116 @@
+#pragma once
+// The bytes of a checkpoint file (checkpoint.hpp): a header (magic, format, solver, version,
+// instruction set), then the run's inputs and state as raw values in this machine's
+// representation (a checkpoint is resumed by the same build), then an FNV-1a checksum of all
+// before it. Written to a temporary file beside the target, fsync'ed, renamed over it and the
+// directory fsync'ed, so that the file on disk is always a whole checkpoint, old or new.
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "engine/aligned_vector.hpp"
+#include "engine/scaling.hpp"
+#include "restitution/chain.hpp"
+#include "restitution/hard_wall.hpp"
+#include "restitution/soft_wall.hpp"
+#include "restitution/spectrum.hpp"
+
+namespace restitution::engine {
+
+inline constexpr char checkpoint_magic[8] = {'R', 'S', 'T', 'C', 'K', 'P', 'T', '\n'};
+inline constexpr std::uint32_t checkpoint_format = 1;
+
+class CheckpointWriter {
+ public:
+  CheckpointWriter() {
+    bytes_.insert(bytes_.end(), checkpoint_magic, checkpoint_magic + sizeof checkpoint_magic);
+    put(checkpoint_format);
+  }
+  template <class T>
+  void put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto* p = reinterpret_cast<const unsigned char*>(&value);
+    bytes_.insert(bytes_.end(), p, p + sizeof(T));
+  }
+  template <class T, class A>
+  void put(const std::vector<T, A>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    put(static_cast<std::uint64_t>(values.size()));
+    const auto* p = reinterpret_cast<const unsigned char*>(values.data());
+    bytes_.insert(bytes_.end(), p, p + values.size() * sizeof(T));
+  }
+  void put(const std::string& text);
+  void put(const Chain& chain);
+  void put(const Spectrum& spectrum);
+  // Appends the checksum and replaces `path` atomically (temp file, fsync, rename, fsync).
+  void commit(const std::filesystem::path& path);
+
+ private:
+  std::vector<unsigned char> bytes_;
+};
+
+class CheckpointReader {
+ public:
+  // Reads the whole file and checks magic, format and checksum (InputError naming --resume).
+  explicit CheckpointReader(const std::filesystem::path& path);
+  template <class T>
+  void get(T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    take(&value, sizeof(T));
+  }
+  template <class T, class A>
+  void get(std::vector<T, A>& values) {
+    std::uint64_t size = 0;
+    get(size);
+    if (size > (bytes_.size() - at_) / sizeof(T)) corrupt();
+    values.resize(static_cast<std::size_t>(size));
+    take(values.data(), values.size() * sizeof(T));
+  }
+  void get(std::string& text);
+  void get(Chain& chain);
+  void get(Spectrum& spectrum);
+  template <class T>
+  T get() {
+    T value{};
+    get(value);
+    return value;
+  }
+  bool done() const noexcept { return at_ == bytes_.size(); }
+
+ private:
+  std::vector<unsigned char> bytes_;  // the payload, checksum removed
+  std::size_t at_ = 0;
+  std::string source_;
+  void take(void* out, std::size_t size);
+  [[noreturn]] void corrupt() const;
+};
+
+// What a checkpoint says about its run, in the caller's units: the solver, its inputs, the
+// resolved options and the scaling the engine ran under (scaling.hpp). The engine's state follows
+// it in the file.
+struct CheckpointHeader {
+  std::string solver;  // "hard" or "soft"
+  const Chain* chain = nullptr;
+  const Spectrum* spectrum = nullptr;
+  Scaling scaling;
+  HardWallOptions hard;  // solver "hard"
+  SoftWallOptions soft;  // solver "soft"
+};
+void write_header(CheckpointWriter& w, const CheckpointHeader& header);
+
+// The same, read back: it owns what the header points to.
+struct LoadedCheckpoint {
+  std::string version, isa;  // of the build that wrote it
+  Chain chain;
+  Spectrum spectrum;
+  CheckpointHeader header;  // chain and spectrum point into this object: do not copy it
+  LoadedCheckpoint() = default;
+  LoadedCheckpoint(const LoadedCheckpoint&) = delete;
+  LoadedCheckpoint& operator=(const LoadedCheckpoint&) = delete;
+};
+void read_header(CheckpointReader& r, LoadedCheckpoint& out);
+
+}  // namespace restitution::engine
