@@ -12,8 +12,9 @@
 using namespace restitution;
 
 namespace {
-const std::set<std::string> units = {"",     "t0",     "a",      "m",         "a/t0",
-                                     "1/t0", "m/t0^2", "m a/t0", "m a^2/t0^2"};
+// (s: seconds of the wall clock, for options about the run itself.)
+const std::set<std::string> units = {"",     "t0",     "a",      "m",          "a/t0",
+                                     "1/t0", "m/t0^2", "m a/t0", "m a^2/t0^2", "s"};
 
 template <class R>
 void well_formed() {

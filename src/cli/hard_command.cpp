@@ -145,8 +145,7 @@ class HardCommand : public Command {
   int run() override {
     check();
     if (resume_opt_->count() > 0) return run_resumed();
-    const bool want_impacts = wants("impacts"), want_modes = wants("modes"),
-               want_traj = wants("trajectory");
+    const bool want_modes = wants("modes"), want_traj = wants("trajectory");
     HardWallOptions options;
     options.velocity = velocity_;
     options.max_impacts = max_impacts_;

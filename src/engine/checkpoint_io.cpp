@@ -35,9 +35,20 @@ void write_all(int fd, const unsigned char* p, std::size_t n, const std::string&
 
 }  // namespace
 
+void CheckpointWriter::append(const void* data, std::size_t size) {
+  const std::size_t at = bytes_.size();
+  bytes_.resize(at + size);
+  if (size > 0) std::memcpy(bytes_.data() + at, data, size);
+}
+
+CheckpointWriter::CheckpointWriter() {
+  append(checkpoint_magic, sizeof checkpoint_magic);
+  put(checkpoint_format);
+}
+
 void CheckpointWriter::put(const std::string& text) {
   put(static_cast<std::uint64_t>(text.size()));
-  bytes_.insert(bytes_.end(), text.begin(), text.end());
+  append(text.data(), text.size());
 }
 
 void CheckpointWriter::put(const Chain& chain) {

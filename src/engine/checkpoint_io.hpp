@@ -25,22 +25,17 @@ inline constexpr std::uint32_t checkpoint_format = 1;
 
 class CheckpointWriter {
  public:
-  CheckpointWriter() {
-    bytes_.insert(bytes_.end(), checkpoint_magic, checkpoint_magic + sizeof checkpoint_magic);
-    put(checkpoint_format);
-  }
+  CheckpointWriter();  // the magic and the format first
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const unsigned char*>(&value);
-    bytes_.insert(bytes_.end(), p, p + sizeof(T));
+    append(&value, sizeof(T));
   }
   template <class T, class A>
   void put(const std::vector<T, A>& values) {
     static_assert(std::is_trivially_copyable_v<T>);
     put(static_cast<std::uint64_t>(values.size()));
-    const auto* p = reinterpret_cast<const unsigned char*>(values.data());
-    bytes_.insert(bytes_.end(), p, p + values.size() * sizeof(T));
+    append(values.data(), values.size() * sizeof(T));
   }
   void put(const std::string& text);
   void put(const Chain& chain);
@@ -50,6 +45,7 @@ class CheckpointWriter {
 
  private:
   std::vector<unsigned char> bytes_;
+  void append(const void* data, std::size_t size);
 };
 
 class CheckpointReader {
