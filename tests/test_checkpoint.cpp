@@ -2,7 +2,6 @@
 // uninterrupted run's result bit for bit (hard wall on both paths and in both precisions, soft
 // wall); the file names its run; a damaged or foreign file is refused.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdio>

@@ -18,8 +18,8 @@ struct CheckpointInfo {
   std::string version;  // of the build that wrote it
   std::string isa;      // the instruction set it was built for (the bits depend on it)
   Chain chain;
-  double velocity = 1.0;  // v_c (a/t0)
-  double zeta = 0.0;      // the soft wall's stiffness (m/t0^2); 0 for the hard wall
+  double velocity = 1.0;        // v_c (a/t0)
+  double zeta = 0.0;            // the soft wall's stiffness (m/t0^2); 0 for the hard wall
   std::string spectrum_solver;  // which solver gave the spectrum the run uses
   Precision precision = Precision::standard;  // hard wall
   bool reference = false;                     // hard wall: the reference search

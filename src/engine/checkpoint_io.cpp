@@ -27,7 +27,8 @@ void write_all(int fd, const unsigned char* p, std::size_t n, const std::string&
   while (n > 0) {
     const ssize_t w = ::write(fd, p, n);
     if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) throw std::runtime_error("checkpoint: cannot write " + path + ": " + std::strerror(errno));
+    if (w <= 0)
+      throw std::runtime_error("checkpoint: cannot write " + path + ": " + std::strerror(errno));
     p += w;
     n -= static_cast<std::size_t>(w);
   }
@@ -74,7 +75,8 @@ void CheckpointWriter::commit(const std::filesystem::path& path) {
   // it (two processes checkpointing to one file is a mistake in any case).
   const std::string temporary = target + ".tmp";
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError("--checkpoint", "cannot write " + temporary + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw InputError("--checkpoint", "cannot write " + temporary + ": " + std::strerror(errno));
   try {
     write_all(fd, bytes_.data(), bytes_.size(), temporary);
     write_all(fd, reinterpret_cast<const unsigned char*>(&sum), sizeof sum, temporary);
