@@ -55,24 +55,33 @@ inline double lane_sum(V v) {  // pairwise, fixed order
 // ((x0 + x4) + (x2 + x6)) + ((x1 + x5) + (x3 + x7)), by three levels of two shuffles and one
 // add (21 instructions for all 8; lane_sum takes ~14 for one). The fused pass ends each block
 // of 256 modes with 23 sums: one at a time they were ~10 % of its instructions.
+// Lanes i0..i7 of the concatenation a:b (GCC's __builtin_shuffle; clang, which builds the
+// fuzzers, spells it __builtin_shufflevector).
+#if defined(__clang__)
+#define RESTITUTION_SHUFFLE8(a, b, i0, i1, i2, i3, i4, i5, i6, i7) \
+  __builtin_shufflevector(a, b, i0, i1, i2, i3, i4, i5, i6, i7)
+#else
+using ShuffleIndex = long long __attribute__((vector_size(64)));
+#define RESTITUTION_SHUFFLE8(a, b, i0, i1, i2, i3, i4, i5, i6, i7) \
+  __builtin_shuffle(a, b, ShuffleIndex{i0, i1, i2, i3, i4, i5, i6, i7})
+#endif
 template <class V>  // (the result by reference: a 64-byte vector returned by value would change
                     // the ABI of translation units built without AVX-512 that include this)
 [[gnu::always_inline]] inline void lane_sums8(const std::array<V, 8>& v, V& sums) {
-  using Index = long long __attribute__((vector_size(64)));
   std::array<V, 4> s;
   for (int i = 0; i < 4; ++i) {  // halves: [a0+a4 .. a3+a7, b0+b4 .. b3+b7]
     const V a = v[2 * i], b = v[2 * i + 1];
-    s[i] = __builtin_shuffle(a, b, Index{0, 1, 2, 3, 8, 9, 10, 11}) +
-           __builtin_shuffle(a, b, Index{4, 5, 6, 7, 12, 13, 14, 15});
+    s[i] = RESTITUTION_SHUFFLE8(a, b, 0, 1, 2, 3, 8, 9, 10, 11) +
+           RESTITUTION_SHUFFLE8(a, b, 4, 5, 6, 7, 12, 13, 14, 15);
   }
   std::array<V, 2> t;
   for (int i = 0; i < 2; ++i) {  // quarters: pairs of lanes, four vectors' worth
     const V a = s[2 * i], b = s[2 * i + 1];
-    t[i] = __builtin_shuffle(a, b, Index{0, 1, 4, 5, 8, 9, 12, 13}) +
-           __builtin_shuffle(a, b, Index{2, 3, 6, 7, 10, 11, 14, 15});
+    t[i] = RESTITUTION_SHUFFLE8(a, b, 0, 1, 4, 5, 8, 9, 12, 13) +
+           RESTITUTION_SHUFFLE8(a, b, 2, 3, 6, 7, 10, 11, 14, 15);
   }
-  sums = __builtin_shuffle(t[0], t[1], Index{0, 2, 4, 6, 8, 10, 12, 14}) +
-         __builtin_shuffle(t[0], t[1], Index{1, 3, 5, 7, 9, 11, 13, 15});
+  sums = RESTITUTION_SHUFFLE8(t[0], t[1], 0, 2, 4, 6, 8, 10, 12, 14) +
+         RESTITUTION_SHUFFLE8(t[0], t[1], 1, 3, 5, 7, 9, 11, 13, 15);
 }
 template <class T>
 inline T abs_of(T x) {
