@@ -5,6 +5,7 @@ project(restitution VERSION 0.1.0 LANGUAGES CXX
 option(RESTITUTION_BUILD_TESTS "Build the test suite" ON)
 option(RESTITUTION_NATIVE "Optimise the mode loops for this machine's CPU (-march=native)" ON)
 option(RESTITUTION_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(RESTITUTION_FUZZ "Build the libFuzzer harnesses (clang) with ASan and UBSan" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,7 +27,15 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 set(RESTITUTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wno-psabi)
 if(RESTITUTION_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Undefined behaviour stops the run (a test then fails), not a line of output.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RESTITUTION_FUZZ)
+  # -Wno-pass-failed: clang reports every `omp simd` loop it leaves scalar under the sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -Wno-pass-failed)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -176,4 +185,17 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/restitutionConfig.cmake
 if(RESTITUTION_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---- fuzzers (make fuzz): the chain-file parser and the command line's option checks ----
+if(RESTITUTION_FUZZ)
+  add_executable(fuzz_chain_file tests/fuzz/fuzz_chain_file.cpp)
+  target_link_libraries(fuzz_chain_file PRIVATE restitution::core)
+  target_link_options(fuzz_chain_file PRIVATE -fsanitize=fuzzer)
+  add_executable(fuzz_options tests/fuzz/fuzz_options.cpp)
+  target_include_directories(fuzz_options PRIVATE src/cli)
+  target_link_libraries(fuzz_options PRIVATE restitution_cli)
+  target_link_options(fuzz_options PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_chain_file fuzz_options PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                                ${CMAKE_BINARY_DIR})
 endif()

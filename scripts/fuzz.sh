@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Runs each libFuzzer harness of build-fuzz/ for SECONDS (first argument) on a scratch copy of
+# its seed corpus (tests/fuzz/corpus/<name>), so the seeds in git stay the hand-picked ones.
+# A finding (crash-*, timeout-*, oom-*, leak-*) is left in build-fuzz/findings/ and fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-300}
+findings=build-fuzz/findings
+mkdir -p "$findings"
+status=0
+for name in chain_file options; do
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+  log=build-fuzz/fuzz_$name.log
+  echo "fuzz_$name: $seconds s (log: $log)"
+  # -timeout: any one input taking over 10 s is a hang; -rss_limit_mb: a runaway allocation.
+  if ! build-fuzz/fuzz_$name -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+       -max_len=4096 -artifact_prefix="$findings/" -print_final_stats=1 \
+       "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
+    echo "fuzz_$name: FINDING, see $log and $findings/" >&2
+    grep -a -E "ERROR|SUMMARY|Test unit written" "$log" >&2 || true
+    status=1
+  fi
+  grep -a -E "^stat::number_of_executed_units|^Done" "$log" || true
+  rm -rf "$work"
+  trap - EXIT
+done
+exit $status
