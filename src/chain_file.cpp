@@ -34,6 +34,12 @@ std::string printable(std::string_view text) {
   return out;
 }
 
+// A key the file gave, as a field name: quoted when it is empty or blank, so the error reads.
+std::string key_name(std::string_view key) {
+  if (key.find_first_not_of(' ') == std::string_view::npos) return '"' + std::string(key) + '"';
+  return printable(key);
+}
+
 // What a value is, without printing it whole (a value can be megabytes or nested deeply).
 std::string describe(const nlohmann::json& v) {
   if (v.is_string()) return "the string \"" + printable(v.get_ref<const std::string&>()) + "\"";
@@ -117,8 +123,7 @@ Chain chain_from_json(const std::string& text, const std::string& source) {
       [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
         if (event == nlohmann::json::parse_event_t::key && depth == 1) {
           const std::string& key = parsed.get_ref<const std::string&>();
-          if (!keys.insert(key).second)
-            throw InputError(printable(key), "given twice in " + source);
+          if (!keys.insert(key).second) throw InputError(key_name(key), "given twice in " + source);
         }
         return true;
       };
@@ -129,8 +134,14 @@ Chain chain_from_json(const std::string& text, const std::string& source) {
     const auto tag = what.find("] ");  // drop nlohmann's "[json.exception.parse_error.101] " tag
     what = tag == std::string::npos ? what : what.substr(tag + 2);
     const auto colon = what.find(": ");  // "parse error at line 1, column 5: ..."
+    what = colon == std::string::npos ? "" : what.substr(colon + 2);
+    // nlohmann quotes everything it read since the last token, which can be the whole file:
+    // keep its last characters only.
+    const auto last = what.find("; last read: '");
+    if (last != std::string::npos && what.size() - last > 60)
+      what = what.substr(0, last) + "; last read: '..." + what.substr(what.size() - 30);
     throw InputError(source, "malformed JSON at " + position(text, e.byte > 0 ? e.byte - 1 : 0) +
-                                 (colon == std::string::npos ? "" : ": " + what.substr(colon + 2)));
+                                 (what.empty() ? "" : ": " + what));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, "malformed JSON: " + printable(e.what()));
   }
@@ -138,7 +149,7 @@ Chain chain_from_json(const std::string& text, const std::string& source) {
   for (const auto& item : doc.items()) {
     if (item.key() != "springs" && item.key() != "masses" && item.key() != "spacing" &&
         item.key() != "name") {
-      throw InputError(printable(item.key()),
+      throw InputError(key_name(item.key()),
                        "unknown field in " + source + " (expected springs, masses, spacing, name)");
     }
   }

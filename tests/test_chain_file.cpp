@@ -48,4 +48,15 @@ TEST(ChainFile, BadFilesNameTheField) {
   EXPECT_EQ(field_of(R"({"springs": [1, 1e999]})"), "chain file");  // number overflow
   EXPECT_EQ(field_of(R"({"springs": [1], "spacing": -1})"), "spacing");
   EXPECT_EQ(field_of(R"({"springs": [1], "sprigns": [2]})"), "sprigns");  // unknown field
+  EXPECT_EQ(field_of(R"({"": [1]})"), "\"\"");  // an empty key is still named
+}
+
+// Found by the fuzzer: the parser quotes all it read since the last token, here 4000 newlines.
+TEST(ChainFile, MalformedFileErrorStaysShort) {
+  try {
+    chain_from_json(std::string(4000, '\n') + "m");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 300u) << e.what();
+  }
 }
