@@ -133,7 +133,7 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& path) : source_(
 
 void CheckpointReader::take(void* out, std::size_t size) {
   if (size > bytes_.size() - at_) corrupt();
-  std::memcpy(out, bytes_.data() + at_, size);
+  if (size > 0) std::memcpy(out, bytes_.data() + at_, size);  // an empty array's data() may be null
   at_ += size;
 }
 
