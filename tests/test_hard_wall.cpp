@@ -106,7 +106,10 @@ TEST(HardWall, ImpulseBalance) {
 // double engine's eta must agree to ~13 digits. Measured at n = 1000 (CLI build, seven velocities
 // 0.45 .. 3.1, which leave eta unchanged): the fast path 0.4 .. 1.6e-13 above the long-double
 // run, before and after the fused kick-and-model pass (which moved velocity 1 from 5e-14 to
-// 1.6e-13, this test's build 1.7e-13), hence 3e-13 there; n = 9, 33, 201 agree to ~1e-15. The
+// 1.6e-13, this test's build 1.7e-13), hence 3e-13 there; n = 9 and 33 agree to ~1e-15, cushioned(201,
+// 0.2) to 3.9e-14 in the release build (an AVX2 host) and 1.0e-13 in the sanitizer build, whose
+// instrumentation changes how the mode sums vectorise and so their rounding: make test-sanitize
+// skips this test (it checks the digits of the release build, as tests/golden its bits). The
 // contact time (last impact minus first) of cushioned(201, 0.2), 156 impacts, is the most
 // sensitive figure here: double vs long double measured 3.4e-14 .. 2.6e-13 relative with the
 // spectra of the two general solvers and the two builds (library, test), so it gets 1e-12.

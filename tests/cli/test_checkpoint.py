@@ -28,7 +28,10 @@ def run_json(args):
     ["soft", "--n", "1200", "--zeta", "1000"],
 ])
 def test_kill_9_and_resume_is_bit_identical(tmp_path, command):
+    started = time.monotonic()
     whole = run_json(command)
+    # Kill moments scale with the run, so the test means the same on a slow (sanitizer) build.
+    span = time.monotonic() - started
     checkpoint = tmp_path / "run.ckpt"
     rng = random.Random(7)
     args = [*command, "--checkpoint", str(checkpoint), "--checkpoint-every", "0.1"]
@@ -36,7 +39,11 @@ def test_kill_9_and_resume_is_bit_identical(tmp_path, command):
     for attempt in range(40):
         p = subprocess.Popen([EXE, *args, "--json"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
-        time.sleep(rng.uniform(0.3, 1.2))
+        # The first checkpoint is written when the dynamics starts (after the spectrum); a run
+        # killed before that has nothing to lose.
+        while not checkpoint.exists() and p.poll() is None and time.monotonic() - started < 600:
+            time.sleep(0.01)
+        time.sleep(rng.uniform(0.1, 0.4) * span)
         if p.poll() is None:
             p.send_signal(signal.SIGKILL)
             p.communicate()
