@@ -1,6 +1,11 @@
 # Front door: every target installs what it needs (Debian packages), configures and builds.
 #   make run    the main job: reproduce the paper (claims table and figures) into out/
-#   make test   every test (C++ unit/physics tests, CLI tests, README snippets)
+#   make test   every test: the release suite (C++ unit/physics tests, CLI, Python, README
+#               snippets), then test-sanitize and fuzz-smoke
+#   make test-release   the release suite only (ctest)
+#   make test-sanitize  the unit tests and the CLI's bad-input, signal and checkpoint tests
+#               under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
+#   make fuzz   the libFuzzer harnesses (clang-14) for FUZZ_SECONDS each; fuzz-smoke: 30 s each
 #   make bench  benchmarks (speed, memory, peers); never part of `make test`
 #   make bench-large  the opt-in large case: n = 10^6 hard wall
 #   make build  configure and build only
@@ -13,8 +18,16 @@ BUILD_DIR := build
 DEPS := cmake ninja-build g++ liblapack-dev liblapacke-dev libcli11-dev libfmt-dev \
         nlohmann-json3-dev libgtest-dev libgmock-dev python3 python3-pytest \
         python3-dev pybind11-dev python3-numpy python3-matplotlib clang-format
+# The fuzzers: clang with libFuzzer and its sanitizer runtimes, and clang's OpenMP.
+FUZZ_DEPS := clang-14 libclang-rt-14-dev libomp-14-dev
+FUZZ_SECONDS ?= 300
+# Sanitizer runs: a memory error, a leak or undefined behaviour ends the process with exit 86,
+# which every test there counts as a failure.
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:exitcode=86 \
+        UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86
 
-.PHONY: all deps build test run bench bench-large clean format format-check
+.PHONY: all deps build test test-release test-sanitize fuzz fuzz-smoke fuzz-build fuzz-deps run bench bench-large \
+        clean format format-check
 
 all: build
 
@@ -27,8 +40,40 @@ $(BUILD_DIR)/build.ninja:
 build: deps $(BUILD_DIR)/build.ninja
 	cmake --build --preset $(PRESET)
 
-test: build
+test: test-release test-sanitize fuzz-smoke
+
+test-release: build
 	ctest --preset $(PRESET)
+
+# The sanitizer build runs every unit test but one: the instrumentation changes how the mode sums
+# vectorise, so their last bits, and HardWall.AgreesWithExtendedPrecisionRun checks the release
+# build's digits at a tolerance the instrumented build crosses (tests/test_hard_wall.cpp).
+SANITIZE_SKIP := HardWall.AgreesWithExtendedPrecisionRun
+test-sanitize: deps
+	cmake --preset sanitize
+	cmake --build --preset sanitize --target restitution restitution_tests
+	$(SANITIZE_ENV) build-sanitize/tests/restitution_tests --gtest_brief=1 \
+	  --gtest_filter=-$(SANITIZE_SKIP)
+	$(SANITIZE_ENV) RESTITUTION_EXE=build-sanitize/restitution $(PYTHON) -m pytest -q \
+	  -p no:cacheprovider tests/cli/test_bad_inputs.py tests/cli/test_safety.py \
+	  tests/cli/test_checkpoint.py
+
+fuzz-deps:
+	@scripts/install-deps.sh $(FUZZ_DEPS)
+
+build-fuzz/build.ninja: | fuzz-deps
+	cmake --preset fuzz
+
+fuzz-build: deps fuzz-deps build-fuzz/build.ninja
+	cmake --build --preset fuzz --target fuzz_chain_file fuzz_options
+
+# Each harness reads its seed corpus and grows a scratch one; a finding is written to
+# build-fuzz/findings/ (crash-*, timeout-*, oom-*, leak-*) and fails the target.
+fuzz: fuzz-build
+	scripts/fuzz.sh $(FUZZ_SECONDS)
+
+fuzz-smoke: fuzz-build
+	scripts/fuzz.sh 30
 
 run: build
 	$(BUILD_DIR)/restitution reproduce --out out

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs each libFuzzer harness of build-fuzz/ for SECONDS (first argument) on a scratch copy of
-# its seed corpus (tests/fuzz/corpus/<name>), so the seeds in git stay the hand-picked ones.
+# Runs each libFuzzer harness of build-fuzz/ for SECONDS (first argument), reading its seed corpus
+# (tests/fuzz/corpus/<name>) and writing new inputs to a scratch folder, so the seeds in git stay
+# the hand-picked ones.
 # A finding (crash-*, timeout-*, oom-*, leak-*) is left in build-fuzz/findings/ and fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
