@@ -2,6 +2,12 @@
 // The MD integrators of md.hpp, templated on the bond evaluator: struct-of-arrays loops over
 // particles (tensions, then accelerations), wall crossings located inside the step so that each
 // integrator keeps its order.
+//
+// The state is the displacements u_i = x_i - i a, not the positions: a bond's stretch is then
+// u_{i+1} - u_i, to relative rounding however small the motion is against the spacing (from
+// positions, x_{i+1} - x_i - a keeps only the digits of the motion above eps n a, and MD's eta
+// would depend on v and a), and the wall is at u_1 = x_1 = 0. Positions are formed only for
+// observers.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -32,15 +38,12 @@ class Integration {
  public:
   Integration(const Chain& chain, const Bond& bond, const MdOptions& opt, Observer* observer)
       : chain_(chain), bond_(bond), opt_(opt), observer_(observer), n_(chain.size()), view_(*this) {
-    x_.resize(n_);
+    u_.assign(n_, 0.0);
     v_.assign(n_, -opt.velocity);
     a_.assign(n_, 0.0);
     tension_.assign(n_ + 1, 0.0);  // tension_[i + 1] = bond i; tension_[0] = tension_[n] = 0
     inv_mass_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      x_[i] = static_cast<double>(i) * chain.spacing;
-      inv_mass_[i] = 1.0 / chain.masses[i];
-    }
+    for (std::size_t i = 0; i < n_; ++i) inv_mass_[i] = 1.0 / chain.masses[i];
     mass_ = chain.total_mass();
     energy0_ = 0.5 * mass_ * opt.velocity * opt.velocity;
     if constexpr (Bond::linear) compliance_ = first_particle_compliance(chain);
@@ -67,7 +70,7 @@ class Integration {
       }
       ++result_.steps;
       // A step beyond the stability limit, or a bond that gives way, shows first in particle 1.
-      if (!std::isfinite(x_[0]) || !std::isfinite(v_[0])) {
+      if (!std::isfinite(u_[0]) || !std::isfinite(v_[0])) {
         result_.stop_reason = StopReason::unstable;
         break;
       }
@@ -120,7 +123,12 @@ class Integration {
       const double v = run_.cm_velocity();
       return run_.energy() - 0.5 * run_.mass_ * v * v;
     }
-    std::span<const double> positions() const noexcept override { return run_.x_; }
+    std::span<const double> positions() const noexcept override {
+      run_.positions_.resize(run_.n_);
+      for (std::size_t i = 0; i < run_.n_; ++i)
+        run_.positions_[i] = run_.u_[i] + static_cast<double>(i) * run_.chain_.spacing;
+      return run_.positions_;
+    }
     std::span<const double> velocities() const noexcept override { return run_.v_; }
 
    private:
@@ -132,7 +140,8 @@ class Integration {
     if (!(interval > 0)) return 0;
     return static_cast<std::size_t>(std::max(1.0, std::round(interval / opt_.dt)));
   }
-  std::vector<double> x_, v_, a_, tension_, inv_mass_;
+  std::vector<double> u_, v_, a_, tension_, inv_mass_;
+  mutable std::vector<double> positions_;  // x_i = u_i + i a, for observers
   double mass_ = 0, energy0_ = 0, compliance_ = 0, time_ = 0;
   bool in_contact_ = false;
   double last_contact_end_ = 0;
@@ -151,24 +160,23 @@ class Integration {
 
   // Two vectorisable loops: tensions, then a_i = (tau_i - tau_{i-1}) / m_i.
   void accelerations() {
-    const double spacing = chain_.spacing;
     double* __restrict t = tension_.data();
-    const double* __restrict x = x_.data();
-    for (std::size_t i = 0; i + 1 < n_; ++i) t[i + 1] = bond_.tension(i, x[i + 1] - x[i] - spacing);
+    const double* __restrict u = u_.data();
+    for (std::size_t i = 0; i + 1 < n_; ++i) t[i + 1] = bond_.tension(i, u[i + 1] - u[i]);
     double* __restrict a = a_.data();
     const double* __restrict im = inv_mass_.data();
     for (std::size_t i = 0; i < n_; ++i) a[i] = (t[i + 1] - t[i]) * im[i];
-    a[0] += wall_force(x[0]) * im[0];
+    a[0] += wall_force(u[0]) * im[0];
   }
 
-  void drift_and_kick(double h) {  // v += h/2 a; x += h v
-    double* __restrict x = x_.data();
+  void drift_and_kick(double h) {  // v += h/2 a; u += h v
+    double* __restrict u = u_.data();
     double* __restrict v = v_.data();
     const double* __restrict a = a_.data();
     const double half = 0.5 * h;
     for (std::size_t i = 0; i < n_; ++i) {
       v[i] += half * a[i];
-      x[i] += h * v[i];
+      u[i] += h * v[i];
     }
   }
 
@@ -188,7 +196,7 @@ class Integration {
     // Verlet's own position of particle 1 after a step s is x_1 + s v_1 + s^2 a_1 / 2.
     const double a1 = a_[0];
     if (cut_at_crossing(
-            dt, [&](double s) { return x_[0] + s * v_[0] + 0.5 * s * s * a1; },
+            dt, [&](double s) { return u_[0] + s * v_[0] + 0.5 * s * s * a1; },
             [&](double s) { verlet_substep(s); })) {
       return;
     }
@@ -209,26 +217,25 @@ class Integration {
     const double s = outside ? crossing(x1, dt) : crossing([&](double u) { return -x1(u); }, dt);
     if (s > 0.0) substep(s);
     time_ += s;
-    x_[0] = 0.0;  // on the wall (the polynomial root, to rounding)
+    u_[0] = 0.0;  // on the wall (the polynomial root, to rounding)
     if (opt_.wall == WallKind::hard) reflect(time_);
     return true;
   }
 
-  bool touching() const { return x_[0] < 0.0 || (x_[0] == 0.0 && v_[0] < 0.0); }
+  bool touching() const { return u_[0] < 0.0 || (u_[0] == 0.0 && v_[0] < 0.0); }
 
   void reflect_at_step_end() {
-    if (opt_.wall == WallKind::hard && opt_.impact == ImpactRule::step_end && x_[0] < 0.0) {
-      x_[0] = -x_[0];  // the paper's reflection at the end of the step
+    if (opt_.wall == WallKind::hard && opt_.impact == ImpactRule::step_end && u_[0] < 0.0) {
+      u_[0] = -u_[0];  // the paper's reflection at the end of the step
       reflect(time_);
     }
   }
 
   void euler_cromer_step(double dt) {
     // Euler-Cromer's own position of particle 1 after a step s is x_1 + s v_1 + s^2 a_1.
-    const double a1 =
-        (bond_.tension(0, x_[1] - x_[0] - chain_.spacing) + wall_force(x_[0])) / chain_.masses[0];
+    const double a1 = (bond_.tension(0, u_[1] - u_[0]) + wall_force(u_[0])) / chain_.masses[0];
     if (cut_at_crossing(
-            dt, [&](double s) { return x_[0] + s * v_[0] + s * s * a1; },
+            dt, [&](double s) { return u_[0] + s * v_[0] + s * s * a1; },
             [&](double s) { euler_cromer_substep(s); })) {
       return;
     }
@@ -250,19 +257,18 @@ class Integration {
   }
 
   void euler_cromer_substep(double dt) {
-    // a from the current x; v += dt a; x += dt v (one fused loop after the tensions).
-    const double spacing = chain_.spacing;
+    // a from the current u; v += dt a; u += dt v (one fused loop after the tensions).
     double* __restrict t = tension_.data();
-    double* __restrict x = x_.data();
+    double* __restrict u = u_.data();
     double* __restrict v = v_.data();
     const double* __restrict im = inv_mass_.data();
-    for (std::size_t i = 0; i + 1 < n_; ++i) t[i + 1] = bond_.tension(i, x[i + 1] - x[i] - spacing);
-    const double a0 = (t[1] - t[0] + wall_force(x[0])) * im[0];
+    for (std::size_t i = 0; i + 1 < n_; ++i) t[i + 1] = bond_.tension(i, u[i + 1] - u[i]);
+    const double a0 = (t[1] - t[0] + wall_force(u[0])) * im[0];
     v[0] += dt * a0;
-    x[0] += dt * v[0];
+    u[0] += dt * v[0];
     for (std::size_t i = 1; i < n_; ++i) {
       v[i] += dt * (t[i + 1] - t[i]) * im[i];
-      x[i] += dt * v[i];
+      u[i] += dt * v[i];
     }
   }
 
@@ -289,9 +295,8 @@ class Integration {
   double energy() const {
     long double kinetic = 0, potential = 0;
     for (std::size_t i = 0; i < n_; ++i) kinetic += 0.5L * chain_.masses[i] * v_[i] * v_[i];
-    for (std::size_t i = 0; i + 1 < n_; ++i)
-      potential += bond_.energy(i, x_[i + 1] - x_[i] - chain_.spacing);
-    return static_cast<double>(kinetic + potential + wall_energy(x_[0]));
+    for (std::size_t i = 0; i + 1 < n_; ++i) potential += bond_.energy(i, u_[i + 1] - u_[i]);
+    return static_cast<double>(kinetic + potential + wall_energy(u_[0]));
   }
 
   // Records the drift; false when the energy is no longer finite or has drifted by more than
@@ -306,11 +311,9 @@ class Integration {
     return drift <= 1.0;
   }
 
-  double cm_position() const {  // Y = sum m_i y_i / M
+  double cm_position() const {  // Y = sum m_i u_i / M
     long double moment = 0;
-    for (std::size_t i = 0; i < n_; ++i) {
-      moment += chain_.masses[i] * (x_[i] - static_cast<double>(i) * chain_.spacing);
-    }
+    for (std::size_t i = 0; i < n_; ++i) moment += chain_.masses[i] * u_[i];
     return static_cast<double>(moment / mass_);
   }
 
@@ -325,7 +328,7 @@ class Integration {
     if constexpr (!Bond::linear) {
       return false;
     } else {
-      if (x_[0] <= 0.0 || result_.impact_times.empty()) return false;
+      if (u_[0] <= 0.0 || result_.impact_times.empty()) return false;
       const double y_cm = cm_position(), v_cm = cm_velocity();
       if (v_cm <= 0.0) return false;
       // The integrator's energy wanders by about energy_drift: keep that much in hand.

@@ -4,6 +4,7 @@ Usage: /usr/bin/python3 tests/golden/record.py build/restitution > tests/golden/
 
 The values were recorded once, at 44d156f (before the layout change of issue 17), so that the
 test `Golden.BitIdenticalToTheRecordedValues` can show that a change of layout moved no bit.
+The MD rows were recorded again after MD moved to displacements (issue 18; test_golden.py).
 Each case is the CLI's arguments; values are stored as hex floats (exact)."""
 import json
 import subprocess

@@ -3,6 +3,10 @@ and collisions of 1044 runs (homogeneous n = 2..1000, 10^4, 2 10^4; the referenc
 extended precision; cushioned 33 and 333; random chains; soft one-sided and well; MD), each equal
 to the value recorded before the move (values.json, hex floats; record.py made it).
 
+One deliberate change since: the five MD rows were recorded again when MD went from positions to
+displacements (issue 18, src/engine/md_integration.hpp), which moved their eta by 1e-14 .. 3e-10
+(the old rounding of x_{i+1} - x_i - a); every other row is the 44d156f value.
+
 The bits depend on the instruction set the build targets (-march=native: FMA decides the
 anchor's phases, the vector width the fast passes' sin/cos); recorded_on.txt names the one of
 the recording. On another instruction set the same runs are compared to 1e-11 relative with
