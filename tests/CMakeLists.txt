@@ -31,6 +31,7 @@ add_executable(restitution_tests
   engine/test_fast_pass.cpp
   engine/test_modal_state.cpp
   engine/test_wall_modes.cpp
+  engine/test_scaling.cpp
 )
 target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS})
 target_include_directories(restitution_tests PRIVATE ${PROJECT_SOURCE_DIR}/src

@@ -22,6 +22,44 @@ int even_exponent(double lo, double hi) {
   return -2 * static_cast<int>(std::lround(middle / 2));
 }
 
+// The run's scales in the caller's units must lie in [2^-1022, 2^990]: normal doubles, with room
+// above for sums over 10^9 particles (an overflow would be an inf; below, records only lose
+// digits to underflow, eta none).
+constexpr double smallest_log = -1022, largest_log = 990;
+
+// The results come back in the caller's units: times ~ sqrt(m/k), lengths ~ v sqrt(m/k), momenta
+// ~ M v, energies ~ M v^2. Where one is no double the answer, though computed, could not be
+// written: refuse the speed, with the range of speeds that works for this chain (eta does not
+// depend on it).
+void check_units(const Chain& chain, double velocity, const Scaling& s) {
+  const double log_t = 0.5 * (s.spring_exp - s.mass_exp);  // log2 of the scaled run's unit of time
+  const double log_m = std::log2(chain.total_mass());
+  const double a = smallest_log, b = largest_log;
+  const double lo = std::max({a - log_t, a - log_m, 0.5 * (a - log_m)});
+  const double hi = std::min({b - log_t, b - log_m, 0.5 * (b - log_m)});
+  const double log_v = std::log2(velocity);
+  if (log_v < lo || log_v > hi) {
+    // The range as powers of ten inside it.
+    const auto decade = [](double log2_x, bool up) {
+      const double e = log2_x * std::log10(2.0);
+      return "1e" + std::to_string(static_cast<int>(up ? std::ceil(e) : std::floor(e)));
+    };
+    throw InputError("velocity",
+                     "with these springs and masses the run's lengths, momenta or "
+                     "energies in these units would be beyond double precision; "
+                     "use a speed in [" +
+                         decade(lo, true) + ", " + decade(hi, false) +
+                         "] (eta does not depend on it), got " + format_number(velocity));
+  }
+  const double log_a = std::log2(chain.spacing) - (log_v + log_t);  // a / (v sqrt(m/k))
+  if (log_a < a || log_a > b) {
+    throw InputError("spacing", format_number(chain.spacing) +
+                                    " is beyond double precision against the run's length "
+                                    "scale v sqrt(m/k); choose a spacing nearer " +
+                                    format_number(std::exp2(log_v + log_t)));
+  }
+}
+
 }  // namespace
 
 double Scaling::time() const noexcept {
@@ -63,6 +101,7 @@ Scaling scaling_for(const Chain& chain, double velocity, double zeta) {
   };
   check(*k_lo, *k_hi, s.spring_exp, "springs");
   check(*m_lo, *m_hi, s.mass_exp, "masses");
+  check_units(chain, velocity, s);
   return s;
 }
 
