@@ -132,7 +132,8 @@ constexpr OptionDoc chain_docs[] = {
 constexpr OptionDoc hard_docs[] = {
     {"velocity", "a/t0", "approach speed v_c; eta does not depend on it"},
     {"max-impacts", "",
-     "stop after this many impacts (0: 100 (n + M/m_1) + 1000); the result is then not final"},
+     "stop after this many impacts (default 100 (n + M/m_1) + 1000, 0 in Python); the result is "
+     "then not final"},
     {"precision", "",
      "double, or extended: the whole mapping in long double (64-bit mantissa), ~40x slower; a "
      "check of the double result's digits"},
@@ -163,7 +164,8 @@ constexpr OptionDoc soft_docs[] = {
      "both sides, the paper's model)"},
     {"velocity", "a/t0", "approach speed v_c"},
     {"max-impacts", "",
-     "stop after this many contact phases (0: 100 (n + M/m_1) + 1000); not final then"},
+     "stop after this many contact phases (default 100 (n + M/m_1) + 1000, 0 in Python); not "
+     "final then"},
     {"threads", "", "most threads for the long loops (0: automatic); bit-identical for any count"},
 };
 
