@@ -1,12 +1,11 @@
 // Extreme units (engine/scaling.hpp). eta does not depend on the scale of the springs, the masses
 // or the approach speed, so a run in extreme units must give the ordinary run's eta, with times
 // scaled by sqrt(m/k); and every conversion must be a power of two.
-#include "engine/scaling.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "engine/scaling.hpp"
 #include "restitution/hard_wall.hpp"
 #include "restitution/md.hpp"
 #include "restitution/soft_wall.hpp"
@@ -39,8 +38,8 @@ bool power_of_two(double x) {
 struct Units {
   double k, m, v;
 };
-constexpr Units extreme[] = {{1e308, 1, 1},  {1, 1e-308, 1},       {1, 1, 1e140},
-                             {1, 1, 1e-150}, {3e300, 1, 1},        {1e-300, 1e-300, 1},
+constexpr Units extreme[] = {{1e308, 1, 1},         {1, 1e-308, 1}, {1, 1, 1e140},
+                             {1, 1, 1e-150},        {3e300, 1, 1},  {1e-300, 1e-300, 1},
                              {1e200, 1e-200, 1e-20}};
 
 }  // namespace
@@ -77,7 +76,8 @@ TEST(Scaling, HardWallEtaIsTheOrdinaryOne) {
     EXPECT_EQ(r.stop_reason, StopReason::receded);
     EXPECT_EQ(r.collisions, base.collisions);
     EXPECT_TRUE(near_relative(r.eta, base.eta, 1e-13)) << u.k << " " << u.m << " " << u.v;
-    EXPECT_TRUE(near_relative(r.contact_time * std::sqrt(u.k) / std::sqrt(u.m), base.contact_time, 1e-12));
+    EXPECT_TRUE(
+        near_relative(r.contact_time * std::sqrt(u.k) / std::sqrt(u.m), base.contact_time, 1e-12));
     EXPECT_TRUE(near_relative(r.cm_velocity / u.v, base.cm_velocity, 1e-13));
   }
 }
