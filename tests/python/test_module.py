@@ -125,6 +125,8 @@ def test_extended_precision_agrees():
     (lambda: rs.hard_wall(rs.homogeneous(5), solver="fast"), "solver"),
     (lambda: rs.soft_wall(rs.homogeneous(5), zeta=0.0), "zeta"),
     (lambda: rs.md(rs.homogeneous(5), integrator="rk4"), "integrator"),
+    (lambda: rs.md(rs.homogeneous(5), dt=10), "dt"),  # beyond the stability limit: never returned
+    (lambda: rs.hard_wall(rs.homogeneous(5), velocity=1e308), "velocity"),  # energies overflow
     (lambda: rs.chain_from_json("{"), "json"),
 ])
 def test_bad_input_raises_value_error_naming_the_field(call, field):
