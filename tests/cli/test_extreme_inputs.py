@@ -63,7 +63,8 @@ def test_heavy_backed_chain_is_not_stopped_by_the_default_cap(chains):
 
 
 @pytest.mark.parametrize("args", [["--n", "9", "--velocity", "1e-12"], ["--n", "9", "--k", "1e20"],
-                                  ["--n", "9", "--velocity", "1e140"]])
+                                  ["--n", "9", "--velocity", "1e140"],
+                                  ["--n", "9", "--duration", "1e300"]])
 def test_md_does_not_depend_on_the_scale_of_the_motion(args):
     # MD integrates displacements: the motion may be tiny against the spacing.
     base = run_json("md", "--n", "9")
