@@ -107,34 +107,24 @@ class PiecewiseState {
 
   // What changes during a run, for a checkpoint (the wall's modes and the mode arrays are
   // recomputed from the chain, deterministically).
-  void save(CheckpointWriter& w) const {
-    w.put(contact_);
-    w.put(amp_.re);
-    w.put(amp_.im);
-    w.put(phases_.cos);
-    w.put(phases_.sin);
-    w.put(phases_.tau);
-    w.put(cm_position_);
-    w.put(cm_velocity_);
-    w.put(energy0_);
-    w.put(bound_);
-    w.put(flight_);
-  }
-  void load(CheckpointReader& r) {
-    r.get(contact_);
-    r.get(amp_.re);
-    r.get(amp_.im);
-    r.get(phases_.cos);
-    r.get(phases_.sin);
-    r.get(phases_.tau);
-    r.get(cm_position_);
-    r.get(cm_velocity_);
-    r.get(energy0_);
-    r.get(bound_);
-    r.get(flight_);
-  }
+  void save(CheckpointWriter& w) const { transfer(w, *this); }
+  void load(CheckpointReader& r) { transfer(r, *this); }
 
  private:
+  template <class Io, class Self>
+  static void transfer(Io& io, Self& s) {  // the one field list of save() and load()
+    io.transfer(s.contact_);
+    io.transfer(s.amp_.re);
+    io.transfer(s.amp_.im);
+    io.transfer(s.phases_.cos);
+    io.transfer(s.phases_.sin);
+    io.transfer(s.phases_.tau);
+    io.transfer(s.cm_position_);
+    io.transfer(s.cm_velocity_);
+    io.transfer(s.energy0_);
+    io.transfer(s.bound_);
+    io.transfer(s.flight_);
+  }
   WallModes walls_;
   double mass_;
   ModeArrays<double> free_, wall_;
@@ -253,26 +243,25 @@ SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
   r.n = chain.size();
   long double time = 0;
   const PiecewiseView view(state, time);
+  // The run's own fields after the state's, for saving and resuming alike.
+  const auto transfer_run = [&](auto& io) {
+    io.transfer(time);
+    io.transfer(r.impact_times);
+    io.transfer(r.contact_ends);
+    io.transfer(r.impact_speeds);
+    io.transfer(r.passes);
+    io.transfer(r.grazes);
+  };
   const auto save = [&] {
     CheckpointWriter w;
     write_header(w, header);
     state.save(w);
-    w.put(time);
-    w.put(r.impact_times);
-    w.put(r.contact_ends);
-    w.put(r.impact_speeds);
-    w.put(r.passes);
-    w.put(r.grazes);
+    transfer_run(w);
     w.commit(options.checkpoint);
   };
   if (resume != nullptr) {
     state.load(*resume);
-    resume->get(time);
-    resume->get(r.impact_times);
-    resume->get(r.contact_ends);
-    resume->get(r.impact_speeds);
-    resume->get(r.passes);
-    resume->get(r.grazes);
+    transfer_run(*resume);
     if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
   } else {
     r.impact_times.push_back(0.0);

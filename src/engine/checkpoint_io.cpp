@@ -14,6 +14,24 @@
 namespace restitution::engine {
 namespace {
 
+// Field lists shared by writing and reading (Io: CheckpointWriter or CheckpointReader).
+template <class Io, class C>
+void transfer_chain(Io& io, C& chain) {
+  io.transfer(chain.masses);
+  io.transfer(chain.springs);
+  io.transfer(chain.spacing);
+  io.transfer(chain.name);
+}
+template <class Io, class S>
+void transfer_spectrum(Io& io, S& s) {
+  io.transfer(s.omega);
+  io.transfer(s.g);
+  io.transfer(s.solver);
+  io.transfer(s.completeness_error);
+  io.transfer(s.long_double_weights);
+  io.transfer(s.twisted_weights);
+}
+
 std::uint64_t fnv1a(const unsigned char* p, std::size_t n) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (std::size_t i = 0; i < n; ++i) {
@@ -53,19 +71,11 @@ void CheckpointWriter::put(const std::string& text) {
 }
 
 void CheckpointWriter::put(const Chain& chain) {
-  put(chain.masses);
-  put(chain.springs);
-  put(chain.spacing);
-  put(chain.name);
+  transfer_chain(*this, chain);
 }
 
 void CheckpointWriter::put(const Spectrum& s) {
-  put(s.omega);
-  put(s.g);
-  put(s.solver);
-  put(s.completeness_error);
-  put(s.long_double_weights);
-  put(s.twisted_weights);
+  transfer_spectrum(*this, s);
 }
 
 void CheckpointWriter::commit(const std::filesystem::path& path) {
@@ -150,20 +160,33 @@ void CheckpointReader::get(std::string& text) {
 }
 
 void CheckpointReader::get(Chain& chain) {
-  get(chain.masses);
-  get(chain.springs);
-  get(chain.spacing);
-  get(chain.name);
+  transfer_chain(*this, chain);
 }
 
 void CheckpointReader::get(Spectrum& s) {
-  get(s.omega);
-  get(s.g);
-  get(s.solver);
-  get(s.completeness_error);
-  get(s.long_double_weights);
-  get(s.twisted_weights);
+  transfer_spectrum(*this, s);
 }
+
+namespace {
+
+// The options a checkpoint keeps, for writing and reading alike.
+template <class Io, class Hard, class Soft>
+void transfer_options(Io& io, Hard& o, Soft& s) {
+  io.transfer(o.velocity);
+  io.transfer(o.max_impacts);
+  io.transfer(o.max_passes);
+  io.transfer(o.precision);
+  io.transfer(o.reference);
+  io.transfer(o.engine);
+  io.transfer(o.extended_modes);
+  io.transfer(o.checkpoint_every);
+  io.transfer(s.zeta);
+  io.transfer(s.velocity);
+  io.transfer(s.max_impacts);
+  io.transfer(s.max_passes);
+}
+
+}  // namespace
 
 void write_header(CheckpointWriter& w, const CheckpointHeader& h) {
   w.put(h.solver);
@@ -172,20 +195,7 @@ void write_header(CheckpointWriter& w, const CheckpointHeader& h) {
   w.put(*h.chain);
   w.put(*h.spectrum);
   w.put(h.scaling);
-  const HardWallOptions& o = h.hard;
-  w.put(o.velocity);
-  w.put(o.max_impacts);
-  w.put(o.max_passes);
-  w.put(o.precision);
-  w.put(o.reference);
-  w.put(o.engine);
-  w.put(o.extended_modes);
-  w.put(o.checkpoint_every);
-  const SoftWallOptions& s = h.soft;
-  w.put(s.zeta);
-  w.put(s.velocity);
-  w.put(s.max_impacts);
-  w.put(s.max_passes);
+  transfer_options(w, h.hard, h.soft);
 }
 
 void read_header(CheckpointReader& r, LoadedCheckpoint& out) {
@@ -198,20 +208,7 @@ void read_header(CheckpointReader& r, LoadedCheckpoint& out) {
   h.chain = &out.chain;
   h.spectrum = &out.spectrum;
   r.get(h.scaling);
-  HardWallOptions& o = h.hard;
-  r.get(o.velocity);
-  r.get(o.max_impacts);
-  r.get(o.max_passes);
-  r.get(o.precision);
-  r.get(o.reference);
-  r.get(o.engine);
-  r.get(o.extended_modes);
-  r.get(o.checkpoint_every);
-  SoftWallOptions& s = h.soft;
-  r.get(s.zeta);
-  r.get(s.velocity);
-  r.get(s.max_impacts);
-  r.get(s.max_passes);
+  transfer_options(r, h.hard, h.soft);
   if (h.solver != "hard" && h.solver != "soft")
     throw InputError("--resume", "the checkpoint names an unknown solver '" + h.solver + "'");
   validate(out.chain);

@@ -40,6 +40,12 @@ class CheckpointWriter {
   void put(const std::string& text);
   void put(const Chain& chain);
   void put(const Spectrum& spectrum);
+  // transfer() is put() here and get() in the reader, so that a state's field list is written
+  // once, as a template over the two, and cannot fall out of order between saving and loading.
+  template <class T>
+  void transfer(const T& value) {
+    put(value);
+  }
   // Appends the checksum and replaces `path` atomically (temp file, fsync, rename, fsync).
   void commit(const std::filesystem::path& path);
 
@@ -68,6 +74,10 @@ class CheckpointReader {
   void get(std::string& text);
   void get(Chain& chain);
   void get(Spectrum& spectrum);
+  template <class T>
+  void transfer(T& value) {  // get(), as the writer's transfer() is put()
+    get(value);
+  }
   template <class T>
   T get() {
     T value{};

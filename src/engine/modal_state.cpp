@@ -486,112 +486,74 @@ double ModalState<Real>::total_energy() const noexcept {
 
 namespace {
 
-template <class T>
-void save_amplitudes(CheckpointWriter& w, const Amplitudes<T>& a) {
-  w.put(a.re);
-  w.put(a.im);
+// Field lists for the checkpoint, one per struct; Io is the writer or the reader (transfer()).
+template <class Io, class A>
+void transfer_amplitudes(Io& io, A& a) {
+  io.transfer(a.re);
+  io.transfer(a.im);
 }
-template <class T>
-void load_amplitudes(CheckpointReader& r, Amplitudes<T>& a) {
-  r.get(a.re);
-  r.get(a.im);
+template <class Io, class P>
+void transfer_phases(Io& io, P& p) {
+  io.transfer(p.cos);
+  io.transfer(p.sin);
+  io.transfer(p.tau);
 }
-template <class T>
-void save_phases(CheckpointWriter& w, const Phases<T>& p) {
-  w.put(p.cos);
-  w.put(p.sin);
-  w.put(p.tau);
-}
-template <class T>
-void load_phases(CheckpointReader& r, Phases<T>& p) {
-  r.get(p.cos);
-  r.get(p.sin);
-  r.get(p.tau);
-}
-template <class T>
-void save_anchor(CheckpointWriter& w, const Anchor<T>& a) {
-  w.put(a.b_cos);
-  w.put(a.b_sin);
-  w.put(a.b_cos_lo);
-  w.put(a.b_sin_lo);
-  w.put(a.tau_b);
-}
-template <class T>
-void load_anchor(CheckpointReader& r, Anchor<T>& a) {
-  r.get(a.b_cos);
-  r.get(a.b_sin);
-  r.get(a.b_cos_lo);
-  r.get(a.b_sin_lo);
-  r.get(a.tau_b);
+template <class Io, class A>
+void transfer_anchor(Io& io, A& a) {
+  io.transfer(a.b_cos);
+  io.transfer(a.b_sin);
+  io.transfer(a.b_cos_lo);
+  io.transfer(a.b_sin_lo);
+  io.transfer(a.tau_b);
 }
 
 }  // namespace
 
 template <class Real>
-void ModalState<Real>::save(CheckpointWriter& w) const {
-  save_amplitudes(w, amp_);
-  save_phases(w, phases_);
-  w.put(cm_position_);
-  w.put(cm_velocity_);
-  w.put(bound_);
-  w.put(passes_);
-  w.put(head_.size);
-  save_amplitudes(w, head_.amp);
-  save_phases(w, head_.phases);
-  save_anchor(w, head_.anchor);
-  const DoubleDoubleHead& d = head_.dd;
-  for (const auto* v : {&d.re_hi, &d.re_lo, &d.im_hi, &d.im_lo}) w.put(*v);
-  w.put(head_.dd_valid);
-  w.put(head_.amp_stale);
-  w.put(fast_.on);
-  w.put(fast_.anchored);
-  save_anchor(w, fast_.anchor);
-  w.put(fast_.models);
-  for (const Model* m : {&fast_.model_0, &fast_.model_b}) {
-    w.put(m->center);
-    w.put(m->coeff);
-    w.put(m->fast);
+template <class Io, class Self>
+void ModalState<Real>::transfer(Io& io, Self& s) {
+  transfer_amplitudes(io, s.amp_);
+  transfer_phases(io, s.phases_);
+  io.transfer(s.cm_position_);
+  io.transfer(s.cm_velocity_);
+  io.transfer(s.bound_);
+  io.transfer(s.passes_);
+  std::size_t head_size = s.head_.size;  // stored, and on loading checked against this chain
+  io.transfer(head_size);
+  if (head_size != s.head_.size)
+    throw InputError("--resume", "the checkpoint's head does not match this chain");
+  transfer_amplitudes(io, s.head_.amp);
+  transfer_phases(io, s.head_.phases);
+  transfer_anchor(io, s.head_.anchor);
+  auto& d = s.head_.dd;
+  for (auto* v : {&d.re_hi, &d.re_lo, &d.im_hi, &d.im_lo}) io.transfer(*v);
+  io.transfer(s.head_.dd_valid);
+  io.transfer(s.head_.amp_stale);
+  io.transfer(s.fast_.on);
+  io.transfer(s.fast_.anchored);
+  transfer_anchor(io, s.fast_.anchor);
+  io.transfer(s.fast_.models);
+  for (auto* m : {&s.fast_.model_0, &s.fast_.model_b}) {
+    io.transfer(m->center);
+    io.transfer(m->coeff);
+    io.transfer(m->fast);
   }
-  w.put(fast_.model_0_full);
-  w.put(fast_.model_0_used);
-  w.put(fast_.top_bound);
-  w.put(fast_.tail_bound);
-  w.put(fast_.reach_limit);
-  w.put(fast_.reach_pow);
+  io.transfer(s.fast_.model_0_full);
+  io.transfer(s.fast_.model_0_used);
+  io.transfer(s.fast_.top_bound);
+  io.transfer(s.fast_.tail_bound);
+  io.transfer(s.fast_.reach_limit);
+  io.transfer(s.fast_.reach_pow);
+}
+
+template <class Real>
+void ModalState<Real>::save(CheckpointWriter& w) const {
+  transfer(w, *this);
 }
 
 template <class Real>
 void ModalState<Real>::load(CheckpointReader& r) {
-  load_amplitudes(r, amp_);
-  load_phases(r, phases_);
-  r.get(cm_position_);
-  r.get(cm_velocity_);
-  r.get(bound_);
-  r.get(passes_);
-  if (r.get<std::size_t>() != head_.size)
-    throw InputError("--resume", "the checkpoint's head does not match this chain");
-  load_amplitudes(r, head_.amp);
-  load_phases(r, head_.phases);
-  load_anchor(r, head_.anchor);
-  DoubleDoubleHead& d = head_.dd;
-  for (auto* v : {&d.re_hi, &d.re_lo, &d.im_hi, &d.im_lo}) r.get(*v);
-  r.get(head_.dd_valid);
-  r.get(head_.amp_stale);
-  r.get(fast_.on);
-  r.get(fast_.anchored);
-  load_anchor(r, fast_.anchor);
-  r.get(fast_.models);
-  for (Model* m : {&fast_.model_0, &fast_.model_b}) {
-    r.get(m->center);
-    r.get(m->coeff);
-    r.get(m->fast);
-  }
-  r.get(fast_.model_0_full);
-  r.get(fast_.model_0_used);
-  r.get(fast_.top_bound);
-  r.get(fast_.tail_bound);
-  r.get(fast_.reach_limit);
-  r.get(fast_.reach_pow);
+  transfer(r, *this);
 }
 
 template class ModalState<double>;

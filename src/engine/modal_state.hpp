@@ -92,6 +92,9 @@ class ModalState {
   }
 
  private:
+  // The one field list behind save() and load() (Io: CheckpointWriter or CheckpointReader).
+  template <class Io, class Self>
+  static void transfer(Io& io, Self& self);
   using Wide = long double;
   struct Model {  // y_1(center + d) = sum_k coeff[k] d^k / k! + remainder
     Wide center = 0;

@@ -56,35 +56,31 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
 
   // A checkpoint holds the state at the top of the loop: the next impact (tau, speed) found,
   // not yet applied. Resuming there repeats nothing and skips nothing.
+  // The run's own fields after the state's, for saving and resuming alike.
+  const auto transfer_run = [&](auto& io) {
+    io.transfer(time);
+    io.transfer(tau);
+    io.transfer(speed);
+    io.transfer(impulse);
+    io.transfer(energy_start);
+    io.transfer(result.impact_times);
+    io.transfer(result.impact_speeds);
+    io.transfer(result.grazes);
+    io.transfer(result.evaluations);
+  };
   const auto save = [&] {
     CheckpointWriter w;
     write_header(w, header);
     w.put(static_cast<std::uint32_t>(sizeof(Real)));
     state.save(w);
-    w.put(time);
-    w.put(tau);
-    w.put(speed);
-    w.put(impulse);
-    w.put(energy_start);
-    w.put(result.impact_times);
-    w.put(result.impact_speeds);
-    w.put(result.grazes);
-    w.put(result.evaluations);
+    transfer_run(w);
     w.commit(opt.checkpoint);
   };
   if (resume != nullptr) {
     if (resume->get<std::uint32_t>() != sizeof(Real))
       throw InputError("--resume", "the checkpoint was written in another precision");
     state.load(*resume);
-    resume->get(time);
-    resume->get(tau);
-    resume->get(speed);
-    resume->get(impulse);
-    resume->get(energy_start);
-    resume->get(result.impact_times);
-    resume->get(result.impact_speeds);
-    resume->get(result.grazes);
-    resume->get(result.evaluations);
+    transfer_run(*resume);
     if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
   } else if (observer) {
     observer->on_start(view);
