@@ -117,6 +117,26 @@ target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS})
 target_include_directories(restitution_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(restitution_reproduce PUBLIC restitution::core fmt::fmt)
 
+# ---- sweeps: the spec (toml++), state points' identity (SHA-256, OpenSSL), the store (SQLite)
+# and its reports ----
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+add_library(restitution_sweep STATIC
+  src/sweep/spec.cpp
+  src/sweep/canonical.cpp
+  src/sweep/store.cpp
+  src/sweep/report.cpp
+)
+set_target_properties(restitution_sweep PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(restitution_sweep PRIVATE ${RESTITUTION_WARNINGS})
+target_include_directories(restitution_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(restitution_sweep PUBLIC restitution::core SQLite::SQLite3
+                      PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto)
+# MPI (OpenMPI from Debian) for `mpirun ... restitution sweep`; without it a sweep under mpirun
+# is refused.
+find_package(MPI COMPONENTS CXX)
+
 # ---- the command-line tool: build/restitution ----
 # Provenance of every result (src/cli/provenance.cpp): the commit, refreshed at each build, and
 # the compiler and flags.
@@ -143,12 +163,24 @@ add_library(restitution_cli STATIC
   src/cli/spectrum_command.cpp
   src/cli/reproduce_command.cpp
   src/cli/schema_command.cpp
+  src/cli/point.cpp
+  src/cli/sweep_runner.cpp
+  src/cli/sweep_mpi.cpp
+  src/cli/sweep_command.cpp
 )
 target_compile_options(restitution_cli PRIVATE ${RESTITUTION_WARNINGS})
 target_include_directories(restitution_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
 add_dependencies(restitution_cli restitution_git_hash)
-target_link_libraries(restitution_cli PUBLIC restitution::core restitution_reproduce CLI11::CLI11
-                      fmt::fmt)
+target_link_libraries(restitution_cli PUBLIC restitution::core restitution_reproduce
+                      restitution_sweep CLI11::CLI11 fmt::fmt)
+set_target_properties(restitution_cli restitution_reproduce PROPERTIES
+                      POSITION_INDEPENDENT_CODE ON)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(restitution_cli PRIVATE RESTITUTION_HAVE_MPI=1)
+  target_link_libraries(restitution_cli PRIVATE MPI::MPI_CXX)
+else()
+  message(WARNING "MPI not found (Debian: libopenmpi-dev): sweeps run on local threads only")
+endif()
 add_executable(restitution src/cli/main.cpp)
 target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS})
 target_link_libraries(restitution PRIVATE restitution_cli)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numeric>
 
 namespace restitution {
@@ -16,6 +17,40 @@ double median(std::vector<double> values) {
   const double lower =
       *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
   return (lower + upper) / 2;
+}
+
+double quantile(std::vector<double> values, double p) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const double h = static_cast<double>(values.size() - 1) * std::clamp(p, 0.0, 1.0);
+  const std::size_t below = static_cast<std::size_t>(std::floor(h));
+  if (below + 1 >= values.size()) return values.back();
+  return values[below] + (h - static_cast<double>(below)) * (values[below + 1] - values[below]);
+}
+
+Summary summarize(const std::vector<double>& values) {
+  Summary s;
+  s.count = values.size();
+  if (values.empty()) {
+    s.mean = s.std = s.sem = s.min = s.max = s.q05 = s.q50 = s.q95 =
+        std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  // Two passes: the mean, then the squares about it (no cancellation for a narrow spread).
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(s.count);
+  double squares = 0;
+  for (double v : values) squares += (v - s.mean) * (v - s.mean);
+  s.std = s.count > 1 ? std::sqrt(squares / static_cast<double>(s.count - 1))
+                      : std::numeric_limits<double>::quiet_NaN();
+  s.sem = s.std / std::sqrt(static_cast<double>(s.count));
+  s.min = *std::min_element(values.begin(), values.end());
+  s.max = *std::max_element(values.begin(), values.end());
+  s.q05 = quantile(values, 0.05);
+  s.q50 = quantile(values, 0.50);
+  s.q95 = quantile(values, 0.95);
+  return s;
 }
 
 PowerLaw fit_power_law(const std::vector<double>& x, const std::vector<double>& y) {

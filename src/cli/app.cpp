@@ -16,7 +16,6 @@
 #include "restitution/version.hpp"
 
 namespace restitution::cli {
-namespace {
 
 // One line, and not a novel: control characters as spaces, a long message cut in the middle
 // (a value given on the command line can be megabytes long).
@@ -30,6 +29,8 @@ std::string one_line(std::string message) {
   return message;
 }
 
+namespace {
+
 // The library names its parameters ("zeta", "mass_spread"); where the command has the option
 // of that name, the message names the flag. ("chain" is the chain as a whole, however given.)
 std::string field_as_flag(const CLI::App& command, const std::string& field) {
@@ -42,6 +43,10 @@ std::string field_as_flag(const CLI::App& command, const std::string& field) {
 }
 
 }  // namespace
+
+std::string error_line(const CLI::App& command, const InputError& e) {
+  return one_line(field_as_flag(command, e.field()) + ": " + e.message());
+}
 
 int run(int argc, const char* const* argv, bool check_only) {
   record_invocation(argc, argv);
@@ -70,6 +75,7 @@ int run(int argc, const char* const* argv, bool check_only) {
   commands.push_back(make_spectrum_command(app));
   commands.push_back(make_reproduce_command(app));
   commands.push_back(make_schema_command(app));
+  commands.push_back(make_sweep_command(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,8 +95,7 @@ int run(int argc, const char* const* argv, bool check_only) {
     }
     return chosen->run();
   } catch (const InputError& e) {
-    std::fprintf(stderr, "error: %s\n",
-                 one_line(field_as_flag(*chosen->app(), e.field()) + ": " + e.message()).c_str());
+    std::fprintf(stderr, "error: %s\n", error_line(*chosen->app(), e).c_str());
     return 2;
   } catch (const Interrupted& e) {  // before a solver had a result to print
     std::fprintf(stderr, "%s (signal %d)\n", e.what(), interrupt_signal());

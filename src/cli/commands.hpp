@@ -23,5 +23,6 @@ std::unique_ptr<Command> make_soft_command(CLI::App& parent);
 std::unique_ptr<Command> make_spectrum_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
 std::unique_ptr<Command> make_schema_command(CLI::App& parent);
+std::unique_ptr<Command> make_sweep_command(CLI::App& parent);
 
 }  // namespace restitution::cli

@@ -11,7 +11,25 @@
 
 namespace restitution::cli {
 
+namespace {
+thread_local nlohmann::json* capture = nullptr;
+}  // namespace
+
+Capture::Capture(nlohmann::json* into) : previous_(capture) {
+  capture = into;
+}
+Capture::~Capture() {
+  capture = previous_;
+}
+bool quiet() {
+  return capture != nullptr;
+}
+
 void print_json(const nlohmann::json& doc, bool one_line) {
+  if (capture != nullptr) {
+    *capture = doc;
+    return;
+  }
   std::puts((one_line ? doc.dump() : doc.dump(2)).c_str());
 }
 
@@ -89,7 +107,7 @@ void announce_large_run(std::size_t n, bool extended) {
   }
   const double steps = 0.87 * dn * dn * (extended ? 40.0 : 1.0);
   const double fastest = 2e-9 * steps, slowest = 10e-9 * steps;
-  if (fastest > 60) {
+  if (fastest > 60 && !quiet()) {
     std::fprintf(stderr,
                  "note: n = %zu: ~%.2g impact-mode steps, about %s to %s, ~%.1f GB of memory "
                  "(O(n^2) time, O(n) memory)\n",
@@ -111,7 +129,8 @@ nlohmann::json metadata(const Chain& chain, double velocity, const CLI::App& app
 
 int exit_code(StopReason reason, const char* what) {
   if (is_final(reason)) return 0;
-  std::fprintf(stderr,
+  if (!quiet())
+    std::fprintf(stderr,
                "warning: %s stopped (%s) before the interaction was proved over; eta is not "
                "final\n",
                what, to_string(reason));

@@ -30,8 +30,24 @@ double peak_memory_mb();
 // subcommand's resolved options), provenance, chain, velocity, version, units, peak_memory_mb
 // (and the command's own, added by the command).
 nlohmann::json metadata(const Chain& chain, double velocity, const CLI::App& app);
-// A JSON result on stdout: indented, or on one line (--jsonl, one result per line).
+// A JSON result on stdout: indented, or on one line (--jsonl, one result per line). Under a
+// Capture on this thread the result goes to the capture instead.
 void print_json(const nlohmann::json& doc, bool one_line);
+
+// A sweep runs the subcommands in-process, one per worker thread: while a Capture lives, this
+// thread's print_json() stores the result in `into`, and its warnings, notes and progress lines
+// stay off stderr (the sweep draws its own).
+class Capture {
+ public:
+  explicit Capture(nlohmann::json* into);
+  ~Capture();
+  Capture(const Capture&) = delete;
+  Capture& operator=(const Capture&) = delete;
+
+ private:
+  nlohmann::json* previous_;
+};
+bool quiet();  // this thread runs under a Capture
 
 // The exit code of a finished run: 0 when the result is final, else one warning line on stderr
 // ("<what> stopped (<reason>) before ...; eta is not final") and 3 (130 when interrupted).

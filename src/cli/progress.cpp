@@ -8,6 +8,8 @@
 #include <csignal>
 #include <cstdio>
 
+#include "output.hpp"
+
 namespace restitution::cli {
 namespace {
 
@@ -38,7 +40,7 @@ int interrupt_signal() {
 
 ProgressLine::ProgressLine(std::string what)
     : what_(std::move(what)),
-      enabled_(isatty(STDERR_FILENO) == 1),
+      enabled_(isatty(STDERR_FILENO) == 1 && !quiet()),
       start_(Clock::now()),
       phase_start_(start_),
       rate_time_(start_) {}

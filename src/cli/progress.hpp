@@ -29,6 +29,7 @@ class ProgressLine {
   // fraction: the share done so far, in [0, 1]; detail: what it counts, e.g. "impact 4100".
   void update(double fraction, const std::string& detail);
   void restart(std::string what);  // a new phase: its own clock for the rate
+  void disable() { enabled_ = false; }
 
  private:
   using Clock = std::chrono::steady_clock;

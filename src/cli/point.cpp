@@ -1,0 +1,185 @@
+#include "point.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <memory>
+
+#include "app.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+#include "provenance.hpp"
+#include "restitution/errors.hpp"
+#include "restitution/threads.hpp"
+
+namespace restitution::cli {
+namespace {
+
+// A parent app holding one solver subcommand, as app.cpp builds it.
+struct Parsed {
+  CLI::App parent{"restitution", "restitution"};
+  std::unique_ptr<Command> command;
+
+  explicit Parsed(const std::string& solver) {
+    parent.option_defaults()->always_capture_default();
+    parent.require_subcommand(1);
+    if (solver == "hard") command = make_hard_command(parent);
+    if (solver == "soft") command = make_soft_command(parent);
+    if (solver == "md") command = make_md_command(parent);
+    if (!command) {
+      std::string known;
+      for (const std::string& s : sweep_solvers()) known += (known.empty() ? "" : ", ") + s;
+      throw InputError("solver", "'" + solver + "' is not a solver a sweep runs (" + known + ")");
+    }
+  }
+
+  void parse(const std::string& solver, const std::vector<std::string>& arguments) {
+    std::vector<const char*> argv{"restitution", solver.c_str()};
+    for (const std::string& a : arguments) argv.push_back(a.c_str());
+    parent.parse(static_cast<int>(argv.size()), argv.data());
+  }
+};
+
+std::string number_text(const nlohmann::json& v) {
+  if (v.is_number_integer()) return v.dump();
+  const double x = v.get<double>();
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, end);
+}
+
+// "--zeta" (a flag) or "zeta" (a library parameter) as the spec's key.
+std::string spec_field(const CLI::App& app, const std::string& field) {
+  std::string key = field.rfind("--", 0) == 0 ? field.substr(2) : field;
+  for (char& c : key) c = c == '_' ? '-' : c;
+  if (!key.empty() && app.get_option_no_throw("--" + key) != nullptr) return "options." + key;
+  return "options";
+}
+
+nlohmann::json state_of(const std::string& solver, const CLI::App& app) {
+  nlohmann::json options = params_json(app);
+  for (auto it = options.begin(); it != options.end();) {
+    it = is_run_option(it.key()) ? options.erase(it) : std::next(it);
+  }
+  return {{"solver", solver}, {"options", options}};
+}
+
+}  // namespace
+
+const std::vector<std::string>& sweep_solvers() {
+  static const std::vector<std::string> solvers{"hard", "soft", "md"};
+  return solvers;
+}
+
+bool is_run_option(const std::string& key) {
+  static const std::vector<std::string> run{
+      "json",       "jsonl",  "help",    "threads",          "record",  "out", "force",
+      "modes",      "record-dt", "checkpoint", "checkpoint-every", "resume", "zeta-scan"};
+  return std::find(run.begin(), run.end(), key) != run.end();
+}
+
+std::vector<std::string> point_arguments(const nlohmann::json& given) {
+  std::vector<std::string> args;
+  for (const auto& [key, value] : given.items()) {
+    if (value.is_boolean()) {
+      if (value.get<bool>()) args.push_back("--" + key);
+    } else if (value.is_number()) {
+      args.push_back("--" + key);
+      args.push_back(number_text(value));
+    } else if (value.is_string()) {
+      args.push_back("--" + key);
+      args.push_back(value.get<std::string>());
+    } else {
+      throw InputError("options." + key, "expected a number, string or boolean, got " +
+                                             std::string(value.type_name()));
+    }
+  }
+  return args;
+}
+
+nlohmann::json resolve_point(const std::string& solver, const nlohmann::json& given) {
+  Parsed p(solver);
+  const CLI::App& app = *p.command->app();
+  for (const auto& [key, value] : given.items()) {
+    if (is_run_option(key))
+      throw InputError("options." + key,
+                       "is not available in a sweep (each point's result is its stored JSON; "
+                       "a sweep runs one thread per solver)");
+    if (app.get_option_no_throw("--" + key) == nullptr)
+      throw InputError("options." + key, "is not an option of `" + solver + "` (restitution " +
+                                             solver + " --help lists them)");
+  }
+  try {
+    p.parse(solver, point_arguments(given));
+  } catch (const CLI::ParseError& e) {
+    // Which key: the first that its parser refuses on its own.
+    for (const auto& [key, value] : given.items()) {
+      Parsed alone(solver);
+      try {
+        alone.parse(solver, point_arguments(nlohmann::json{{key, value}}));
+      } catch (const CLI::ParseError& single) {
+        throw InputError("options." + key, one_line(single.what()));
+      }
+    }
+    throw InputError("options", one_line(e.what()));
+  }
+  try {
+    p.command->check();
+  } catch (const InputError& e) {
+    throw InputError(spec_field(app, e.field()), e.message());
+  }
+  return state_of(solver, app);
+}
+
+PointOutcome solve_point(const std::string& solver, const nlohmann::json& given) {
+  PointOutcome out;
+  const int threads_before = max_threads();
+  set_max_threads(1);
+  struct Restore {
+    int threads;
+    ~Restore() { set_max_threads(threads); }
+  } restore{threads_before};
+  Parsed p(solver);
+  nlohmann::json doc;
+  int code = 0;
+  try {
+    std::vector<std::string> args = point_arguments(given);
+    args.emplace_back("--json");
+    try {
+      p.parse(solver, args);
+    } catch (const CLI::ParseError&) {
+      resolve_point(solver, given);  // the one line naming the key
+      throw;
+    }
+    out.state = state_of(solver, *p.command->app());
+    const Capture capture(&doc);
+    code = p.command->run();
+  } catch (const InputError& e) {
+    out.error = error_line(*p.command->app(), e);
+    return out;
+  } catch (const CLI::ParseError& e) {
+    out.error = one_line(e.what());
+    return out;
+  } catch (const Interrupted&) {
+    out.status = PointOutcome::Status::interrupted;
+    return out;
+  } catch (const std::exception& e) {
+    out.error = one_line(std::string("internal: ") + e.what());
+    return out;
+  }
+  if (code == 130 || (doc.is_object() && doc.value("stop_reason", "") == "interrupted")) {
+    out.status = PointOutcome::Status::interrupted;
+    return out;
+  }
+  if (!doc.is_object()) {
+    out.error = "internal: the solver printed no result (exit code " + std::to_string(code) + ")";
+    return out;
+  }
+  out.timing = doc.contains("timing") ? doc["timing"] : nlohmann::json::object();
+  if (doc.contains("peak_memory_mb")) out.timing["peak_memory_mb"] = doc["peak_memory_mb"];
+  for (const char* key : {"timing", "peak_memory_mb", "provenance"}) doc.erase(key);
+  out.result = std::move(doc);
+  out.status = PointOutcome::Status::done;
+  return out;
+}
+
+}  // namespace restitution::cli

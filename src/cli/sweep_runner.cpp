@@ -1,0 +1,266 @@
+#include "sweep_runner.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <thread>
+#include <unordered_map>
+
+#include "git_hash.hpp"
+#include "provenance.hpp"
+#include "restitution/errors.hpp"
+#include "restitution/version.hpp"
+#include "sweep/canonical.hpp"
+
+namespace restitution::cli {
+namespace {
+
+std::string host_name() {
+  char buffer[256] = {};
+  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
+
+std::string version_text() {
+  return std::string(version) + " (" + RESTITUTION_GIT_HASH + ")";
+}
+
+// The hash's first 64 bits.
+std::uint64_t hash_prefix(const std::string& hash) {
+  return std::stoull(hash.substr(0, 16), nullptr, 16);
+}
+
+double point_cost(const nlohmann::json& state) {
+  const nlohmann::json& options = state["options"];
+  const double n = options.contains("n") && options["n"].is_number() ? options["n"].get<double>()
+                                                                      : 0.0;
+  return n * n;
+}
+
+}  // namespace
+
+std::string utc_now_ms() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) %
+                  1000;
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char buffer[40];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%S", &utc);
+  return fmt::format("{}.{:03d}Z", buffer, static_cast<int>(ms.count()));
+}
+
+unsigned free_cores() {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  long running = 1;
+  if (std::FILE* f = std::fopen("/proc/stat", "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, f) != nullptr) {
+      if (std::sscanf(line, "procs_running %ld", &running) == 1) break;
+    }
+    std::fclose(f);
+  }
+  const long others = std::max(0L, running - 1);  // (procs_running counts this process)
+  return static_cast<unsigned>(std::max(1L, static_cast<long>(cores) - others));
+}
+
+SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
+                     std::size_t task_count) {
+  if (std::find(sweep_solvers().begin(), sweep_solvers().end(), spec.solver) ==
+      sweep_solvers().end()) {
+    resolve_point(spec.solver, nlohmann::json::object());  // the one line naming the solver
+  }
+  const std::size_t size = spec.size();
+  std::vector<PlannedPoint> all(size);
+  std::vector<std::exception_ptr> errors(size);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  const auto work = [&] {
+    for (std::size_t i; !failed && (i = next.fetch_add(1)) < size;) {
+      try {
+        const nlohmann::json state = resolve_point(spec.solver, spec.point(i));
+        all[i] = {i, sweep::sha256_hex(sweep::canonical_json(state)), point_cost(state)};
+      } catch (...) {
+        errors[i] = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);  // the first point in spec order that failed
+  }
+  SweepPlan plan;
+  plan.spec = std::move(spec);
+  plan.task_index = task_index;
+  plan.task_count = task_count;
+  std::unordered_map<std::string, bool> seen;
+  for (PlannedPoint& p : all) {
+    if (!seen.emplace(p.hash, true).second) {
+      ++plan.repeated;
+      continue;
+    }
+    if (task_count > 1 && hash_prefix(p.hash) % task_count != task_index) continue;
+    plan.points.push_back(std::move(p));
+  }
+  return plan;
+}
+
+std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const sweep::Store& store,
+                                         bool retry_failed) {
+  const auto status = store.statuses();
+  std::vector<PlannedPoint> todo;
+  for (const PlannedPoint& p : plan.points) {
+    const auto it = status.find(p.hash);
+    if (it == status.end() || (retry_failed && it->second == "failed")) todo.push_back(p);
+  }
+  std::stable_sort(todo.begin(), todo.end(),
+                   [](const PlannedPoint& a, const PlannedPoint& b) { return a.cost > b.cost; });
+  return todo;
+}
+
+void record_sweep_meta(sweep::Store& store, const SweepPlan& plan) {
+  store.set_meta("spec", sweep::canonical_json(plan.spec.as_given));
+  store.set_meta("solver", plan.spec.solver);
+  store.set_meta("task", fmt::format("{} of {}", plan.task_index, plan.task_count));
+  store.set_meta("version", version_text());
+  store.set_meta("provenance", provenance_json().dump());
+}
+
+sweep::Row point_row(const PlannedPoint& point, const PointOutcome& outcome,
+                     const std::string& started, const std::string& finished, double seconds) {
+  static const std::string host = host_name(), build = version_text();
+  sweep::Row row;
+  row.hash = point.hash;
+  row.params = sweep::canonical_json(outcome.state);
+  if (!outcome.state.is_null() && sweep::sha256_hex(row.params) != point.hash)
+    throw std::logic_error("a point resolved to another state point when run");
+  row.status = outcome.status == PointOutcome::Status::done ? "done" : "failed";
+  if (outcome.status == PointOutcome::Status::done) row.result = outcome.result.dump();
+  row.error = outcome.error;
+  row.started = started;
+  row.finished = finished;
+  row.seconds = seconds;
+  row.host = host;
+  row.version = build;
+  row.timing = outcome.timing.is_null() ? "{}" : outcome.timing.dump();
+  return row;
+}
+
+Collector::Collector(sweep::Store& store, SweepCounts counts, const SweepHooks& hooks)
+    : store_(store), hooks_(hooks), counts_(counts) {
+  if (!hooks.progress_line) line_.disable();
+}
+
+void Collector::add(sweep::Row row) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  (row.status == "done" ? counts_.done : counts_.failed) += 1;
+  point_seconds_ += row.seconds;
+  ++finished_;
+  rows_.push_back(std::move(row));
+}
+
+void Collector::interrupted_point() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++counts_.interrupted;
+}
+
+SweepCounts Collector::counts() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  SweepCounts c = counts_;
+  c.seconds = clock_.seconds();
+  return c;
+}
+
+double Collector::mean_seconds() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return finished_ > 0 ? point_seconds_ / static_cast<double>(finished_) : 0.0;
+}
+
+void Collector::poll(bool force) {
+  const double now = clock_.seconds();
+  if (!force && now - last_commit_ < 0.5) return;
+  std::vector<sweep::Row> batch;
+  SweepCounts c;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    batch.swap(rows_);
+    c = counts_;
+  }
+  store_.insert(batch);  // one transaction
+  last_commit_ = now;
+  c.seconds = now;
+  const std::size_t finished = c.done + c.failed, todo = c.total - c.skipped;
+  const double rate = now > 0 ? static_cast<double>(finished) / now : 0.0;
+  line_.update(todo > 0 ? static_cast<double>(finished) / static_cast<double>(todo) : 1.0,
+               fmt::format("{} of {} points, {:.1f}/s, {} failed", c.skipped + finished, c.total,
+                           rate, c.failed));
+  if (hooks_.on_progress) hooks_.on_progress(c);
+}
+
+SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& todo,
+                      sweep::Store& store, unsigned workers, const SweepHooks& hooks,
+                      std::size_t skipped) {
+  SweepCounts start;
+  start.total = plan.points.size();
+  start.skipped = skipped;
+  Collector collector(store, start, hooks);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const unsigned count = static_cast<unsigned>(
+      std::min<std::size_t>(std::max(1u, workers), std::max<std::size_t>(1, todo.size())));
+  std::atomic<unsigned> running{count};
+  const auto work = [&] {
+    struct Leave {
+      std::atomic<unsigned>& running;
+      ~Leave() { --running; }
+    } leave{running};
+    try {
+      for (std::size_t i; !stop && (i = next.fetch_add(1)) < todo.size();) {
+        const std::string started = utc_now_ms();
+        const Stopwatch clock;
+        const PointOutcome outcome = solve_point(plan.spec.solver, plan.spec.point(todo[i].index));
+        if (outcome.status == PointOutcome::Status::interrupted) {
+          collector.interrupted_point();
+          continue;
+        }
+        const double seconds = clock.seconds();
+        collector.add(point_row(todo[i], outcome, started, utc_now_ms(), seconds));
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < count; ++t) pool.emplace_back(work);
+  bool stopped = false;
+  while (running.load() > 0) {  // this thread owns the store
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!stopped && (interrupted() || (hooks.should_stop && hooks.should_stop()))) {
+      stopped = true;
+      stop = true;
+    }
+    collector.poll();
+  }
+  for (std::thread& t : pool) t.join();
+  collector.poll(true);
+  if (error) std::rethrow_exception(error);
+  SweepCounts counts = collector.counts();
+  counts.stopped = stopped || counts.interrupted > 0;
+  return counts;
+}
+
+}  // namespace restitution::cli

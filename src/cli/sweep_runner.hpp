@@ -1,0 +1,101 @@
+#pragma once
+// Running a sweep: the plan (every point resolved, hashed and costed), the points still to do
+// against a store, and the local runner (one solver per worker thread, the store written by the
+// calling thread in batches). sweep_mpi.cpp runs the same plan over MPI ranks.
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "output.hpp"
+#include "point.hpp"
+#include "progress.hpp"
+#include "sweep/spec.hpp"
+#include "sweep/store.hpp"
+
+namespace restitution::cli {
+
+struct PlannedPoint {
+  std::size_t index = 0;  // in the spec (Spec::point)
+  std::string hash;       // SHA-256 of the state point's canonical JSON
+  double cost = 0;        // the order of the work: n^2 (the hard wall's impact-mode steps)
+};
+
+struct SweepPlan {
+  sweep::Spec spec;
+  std::vector<PlannedPoint> points;  // distinct state points of this task, in spec order
+  std::size_t repeated = 0;          // points of the spec that were the same state point
+  std::size_t task_index = 0, task_count = 1;
+};
+
+// Resolves every point (on `threads` threads): InputError naming the key of the first point the
+// solver refuses, before anything runs. With task_count K > 1, keeps the points whose hash falls
+// to task_index (the hash's first 64 bits modulo K): a Slurm array task's share.
+SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index = 0,
+                     std::size_t task_count = 1);
+
+// The plan's points the store has no done row for (and no failed one, unless retry_failed),
+// largest first (ties in spec order): the long points start early, the short ones fill the end.
+std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const sweep::Store& store,
+                                         bool retry_failed);
+
+// The spec, the task and the build, recorded in the store's meta table.
+void record_sweep_meta(sweep::Store& store, const SweepPlan& plan);
+
+// The store's row for a finished point (done or failed).
+sweep::Row point_row(const PlannedPoint& point, const PointOutcome& outcome,
+                     const std::string& started, const std::string& finished, double seconds);
+std::string utc_now_ms();  // ISO 8601, UTC, milliseconds
+
+// Cores not busy now: the machine's cores less the other runnable processes (/proc/stat), >= 1.
+unsigned free_cores();
+
+struct SweepCounts {
+  std::size_t total = 0;      // this task's distinct points
+  std::size_t skipped = 0;    // already in the store
+  std::size_t done = 0, failed = 0;
+  std::size_t interrupted = 0;  // stopped by a signal: not stored, still pending
+  double seconds = 0;
+  bool stopped = false;  // a signal or should_stop ended it early
+};
+
+// What a sweep's calling thread is told and asked while it runs.
+struct SweepHooks {
+  bool progress_line = true;                       // on stderr, when it is a terminal
+  std::function<bool()> should_stop;               // polled; true: finish the running points, stop
+  std::function<void(const SweepCounts&)> on_progress;  // after each commit
+};
+
+// The store's side of a running sweep: finished rows from any thread, a commit at most every
+// half second (so a kill -9 loses at most the last half second of points) and at the end, the
+// progress line (points done of total, rate, time left, failures).
+class Collector {
+ public:
+  Collector(sweep::Store& store, SweepCounts counts, const SweepHooks& hooks);
+  void add(sweep::Row row);     // any thread
+  void interrupted_point();     // any thread: a point a signal stopped
+  void poll(bool force = false);  // the store's thread: commit when due
+  SweepCounts counts() const;
+  double mean_seconds() const;  // per finished point so far (0: none yet)
+
+ private:
+  sweep::Store& store_;
+  const SweepHooks& hooks_;
+  mutable std::mutex mutex_;
+  std::vector<sweep::Row> rows_;
+  SweepCounts counts_;
+  double point_seconds_ = 0;
+  std::size_t finished_ = 0;
+  Stopwatch clock_;
+  double last_commit_ = 0;
+  ProgressLine line_{"sweep"};
+};
+
+// Runs `todo` on `workers` threads and stores every finished point.
+SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& todo,
+                      sweep::Store& store, unsigned workers, const SweepHooks& hooks,
+                      std::size_t skipped);
+
+}  // namespace restitution::cli
