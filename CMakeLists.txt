@@ -196,6 +196,7 @@ pybind11_add_module(restitution_python
   python/bind_hard_wall.cpp
   python/bind_soft_wall.cpp
   python/bind_md.cpp
+  python/bind_sweep.cpp
 )
 # The package `restitution` in build/python/restitution: the extension `_core`, the pure-Python
 # __init__.py that re-exports it, py.typed, and the stubs stubgen (Debian's mypy) makes from the
@@ -219,7 +220,7 @@ if(RESTITUTION_STUBGEN)
 else()
   message(WARNING "stubgen (Debian package mypy) not found: no .pyi stubs")
 endif()
-target_link_libraries(restitution_python PRIVATE restitution::core)
+target_link_libraries(restitution_python PRIVATE restitution::core restitution_cli)
 # pybind11 links with -flto; -flto=auto lets the LTO stage run in parallel (and stay quiet).
 target_link_options(restitution_python PRIVATE -flto=auto)
 set(RESTITUTION_PYTHON_INSTALL_DIR

@@ -252,5 +252,6 @@ void bind_spectrum(py::module_& m);
 void bind_hard_wall(py::module_& m);
 void bind_soft_wall(py::module_& m);
 void bind_md(py::module_& m);
+void bind_sweep(py::module_& m);
 
 }  // namespace restitution::python

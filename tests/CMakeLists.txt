@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # Tests mirror the headers: tests/test_<header>.cpp for include/restitution/<header>.hpp (the
 # public face), tests/engine/test_<kernel>.cpp for src/engine/<kernel>.hpp (the engine room,
-# reached through the private include path), tests/reproduce/ for the claims table's machinery.
+# reached through the private include path), tests/reproduce/ for the claims table's machinery,
+# tests/sweep/ for the sweep's spec, identity, store and reports.
 add_executable(restitution_tests
   support.cpp
   test_support.cpp
@@ -34,12 +35,17 @@ add_executable(restitution_tests
   engine/test_scaling.cpp
   reproduce/test_rules.cpp
   reproduce/test_rod_model.cpp
+  sweep/test_canonical.cpp
+  sweep/test_spec.cpp
+  sweep/test_store.cpp
+  sweep/test_report.cpp
 )
 target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS})
 target_include_directories(restitution_tests PRIVATE ${PROJECT_SOURCE_DIR}/src
                            ${CMAKE_CURRENT_SOURCE_DIR})
 # quadmath (gcc's own, libgcc-12-dev): quad-precision references for the anchor phases.
-target_link_libraries(restitution_tests PRIVATE restitution::core restitution_reproduce GTest::gtest
+target_link_libraries(restitution_tests PRIVATE restitution::core restitution_reproduce
+                      restitution_sweep GTest::gtest
                       GTest::gtest_main quadmath)
 gtest_discover_tests(restitution_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -59,3 +59,27 @@ TEST(Stats, CountsInteriorMaxima) {
   EXPECT_EQ(count_local_maxima({0, 1, 2, 3}), 0);  // the end is not interior
   EXPECT_EQ(count_local_maxima({0, 1, 1, 0}), 1);  // a flat top counts once
 }
+
+TEST(Stats, QuantileIsLinearBetweenOrderStatistics) {
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.0), 1);
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 1.0), 4);
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.25), 1.75);  // h = 0.75
+  EXPECT_DOUBLE_EQ(quantile({7}, 0.3), 7);
+  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
+}
+
+TEST(Stats, SummaryOfTwoValuesAndOfOne) {
+  const Summary two = summarize({1, 3});
+  EXPECT_EQ(two.count, 2u);
+  EXPECT_DOUBLE_EQ(two.mean, 2);
+  EXPECT_DOUBLE_EQ(two.std, std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(two.sem, 1);
+  EXPECT_DOUBLE_EQ(two.q05, 1.1);
+  const Summary one = summarize({5});
+  EXPECT_TRUE(std::isnan(one.std));
+  EXPECT_DOUBLE_EQ(one.q95, 5);
+  // A narrow spread about a large mean: the two-pass variance keeps it.
+  const Summary narrow = summarize({1e9 + 1, 1e9 + 2, 1e9 + 3});
+  EXPECT_DOUBLE_EQ(narrow.std, 1);
+}

@@ -122,7 +122,8 @@ nlohmann::json metadata(const Chain& chain, double velocity, const CLI::App& app
           {"provenance", provenance_json()},
           {"chain", chain.name},
           {"velocity", velocity},
-          {"peak_memory_mb", peak_memory_mb()},
+          // (In a sweep the process is shared by many points: its peak is no point's.)
+          {"peak_memory_mb", quiet() ? nlohmann::json() : nlohmann::json(peak_memory_mb())},
           {"version", version},
           {"units", units_json(velocity)}};
 }

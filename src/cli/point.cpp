@@ -175,7 +175,6 @@ PointOutcome solve_point(const std::string& solver, const nlohmann::json& given)
     return out;
   }
   out.timing = doc.contains("timing") ? doc["timing"] : nlohmann::json::object();
-  if (doc.contains("peak_memory_mb")) out.timing["peak_memory_mb"] = doc["peak_memory_mb"];
   for (const char* key : {"timing", "peak_memory_mb", "provenance"}) doc.erase(key);
   out.result = std::move(doc);
   out.status = PointOutcome::Status::done;

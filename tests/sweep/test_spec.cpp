@@ -1,0 +1,111 @@
+// The spec: axes, their order, ranges, zip, and a one-line error naming the key for each way a
+// spec can be wrong.
+#include <gtest/gtest.h>
+
+#include "restitution/errors.hpp"
+#include "sweep/spec.hpp"
+
+namespace restitution::sweep {
+namespace {
+
+std::string error_field(const std::string& text, bool json = false) {
+  try {
+    parse_spec(text, json);
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "(no error)";
+}
+
+TEST(Spec, ProductLastAxisFastest) {
+  const Spec s = parse_spec(R"(
+solver = "hard"
+[options]
+preset = "random"
+n = [10, 20]
+seed = "1:3"
+spread = 0.5
+)",
+                            false);
+  EXPECT_EQ(s.solver, "hard");
+  ASSERT_EQ(s.size(), 6u);
+  EXPECT_EQ(s.point(0), nlohmann::json::parse(R"({"n":10,"seed":1,"preset":"random","spread":0.5})"));
+  EXPECT_EQ(s.point(1)["seed"], 2);
+  EXPECT_EQ(s.point(3)["n"], 20);
+  EXPECT_EQ(s.point(3)["seed"], 1);
+  EXPECT_EQ(s.point(5)["seed"], 3);
+}
+
+TEST(Spec, ZipPairsTheAxes) {
+  const Spec s = parse_spec(R"({"solver": "soft", "combine": "zip",
+      "options": {"n": [10, 20, 30], "zeta": [0.1, 0.2, 0.3]}})",
+                            true);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s.point(2)["n"], 30);
+  EXPECT_EQ(s.point(2)["zeta"], 0.3);
+}
+
+TEST(Spec, TomlAndJsonAreOneStructure) {
+  const Spec t = parse_spec("solver = \"md\"\n[options]\nmass_spread = [0.1, 0.2]\nn = 5\n", false);
+  const Spec j =
+      parse_spec(R"({"solver":"md","options":{"mass-spread":[0.1,0.2],"n":5}})", true);
+  ASSERT_EQ(t.size(), j.size());
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_EQ(t.point(i), j.point(i));
+  EXPECT_TRUE(t.point(0).contains("mass-spread"));  // underscores read as dashes
+}
+
+TEST(Spec, RangesAreInclusiveAndMayBeNegative) {
+  const Spec s = parse_spec(R"({"solver":"hard","options":{"seed":"-2:2"}})", true);
+  ASSERT_EQ(s.size(), 5u);
+  EXPECT_EQ(s.point(0)["seed"], -2);
+  EXPECT_EQ(s.point(4)["seed"], 2);
+  // A string with a colon that is not two integers is a string value.
+  EXPECT_EQ(parse_spec(R"({"solver":"hard","options":{"chain":"a:b.json"}})", true).size(), 1u);
+}
+
+TEST(Spec, NoOptionsIsOnePoint) {
+  EXPECT_EQ(parse_spec("solver = \"hard\"\n", false).size(), 1u);
+}
+
+TEST(Spec, EveryErrorNamesItsKey) {
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nn = []\n"), "options.n");
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nseed = \"5:1\"\n"), "options.seed");
+  EXPECT_EQ(error_field("solver = \"hard\"\nsolvr = 1\n"), "solvr");
+  EXPECT_EQ(error_field("[options]\nn = 1\n"), "solver");
+  EXPECT_EQ(error_field("solver = 3\n"), "solver");
+  EXPECT_EQ(error_field("solver = \"hard\"\ncombine = \"cross\"\n"), "combine");
+  EXPECT_EQ(error_field("solver = \"hard\"\noptions = 3\n"), "options");
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nn = [[1, 2]]\n"), "options.n");
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options.n]\nx = 1\n"), "options.n");
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nd = 1979-05-27\n"), "options.d");
+  EXPECT_EQ(error_field("solver = \"hard\"\ncombine = \"zip\"\n[options]\nn = [1, 2]\nseed = [1]\n"),
+            "options.seed");
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nmass_spread = 1\nmass-spread = 2\n"),
+            "options.mass_spread");
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options\n"), "spec");
+  EXPECT_EQ(error_field("{\"solver\": ", true), "spec");
+  EXPECT_EQ(error_field("[1, 2]", true), "spec");
+}
+
+TEST(Spec, AtMostMaxPoints) {
+  // 1001 x 1000 > 10^6 points; 1000 x 1000 is allowed.
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nseed = \"1:1001\"\nn = \"1:1000\"\n"),
+            "options");
+  EXPECT_EQ(parse_spec("solver = \"hard\"\n[options]\nseed = \"1:1000\"\nn = \"1:1000\"\n", false)
+                .size(),
+            max_points);
+  EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nseed = \"0:99999999999\"\n"),
+            "options.seed");
+}
+
+TEST(Spec, TomlErrorSaysTheLine) {
+  try {
+    parse_spec("solver = \"hard\"\n\n[options]\nn = [1,\n", false);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace restitution::sweep
