@@ -14,6 +14,10 @@
 
 #if RESTITUTION_HAVE_MPI
 #include <mpi.h>
+#include <sys/prctl.h>
+#include <unistd.h>
+
+#include <csignal>
 #endif
 
 namespace restitution::cli {
@@ -163,6 +167,11 @@ void serve_as_worker(const sweep::Spec& spec) {
 }  // namespace
 
 MpiSweepResult run_mpi(const MpiSweepRequest& request) {
+  // A rank whose launcher (mpirun, or orted on another node) dies, killed with -9 say, would run
+  // on alone: let its death be a SIGTERM here, which stops the sweep as Ctrl-C does (rank 0
+  // stores what finished).
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() == 1) std::raise(SIGTERM);  // (it died before the line above)
   const Session session;
   MpiSweepResult out;
   MPI_Comm_rank(MPI_COMM_WORLD, &out.rank);
