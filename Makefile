@@ -3,6 +3,7 @@
 #   make test   every test: the release suite (C++ unit/physics tests, CLI, Python, README
 #               snippets), then test-sanitize and fuzz-smoke
 #   make test-release   the release suite only (ctest)
+#   make test-slurm     the sweep's job scripts under a real one-node Slurm (part of test-release)
 #   make test-sanitize  the unit tests and the CLI's bad-input, signal and checkpoint tests
 #               under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
 #   make fuzz   the libFuzzer harnesses (clang-14) for FUZZ_SECONDS each; fuzz-smoke: 30 s each
@@ -29,7 +30,7 @@ FUZZ_SECONDS ?= 300
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:exitcode=86 \
         UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86
 
-.PHONY: all deps build test test-release test-sanitize fuzz fuzz-smoke fuzz-build fuzz-deps run bench bench-large \
+.PHONY: all deps build test test-release test-slurm test-sanitize fuzz fuzz-smoke fuzz-build fuzz-deps run bench bench-large \
         clean format format-check
 
 all: build
@@ -47,6 +48,10 @@ test: test-release test-sanitize fuzz-smoke
 
 test-release: build
 	ctest --preset $(PRESET)
+
+# The real one-node Slurm test alone (it is part of test-release too).
+test-slurm: build
+	ctest --preset $(PRESET) -R '^slurm$$' --output-on-failure
 
 # The sanitizer build runs every unit test but one: the instrumentation changes how the mode sums
 # vectorise, so their last bits, and HardWall.AgreesWithExtendedPrecisionRun checks the release

@@ -91,3 +91,12 @@ add_test(NAME python_module
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python_module PROPERTIES TIMEOUT 600 ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RESTITUTION_EXE=$<TARGET_FILE:restitution>;RESTITUTION_BUILD_DIR=${PROJECT_BINARY_DIR}")
+
+# A real one-node Slurm (munged, slurmctld, slurmd started and stopped by the test) runs the job
+# scripts of examples/slurm: an array job whose merged stores equal the single-store sweep, and
+# the MPI variant. `make test-slurm` runs it alone.
+add_test(NAME slurm
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/slurm
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>"
+                     TIMEOUT 600)

@@ -33,6 +33,27 @@ FILES = {
     "no_springs.json": '{"masses": [1, 2]}',
     "extra.json": '{"springs": [1], "extra": 1}',
     "overflow.json": '{"springs": [1, 1e999]}',
+    # Sweep specs: each refused before any point runs.
+    "sw_empty_axis.toml": 'solver = "hard"\n[options]\nn = []\n',
+    "sw_backwards.toml": 'solver = "hard"\n[options]\nseed = "9:1"\n',
+    "sw_unknown_option.toml": 'solver = "hard"\n[options]\nbogus = 1\n',
+    "sw_run_option.toml": 'solver = "hard"\n[options]\nrecord = "impacts"\n',
+    "sw_threads.toml": 'solver = "md"\n[options]\nthreads = 2\n',
+    "sw_wrong_type.toml": 'solver = "hard"\n[options]\nn = "many"\n',
+    "sw_float_n.toml": 'solver = "hard"\n[options]\nn = 10.5\n',
+    "sw_bad_value.toml": 'solver = "hard"\n[options]\nn = [10, 1]\n',
+    "sw_check.toml": 'solver = "md"\n[options]\nzeta = [1, 2]\n',
+    "sw_table.toml": 'solver = "hard"\n[options.n]\nx = 1\n',
+    "sw_solver.toml": 'solver = "lammps"\n',
+    "sw_no_solver.toml": '[options]\nn = 3\n',
+    "sw_top_key.toml": 'solver = "hard"\nworkers = 3\n',
+    "sw_combine.toml": 'solver = "hard"\ncombine = "outer"\n',
+    "sw_zip.toml": 'solver = "hard"\ncombine = "zip"\n[options]\nn = [10, 20]\nk = [1]\n',
+    "sw_too_many.toml": 'solver = "hard"\n[options]\nseed = "1:1000"\nn = "10:1010"\n',
+    "sw_syntax.toml": 'solver = "hard"\n[options\n',
+    "sw_spec.json": '{"solver": "hard", "options": {"n": [}}',
+    "sw_not_a_store.sqlite": "plain text, not SQLite\n",
+    "sw_good.toml": 'solver = "hard"\n[options]\nn = 5\n',
 }
 
 
