@@ -4,7 +4,7 @@
 #               snippets), then test-sanitize and fuzz-smoke
 #   make test-release   the release suite only (ctest)
 #   make test-slurm     the sweep's job scripts under a real one-node Slurm (part of test-release)
-#   make test-sanitize  the unit tests and the CLI's bad-input, signal and checkpoint tests
+#   make test-sanitize  the unit tests and the CLI's bad-input, signal, checkpoint and sweep tests
 #               under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
 #   make fuzz   the libFuzzer harnesses (clang-14) for FUZZ_SECONDS each; fuzz-smoke: 30 s each
 #   make bench  benchmarks (speed, memory, peers); never part of `make test`
@@ -62,9 +62,9 @@ test-sanitize: deps
 	cmake --build --preset sanitize --target restitution restitution_tests
 	$(SANITIZE_ENV) build-sanitize/tests/restitution_tests --gtest_brief=1 \
 	  --gtest_filter=-$(SANITIZE_SKIP)
-	$(SANITIZE_ENV) RESTITUTION_EXE=build-sanitize/restitution $(PYTHON) -m pytest -q \
-	  -p no:cacheprovider tests/cli/test_bad_inputs.py tests/cli/test_safety.py \
-	  tests/cli/test_checkpoint.py
+	$(SANITIZE_ENV) RESTITUTION_EXE=build-sanitize/restitution RESTITUTION_NO_MPI_TESTS=1 \
+	  $(PYTHON) -m pytest -q -p no:cacheprovider tests/cli/test_bad_inputs.py \
+	  tests/cli/test_safety.py tests/cli/test_checkpoint.py tests/cli/test_sweep.py
 
 fuzz-deps:
 	@scripts/install-deps.sh $(FUZZ_DEPS)
@@ -93,6 +93,7 @@ bench: build
 	@scripts/install-deps.sh $(BENCH_DEPS)
 	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution
 	$(PYTHON) bench/csv_writer.py --exe $(BUILD_DIR)/restitution
+	$(PYTHON) bench/sweep.py --exe $(BUILD_DIR)/restitution
 	PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) bench/python_views.py
 
 bench-large: build

@@ -14,8 +14,7 @@ namespace {
 // A spec given as a dict (the TOML structure) or as a path to a TOML or JSON file.
 sweep::Spec spec_from(const py::object& spec) {
   if (py::isinstance<py::dict>(spec)) {
-    const std::string text =
-        py::module_::import("json").attr("dumps")(spec).cast<std::string>();
+    const std::string text = py::module_::import("json").attr("dumps")(spec).cast<std::string>();
     return sweep::parse_spec(text, true);
   }
   const py::object os = py::module_::import("os");
@@ -210,9 +209,9 @@ PyStore run_sweep(const py::object& spec_arg, const py::object& store_arg,
 void bind_sweep(py::module_& m) {
   py::class_<PyStore>(m, "Store",
                       "A sweep's SQLite store (restitution sweep ... --store FILE), read-only.\n\n"
-                      ">>> s = rs.Store('disorder.sqlite')\n"
-                      ">>> s.to_numpy(['eta', 'collisions'])['eta'].mean()\n"
-                      ">>> s.summary(['n'], key='eta')")
+                      "Example: s = rs.Store('disorder.sqlite'); "
+                      "s.to_numpy(['eta', 'collisions'])['eta'].mean(); "
+                      "s.summary(['n'], key='eta')")
       .def(py::init<const py::object&>(), py::arg("path"))
       .def_property_readonly("path", &PyStore::path, "The file")
       .def("__len__", &PyStore::size, "The number of rows (done and failed)")
@@ -235,8 +234,8 @@ void bind_sweep(py::module_& m) {
         "{'n': [100, 1000], 'seed': '1:100'}}) or a path to a TOML or JSON spec. workers:\n"
         "default the cores not busy now. progress(done, total, failed): called about twice a\n"
         "second. Ctrl-C stops it after the running points (they are stored).\n\n"
-        ">>> store = rs.sweep({'solver': 'hard', 'options': {'n': 20, 'seed': '1:10',\n"
-        "...                   'preset': 'random'}}, store='s.sqlite', workers=2)");
+        "Example: rs.sweep({'solver': 'hard', 'options': {'n': 20, 'seed': '1:10', 'preset':\n"
+        "'random'}}, store='s.sqlite', workers=2).summary()");
 }
 
 }  // namespace restitution::python

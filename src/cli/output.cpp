@@ -100,7 +100,8 @@ std::string duration_text(double seconds) {
 void announce_large_run(std::size_t n, bool extended) {
   const double dn = static_cast<double>(n);
   const double bytes = (extended ? 240.0 : 120.0) * dn;
-  const double available = available_memory();
+  // (Below 64 MB no machine runs short; a sweep of small points skips reading /proc.)
+  const double available = bytes > 64e6 ? available_memory() : 0.0;
   if (available > 0 && bytes > available) {
     throw InputError("--n", fmt::format("n = {} needs ~{:.1f} GB of memory, {:.1f} GB available", n,
                                         bytes * 1e-9, available * 1e-9));
@@ -132,9 +133,9 @@ int exit_code(StopReason reason, const char* what) {
   if (is_final(reason)) return 0;
   if (!quiet())
     std::fprintf(stderr,
-               "warning: %s stopped (%s) before the interaction was proved over; eta is not "
-               "final\n",
-               what, to_string(reason));
+                 "warning: %s stopped (%s) before the interaction was proved over; eta is not "
+                 "final\n",
+                 what, to_string(reason));
   return reason == StopReason::interrupted ? 130 : 3;
 }
 

@@ -72,8 +72,8 @@ const std::vector<std::string>& sweep_solvers() {
 
 bool is_run_option(const std::string& key) {
   static const std::vector<std::string> run{
-      "json",       "jsonl",  "help",    "threads",          "record",  "out", "force",
-      "modes",      "record-dt", "checkpoint", "checkpoint-every", "resume", "zeta-scan"};
+      "json",  "jsonl",     "help",       "threads",          "record", "out",      "force",
+      "modes", "record-dt", "checkpoint", "checkpoint-every", "resume", "zeta-scan"};
   return std::find(run.begin(), run.end(), key) != run.end();
 }
 
@@ -174,8 +174,11 @@ PointOutcome solve_point(const std::string& solver, const nlohmann::json& given)
     out.error = "internal: the solver printed no result (exit code " + std::to_string(code) + ")";
     return out;
   }
+  // The keys about the process rather than the point: threads_used is the most threads any run
+  // of this process used so far (a Python session's earlier runs count).
   out.timing = doc.contains("timing") ? doc["timing"] : nlohmann::json::object();
-  for (const char* key : {"timing", "peak_memory_mb", "provenance"}) doc.erase(key);
+  if (doc.contains("threads_used")) out.timing["threads_used"] = doc["threads_used"];
+  for (const char* key : {"timing", "peak_memory_mb", "provenance", "threads_used"}) doc.erase(key);
   out.result = std::move(doc);
   out.status = PointOutcome::Status::done;
   return out;

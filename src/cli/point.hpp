@@ -29,8 +29,9 @@ std::vector<std::string> point_arguments(const nlohmann::json& given);
 struct PointOutcome {
   enum class Status { done, failed, interrupted } status = Status::failed;
   nlohmann::json state;   // resolve_point()'s
-  nlohmann::json result;  // the --json object without timing, peak_memory_mb, provenance
-  nlohmann::json timing;  // its timing block
+  nlohmann::json result;  // the --json object without timing, peak_memory_mb, provenance,
+                          // threads_used
+  nlohmann::json timing;  // its timing block and threads_used
   std::string error;      // failed: the one line the CLI prints after "error: "
 };
 // Runs the point on this thread (one thread: set_max_threads(1) for its duration).

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 #include "commands.hpp"
 #include "output.hpp"
@@ -27,7 +28,8 @@ std::optional<std::pair<std::size_t, std::size_t>> slurm_task() {
   if (id == nullptr || count == nullptr) return std::nullopt;
   const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
   const char* step = std::getenv("SLURM_ARRAY_TASK_STEP");
-  const long long i = std::atoll(id), lo = min ? std::atoll(min) : 0, s = step ? std::atoll(step) : 1;
+  const long long i = std::atoll(id), lo = min ? std::atoll(min) : 0,
+                  s = step ? std::atoll(step) : 1;
   const long long k = std::atoll(count);
   if (k < 1 || s < 1 || i < lo || (i - lo) % s != 0 || (i - lo) / s >= k)
     throw InputError("--task-index", fmt::format("cannot read the task from SLURM_ARRAY_TASK_ID={} "
@@ -84,9 +86,9 @@ class SweepCommand : public Command {
         "messages are in the store: sweep status), 130 interrupted (rerun to resume).");
     app_->add_option("spec", spec_, "The spec file (TOML, or JSON: .json or a leading '{')");
     store_opt_ = app_->add_option("--store", store_, "The SQLite file (created if absent)");
-    workers_opt_ = app_->add_option("--workers", workers_,
-                                    "Solver threads (default: the cores not busy now)")
-                       ->check(CLI::Range(1u, 4096u));
+    workers_opt_ =
+        app_->add_option("--workers", workers_, "Solver threads (default: the cores not busy now)")
+            ->check(CLI::Range(1u, 4096u));
     app_->add_flag("--retry-failed", retry_failed_, "Rerun the points stored as failed");
     index_opt_ = app_->add_option("--task-index", task_index_,
                                   "This task's share of the points: those whose hash modulo "
@@ -121,8 +123,9 @@ class SweepCommand : public Command {
 
     merge_ = app_->add_subcommand("merge", "Merge task stores (Slurm array tasks) into one");
     merge_->add_option("out", merge_out_, "The merged SQLite file (created if absent)")->required();
-    merge_->add_option("parts", merge_parts_, "The task stores")->required()->check(
-        CLI::ExistingFile);
+    merge_->add_option("parts", merge_parts_, "The task stores")
+        ->required()
+        ->check(CLI::ExistingFile);
   }
 
   CLI::App* app() const override { return app_; }
@@ -179,7 +182,12 @@ class SweepCommand : public Command {
       if (workers_opt_->count() > 0)
         throw InputError("--workers", "under mpirun every rank runs one solver: drop --workers");
       MpiSweepRequest request;
-      request.plan = [&] { return plan_sweep(sweep::read_spec(spec_), workers, index, count); };
+      // The plan runs while the other ranks wait (and while they start up, which free_cores()
+      // would count as busy): on every core.
+      request.plan = [&] {
+        return plan_sweep(sweep::read_spec(spec_),
+                          std::max(1u, std::thread::hardware_concurrency()), index, count);
+      };
       request.store_path = store_;
       request.retry_failed = retry_failed_;
       request.hooks = hooks;
@@ -197,8 +205,9 @@ class SweepCommand : public Command {
     }
     const double seconds = clock.seconds();
     const std::size_t ran = counts.done + counts.failed;
-    const std::string where = ranks > 1 ? fmt::format("{} MPI ranks", ranks)
-                                        : fmt::format("{} worker{}", workers, workers == 1 ? "" : "s");
+    const std::string where = ranks > 1
+                                  ? fmt::format("{} MPI ranks", ranks)
+                                  : fmt::format("{} worker{}", workers, workers == 1 ? "" : "s");
     if (json_) {
       print_json({{"store", store_},
                   {"points", counts.total},
@@ -214,10 +223,11 @@ class SweepCommand : public Command {
                   {"task_count", count}},
                  false);
     } else {
-      fmt::print("sweep: {} points ({} already stored): {} done, {} failed in {:.2f} s "
-                 "({:.1f} points/s, {}) -> {}\n",
-                 counts.total, counts.skipped, counts.done, counts.failed, seconds,
-                 seconds > 0 ? static_cast<double>(ran) / seconds : 0.0, where, store_);
+      fmt::print(
+          "sweep: {} points ({} already stored): {} done, {} failed in {:.2f} s "
+          "({:.1f} points/s, {}) -> {}\n",
+          counts.total, counts.skipped, counts.done, counts.failed, seconds,
+          seconds > 0 ? static_cast<double>(ran) / seconds : 0.0, where, store_);
     }
     if (counts.stopped) {
       std::fprintf(stderr,
@@ -284,16 +294,18 @@ class SweepCommand : public Command {
       return 0;
     }
     fmt::print("{}: {} rows", status_store_, done + failed);
-    if (spec) fmt::print(" against a spec of {} points ({}, task {} of {})", points, spec->solver,
-                         index, count);
+    if (spec)
+      fmt::print(" against a spec of {} points ({}, task {} of {})", points, spec->solver, index,
+                 count);
     fmt::print("\n  done     {}{}\n  failed   {}\n", done,
-               not_final > 0 ? fmt::format(" ({} not final: stopped before the end was proved)",
-                                           not_final)
-                             : "",
+               not_final > 0
+                   ? fmt::format(" ({} not final: stopped before the end was proved)", not_final)
+                   : "",
                failed);
     if (spec) fmt::print("  pending  {}\n", pending);
     if (outside > 0) fmt::print("  not in the spec  {}\n", outside);
-    for (const auto& [hash, error] : failures) fmt::print("  failed {}: {}\n", hash.substr(0, 12), error);
+    for (const auto& [hash, error] : failures)
+      fmt::print("  failed {}: {}\n", hash.substr(0, 12), error);
     return 0;
   }
 
@@ -319,8 +331,7 @@ class SweepCommand : public Command {
   int run_summary() {
     const sweep::Store store(summary_store_, true, "store");
     const std::vector<std::string> group_by = split(group_by_);
-    const std::vector<sweep::GroupSummary> groups =
-        sweep::summarize_store(store, group_by, key_);
+    const std::vector<sweep::GroupSummary> groups = sweep::summarize_store(store, group_by, key_);
     const auto number = [](double v) { return fmt::format("{:.9g}", v); };
     if (summary_format_ == "json") {
       nlohmann::json out = nlohmann::json::array();
@@ -328,9 +339,17 @@ class SweepCommand : public Command {
         nlohmann::json group = nlohmann::json::object();
         for (std::size_t i = 0; i < group_by.size(); ++i) group[group_by[i]] = g.group[i];
         const Summary& s = g.stats;
-        out.push_back({{"group", group}, {"key", key_}, {"count", s.count}, {"mean", s.mean},
-                       {"std", s.std}, {"sem", s.sem}, {"min", s.min}, {"max", s.max},
-                       {"q05", s.q05}, {"q50", s.q50}, {"q95", s.q95}});
+        out.push_back({{"group", group},
+                       {"key", key_},
+                       {"count", s.count},
+                       {"mean", s.mean},
+                       {"std", s.std},
+                       {"sem", s.sem},
+                       {"min", s.min},
+                       {"max", s.max},
+                       {"q05", s.q05},
+                       {"q50", s.q50},
+                       {"q95", s.q95}});
       }
       print_json(out, false);
       return 0;
@@ -355,11 +374,12 @@ class SweepCommand : public Command {
     std::vector<std::size_t> width(header.size(), 0);
     for (const auto& row : table)
       for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
-    if (!csv) fmt::print("{} per group ({} done rows)\n", key_, [&] {
-      std::size_t n = 0;
-      for (const auto& g : groups) n += g.stats.count;
-      return n;
-    }());
+    if (!csv)
+      fmt::print("{} per group ({} done rows)\n", key_, [&] {
+        std::size_t n = 0;
+        for (const auto& g : groups) n += g.stats.count;
+        return n;
+      }());
     for (const auto& row : table) {
       std::string line;
       for (std::size_t i = 0; i < row.size(); ++i) {
@@ -369,6 +389,7 @@ class SweepCommand : public Command {
           line += fmt::format("{:>{}}  ", row[i], width[i]);
         }
       }
+      line.erase(line.find_last_not_of(' ') + 1);
       fmt::print("{}\n", line);
     }
     return 0;
@@ -396,14 +417,16 @@ class SweepCommand : public Command {
         if (const auto v = p.meta(key)) out.set_meta(key, *v);
       }
     } else if (!same_spec) {
-      std::fprintf(stderr, "warning: the parts were run with different specs; the merged store "
-                           "records none (sweep status --spec SPEC compares with one)\n");
+      std::fprintf(stderr,
+                   "warning: the parts were run with different specs; the merged store "
+                   "records none (sweep status --spec SPEC compares with one)\n");
     }
     out.set_meta("task", "0 of 1");
-    fmt::print("merged {} stores into {}: {} rows new or replacing failures; {} rows ({} done, "
-               "{} failed)\n",
-               merge_parts_.size(), merge_out_, added, out.count(), out.count("done"),
-               out.count("failed"));
+    fmt::print(
+        "merged {} stores into {}: {} rows new or replacing failures; {} rows ({} done, "
+        "{} failed)\n",
+        merge_parts_.size(), merge_out_, added, out.count(), out.count("done"),
+        out.count("failed"));
     return 0;
   }
 };

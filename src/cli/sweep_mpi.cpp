@@ -53,7 +53,7 @@ bool have_mpi() {
 namespace {
 
 constexpr int tag_results = 1;  // worker -> rank 0: the rows of its last chunk (JSON), a request
-constexpr int tag_work = 2;     // rank 0 -> worker: the spec indices of its next chunk (empty: stop)
+constexpr int tag_work = 2;  // rank 0 -> worker: the spec indices of its next chunk (empty: stop)
 constexpr int tag_spec = 3;
 
 struct Session {
@@ -67,9 +67,9 @@ struct Session {
 };
 
 nlohmann::json row_json(const sweep::Row& r) {
-  return {{"hash", r.hash},         {"params", r.params},     {"result", r.result},
-          {"status", r.status},     {"error", r.error},       {"started", r.started},
-          {"finished", r.finished}, {"seconds", r.seconds},   {"host", r.host},
+  return {{"hash", r.hash},         {"params", r.params},   {"result", r.result},
+          {"status", r.status},     {"error", r.error},     {"started", r.started},
+          {"finished", r.finished}, {"seconds", r.seconds}, {"host", r.host},
           {"version", r.version},   {"timing", r.timing}};
 }
 
@@ -99,8 +99,7 @@ std::string receive_text(int from, int tag, int* source = nullptr) {
   int count = 0;
   MPI_Get_count(&status, MPI_CHAR, &count);
   std::string text(static_cast<std::size_t>(count), '\0');
-  MPI_Recv(text.data(), count, MPI_CHAR, status.MPI_SOURCE, tag, MPI_COMM_WORLD,
-           MPI_STATUS_IGNORE);
+  MPI_Recv(text.data(), count, MPI_CHAR, status.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   if (source != nullptr) *source = status.MPI_SOURCE;
   return text;
 }
@@ -131,6 +130,13 @@ class Dispatcher {
   bool stopped_ = false;
 };
 
+// Rank 0's word that the plan is made (1) or refused (0), matching the workers' MPI_Ibcast.
+void broadcast_ok(int ok) {
+  MPI_Request request;
+  MPI_Ibcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
+  MPI_Wait(&request, MPI_STATUS_IGNORE);
+}
+
 // A worker rank: the spec from rank 0, then chunks until an empty one.
 void serve_as_worker(const sweep::Spec& spec) {
   nlohmann::json rows = nlohmann::json::array();
@@ -152,9 +158,10 @@ void serve_as_worker(const sweep::Spec& spec) {
         rows.push_back({{"interrupted", index}});
         continue;
       }
-      PlannedPoint point{index, outcome.state.is_null()
-                                    ? std::string()
-                                    : sweep::sha256_hex(sweep::canonical_json(outcome.state)),
+      PlannedPoint point{index,
+                         outcome.state.is_null()
+                             ? std::string()
+                             : sweep::sha256_hex(sweep::canonical_json(outcome.state)),
                          0};
       const double seconds = clock.seconds();
       nlohmann::json row = row_json(point_row(point, outcome, started, utc_now_ms(), seconds));
@@ -177,8 +184,13 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
   MPI_Comm_rank(MPI_COMM_WORLD, &out.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &out.size);
   if (out.rank != 0) {
-    int ok = 0;
-    MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    // Wait for rank 0's plan without spinning (a blocking broadcast would poll a core that the
+    // plan's threads need).
+    int ok = 0, done = 0;
+    MPI_Request request_ok;
+    MPI_Ibcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD, &request_ok);
+    while (MPI_Test(&request_ok, &done, MPI_STATUS_IGNORE) == MPI_SUCCESS && done == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     if (ok == 0) {
       out.rank_error = true;
       return out;
@@ -197,12 +209,10 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
     record_sweep_meta(*store, plan);
     todo = pending_points(plan, *store, request.retry_failed);
   } catch (...) {
-    int ok = 0;
-    MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    broadcast_ok(0);
     throw;
   }
-  int ok = 1;
-  MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  broadcast_ok(1);
   const std::string spec_text = plan.spec.as_given.dump();
   for (int r = 1; r < out.size; ++r) send_text(spec_text, r, tag_spec);
 
@@ -275,12 +285,13 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
           dispatcher.remaining() / (2 * static_cast<std::size_t>(out.size)) + 1;
       most = std::clamp<std::size_t>(most, 1, std::min<std::size_t>(share, 256));
       std::vector<std::uint64_t> chunk;
-      for (const std::size_t position : dispatcher.take(most)) chunk.push_back(todo[position].index);
+      for (const std::size_t position : dispatcher.take(most))
+        chunk.push_back(todo[position].index);
       MPI_Send(chunk.data(), static_cast<int>(chunk.size()), MPI_UINT64_T, source, tag_work,
                MPI_COMM_WORLD);
       if (chunk.empty()) --workers;
     } else {
-      std::this_thread::sleep_for(std::chrono::microseconds(100));
+      std::this_thread::sleep_for(std::chrono::microseconds(1000));
     }
     if (!stopped && (interrupted() || (request.hooks.should_stop && request.hooks.should_stop()))) {
       stopped = true;

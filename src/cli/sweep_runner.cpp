@@ -37,8 +37,8 @@ std::uint64_t hash_prefix(const std::string& hash) {
 
 double point_cost(const nlohmann::json& state) {
   const nlohmann::json& options = state["options"];
-  const double n = options.contains("n") && options["n"].is_number() ? options["n"].get<double>()
-                                                                      : 0.0;
+  const double n =
+      options.contains("n") && options["n"].is_number() ? options["n"].get<double>() : 0.0;
   return n * n;
 }
 
@@ -47,8 +47,8 @@ double point_cost(const nlohmann::json& state) {
 std::string utc_now_ms() {
   const auto now = std::chrono::system_clock::now();
   const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) %
-                  1000;
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) % 1000;
   std::tm utc{};
   gmtime_r(&seconds, &utc);
   char buffer[40];

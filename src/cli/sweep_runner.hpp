@@ -53,8 +53,8 @@ std::string utc_now_ms();  // ISO 8601, UTC, milliseconds
 unsigned free_cores();
 
 struct SweepCounts {
-  std::size_t total = 0;      // this task's distinct points
-  std::size_t skipped = 0;    // already in the store
+  std::size_t total = 0;    // this task's distinct points
+  std::size_t skipped = 0;  // already in the store
   std::size_t done = 0, failed = 0;
   std::size_t interrupted = 0;  // stopped by a signal: not stored, still pending
   double seconds = 0;
@@ -63,8 +63,8 @@ struct SweepCounts {
 
 // What a sweep's calling thread is told and asked while it runs.
 struct SweepHooks {
-  bool progress_line = true;                       // on stderr, when it is a terminal
-  std::function<bool()> should_stop;               // polled; true: finish the running points, stop
+  bool progress_line = true;          // on stderr, when it is a terminal
+  std::function<bool()> should_stop;  // polled; true: finish the running points, stop
   std::function<void(const SweepCounts&)> on_progress;  // after each commit
 };
 
@@ -74,8 +74,8 @@ struct SweepHooks {
 class Collector {
  public:
   Collector(sweep::Store& store, SweepCounts counts, const SweepHooks& hooks);
-  void add(sweep::Row row);     // any thread
-  void interrupted_point();     // any thread: a point a signal stopped
+  void add(sweep::Row row);       // any thread
+  void interrupted_point();       // any thread: a point a signal stopped
   void poll(bool force = false);  // the store's thread: commit when due
   SweepCounts counts() const;
   double mean_seconds() const;  // per finished point so far (0: none yet)

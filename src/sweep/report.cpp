@@ -122,8 +122,8 @@ std::vector<GroupSummary> summarize_store(const Store& store,
           if (!options.contains(g)) {
             std::string known;
             for (const auto& [k, v] : options.items()) known += (known.empty() ? "" : ", ") + k;
-            throw InputError("--group-by", "'" + g + "' is not an option of the stored points (" +
-                                               known + ")");
+            throw InputError("--group-by",
+                             "'" + g + "' is not an option of the stored points (" + known + ")");
           }
           group.push_back(options[g]);
         }

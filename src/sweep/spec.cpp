@@ -118,14 +118,12 @@ Spec spec_from_json(const nlohmann::json& doc) {
   for (const auto& [raw_key, value] : options.items()) {
     const std::string key = option_key(raw_key);
     const std::string field = "options." + raw_key;
-    if (spec.fixed.contains(key) ||
-        std::any_of(spec.axes.begin(), spec.axes.end(),
-                    [&](const Axis& a) { return a.key == key; }))
+    if (spec.fixed.contains(key) || std::any_of(spec.axes.begin(), spec.axes.end(),
+                                                [&](const Axis& a) { return a.key == key; }))
       throw InputError(field, "given twice (as " + key + " with dashes and with underscores)");
     long long from = 0, to = 0;
     if (value.is_string() && parse_range(value.get<std::string>(), from, to)) {
-      if (to < from)
-        throw InputError(field, "range " + value.get<std::string>() + " has B < A");
+      if (to < from) throw InputError(field, "range " + value.get<std::string>() + " has B < A");
       const double count = static_cast<double>(to) - static_cast<double>(from) + 1;
       if (count > static_cast<double>(max_points))
         throw InputError(field, "range " + value.get<std::string>() + " has more than " +
@@ -142,8 +140,8 @@ Spec spec_from_json(const nlohmann::json& doc) {
       Axis axis{key, {}};
       for (const nlohmann::json& item : value) {
         if (!is_scalar(item))
-          throw InputError(field, "an axis holds numbers, strings or booleans, got " +
-                                      type_name(item));
+          throw InputError(field,
+                           "an axis holds numbers, strings or booleans, got " + type_name(item));
         axis.values.push_back(item);
       }
       total *= static_cast<double>(axis.values.size());
@@ -151,8 +149,9 @@ Spec spec_from_json(const nlohmann::json& doc) {
     } else if (is_scalar(value)) {
       spec.fixed[key] = value;
     } else {
-      throw InputError(field, "expected a number, string, boolean, a list of them or \"A:B\", got " +
-                                  type_name(value));
+      throw InputError(
+          field,
+          "expected a number, string, boolean, a list of them or \"A:B\", got " + type_name(value));
     }
   }
   if (spec.zip && !spec.axes.empty()) {
@@ -168,8 +167,8 @@ Spec spec_from_json(const nlohmann::json& doc) {
   }
   if (total > static_cast<double>(max_points))
     throw InputError("options", "the spec has " + std::to_string(static_cast<long long>(total)) +
-                                    " points, more than the maximum " +
-                                    std::to_string(max_points) + " (split it)");
+                                    " points, more than the maximum " + std::to_string(max_points) +
+                                    " (split it)");
   return spec;
 }
 
@@ -185,9 +184,8 @@ Spec parse_spec(const std::string& text, bool is_json) {
     try {
       doc = from_toml(toml::parse(text), "");
     } catch (const toml::parse_error& e) {
-      throw InputError("spec", "not valid TOML: line " +
-                                   std::to_string(e.source().begin.line) + ": " +
-                                   std::string(e.description()));
+      throw InputError("spec", "not valid TOML: line " + std::to_string(e.source().begin.line) +
+                                   ": " + std::string(e.description()));
     }
   }
   return spec_from_json(doc);

@@ -32,7 +32,7 @@ struct Spec {
   std::vector<Axis> axes;
   nlohmann::json as_given;  // the spec itself, as JSON (stored with the results)
 
-  std::size_t size() const;                  // the number of points
+  std::size_t size() const;                   // the number of points
   nlohmann::json point(std::size_t i) const;  // point i's options: fixed plus its axis values
 };
 

@@ -57,13 +57,15 @@ Store::Store(const std::string& path, bool read_only, const std::string& field) 
       // (a power cut may lose the last ones, never the file).
       exec("PRAGMA journal_mode=WAL");
       exec("PRAGMA synchronous=NORMAL");
-      exec("CREATE TABLE IF NOT EXISTS results(hash TEXT PRIMARY KEY, params TEXT NOT NULL, "
-           "result TEXT, status TEXT NOT NULL CHECK (status IN ('done', 'failed')), error TEXT, "
-           "started TEXT, finished TEXT, seconds REAL, host TEXT, version TEXT, timing TEXT)");
+      exec(
+          "CREATE TABLE IF NOT EXISTS results(hash TEXT PRIMARY KEY, params TEXT NOT NULL, "
+          "result TEXT, status TEXT NOT NULL CHECK (status IN ('done', 'failed')), error TEXT, "
+          "started TEXT, finished TEXT, seconds REAL, host TEXT, version TEXT, timing TEXT)");
       exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT)");
     }
-    Statement check(db_, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name "
-                         "IN ('results', 'meta')");
+    Statement check(db_,
+                    "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name "
+                    "IN ('results', 'meta')");
     if (sqlite3_step(check.get()) != SQLITE_ROW || sqlite3_column_int(check.get(), 0) != 2)
       throw InputError(field, path + " is not a sweep store (no results and meta tables)");
   } catch (const std::runtime_error& e) {
@@ -158,8 +160,9 @@ std::size_t Store::count(const std::string& status) const {
 }
 
 void Store::set_meta(const std::string& key, const std::string& value) {
-  Statement s(db_, "INSERT INTO meta(key, value) VALUES(?, ?) ON CONFLICT(key) DO UPDATE SET "
-                   "value = excluded.value");
+  Statement s(db_,
+              "INSERT INTO meta(key, value) VALUES(?, ?) ON CONFLICT(key) DO UPDATE SET "
+              "value = excluded.value");
   s.text(1, key);
   s.text(2, value);
   if (sqlite3_step(s.get()) != SQLITE_DONE)

@@ -8,8 +8,8 @@
 //
 // params: the state point's canonical JSON {"options": {...}, "solver": ...}; result: the
 // solver's --json object without the keys that describe the run rather than the point
-// (timing, peak_memory_mb, provenance; timing is kept in its own column, the provenance in
-// meta); status: done | failed (error: the solver's message).
+// (timing, peak_memory_mb, provenance, threads_used; timing and threads_used are kept in the
+// timing column, the provenance in meta); status: done | failed (error: the solver's message).
 #include <sqlite3.h>
 
 #include <cstddef>
@@ -43,8 +43,7 @@ class Store {
   // One transaction. A done row is never replaced; a failed one is replaced by its rerun.
   void insert(const std::vector<Row>& rows);
   // Every row in hash order; `status` empty: all.
-  void for_each(const std::function<void(const Row&)>& visit,
-                const std::string& status = "") const;
+  void for_each(const std::function<void(const Row&)>& visit, const std::string& status = "") const;
   std::size_t count(const std::string& status = "") const;
 
   void set_meta(const std::string& key, const std::string& value);

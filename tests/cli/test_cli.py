@@ -269,12 +269,20 @@ def test_readme_has_commands():
     assert len(readme_commands()) >= 4
 
 
+@pytest.fixture(scope="module")
+def readme_stores(tmp_path_factory):
+    return tmp_path_factory.mktemp("readme_stores")
+
+
 @pytest.mark.parametrize("command", readme_commands())
-def test_readme_command_runs(command, tmp_path):
+def test_readme_command_runs(command, tmp_path, readme_stores):
     args = command.split()[1:]
     if "--out" in args:  # keep the repository clean: records go to a temporary directory
         i = args.index("--out") + 1
         args[i] = str(tmp_path / args[i])
+    # Sweep stores too, one directory for all the commands (in README order: status reads the
+    # store the sweep before it wrote).
+    args = [str(readme_stores / a) if a.endswith(".sqlite") else a for a in args]
     r = subprocess.run([EXE, *args], capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert r.returncode == 0, (command, r.stderr)
 

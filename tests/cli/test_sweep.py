@@ -18,12 +18,13 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 EXE = os.environ.get("RESTITUTION_EXE", str(ROOT / "build" / "restitution"))
-MPIRUN = shutil.which("mpirun")
+# (The sanitizer build runs these tests without MPI: OpenMPI's allocations would be leak reports.)
+MPIRUN = None if os.environ.get("RESTITUTION_NO_MPI_TESTS") else shutil.which("mpirun")
 # OpenMPI refuses to run as root unless told; only this test's processes are told.
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
 # The volatile keys the store keeps out of `result` (in the timing column and the meta table).
-RUN_KEYS = ("timing", "peak_memory_mb", "provenance")
+RUN_KEYS = ("timing", "peak_memory_mb", "provenance", "threads_used")
 
 SMALL = """solver = "hard"
 [options]

@@ -15,7 +15,7 @@ TEST(Canonical, IntegralNumbersAreIntegers) {
   // TOML's `k = 1.0` and the CLI default "1" must be the same point.
   EXPECT_EQ(canonical_json(nlohmann::json{{"k", 1.0}}), canonical_json(nlohmann::json{{"k", 1}}));
   EXPECT_EQ(canonical_json(nlohmann::json(-3.0)), "-3");
-  EXPECT_EQ(canonical_json(nlohmann::json(0.1)), "0.1");  // shortest round trip
+  EXPECT_EQ(canonical_json(nlohmann::json(0.1)), "0.1");       // shortest round trip
   EXPECT_EQ(canonical_json(nlohmann::json(1e300)), "1e+300");  // beyond 2^53: left a double
   EXPECT_EQ(canonical_json(nlohmann::json(0.5)), "0.5");
 }

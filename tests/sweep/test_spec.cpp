@@ -29,7 +29,8 @@ spread = 0.5
                             false);
   EXPECT_EQ(s.solver, "hard");
   ASSERT_EQ(s.size(), 6u);
-  EXPECT_EQ(s.point(0), nlohmann::json::parse(R"({"n":10,"seed":1,"preset":"random","spread":0.5})"));
+  EXPECT_EQ(s.point(0),
+            nlohmann::json::parse(R"({"n":10,"seed":1,"preset":"random","spread":0.5})"));
   EXPECT_EQ(s.point(1)["seed"], 2);
   EXPECT_EQ(s.point(3)["n"], 20);
   EXPECT_EQ(s.point(3)["seed"], 1);
@@ -47,8 +48,7 @@ TEST(Spec, ZipPairsTheAxes) {
 
 TEST(Spec, TomlAndJsonAreOneStructure) {
   const Spec t = parse_spec("solver = \"md\"\n[options]\nmass_spread = [0.1, 0.2]\nn = 5\n", false);
-  const Spec j =
-      parse_spec(R"({"solver":"md","options":{"mass-spread":[0.1,0.2],"n":5}})", true);
+  const Spec j = parse_spec(R"({"solver":"md","options":{"mass-spread":[0.1,0.2],"n":5}})", true);
   ASSERT_EQ(t.size(), j.size());
   for (std::size_t i = 0; i < t.size(); ++i) EXPECT_EQ(t.point(i), j.point(i));
   EXPECT_TRUE(t.point(0).contains("mass-spread"));  // underscores read as dashes
@@ -78,8 +78,9 @@ TEST(Spec, EveryErrorNamesItsKey) {
   EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nn = [[1, 2]]\n"), "options.n");
   EXPECT_EQ(error_field("solver = \"hard\"\n[options.n]\nx = 1\n"), "options.n");
   EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nd = 1979-05-27\n"), "options.d");
-  EXPECT_EQ(error_field("solver = \"hard\"\ncombine = \"zip\"\n[options]\nn = [1, 2]\nseed = [1]\n"),
-            "options.seed");
+  EXPECT_EQ(
+      error_field("solver = \"hard\"\ncombine = \"zip\"\n[options]\nn = [1, 2]\nseed = [1]\n"),
+      "options.seed");
   EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nmass_spread = 1\nmass-spread = 2\n"),
             "options.mass_spread");
   EXPECT_EQ(error_field("solver = \"hard\"\n[options\n"), "spec");
@@ -91,9 +92,9 @@ TEST(Spec, AtMostMaxPoints) {
   // 1001 x 1000 > 10^6 points; 1000 x 1000 is allowed.
   EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nseed = \"1:1001\"\nn = \"1:1000\"\n"),
             "options");
-  EXPECT_EQ(parse_spec("solver = \"hard\"\n[options]\nseed = \"1:1000\"\nn = \"1:1000\"\n", false)
-                .size(),
-            max_points);
+  EXPECT_EQ(
+      parse_spec("solver = \"hard\"\n[options]\nseed = \"1:1000\"\nn = \"1:1000\"\n", false).size(),
+      max_points);
   EXPECT_EQ(error_field("solver = \"hard\"\n[options]\nseed = \"0:99999999999\"\n"),
             "options.seed");
 }

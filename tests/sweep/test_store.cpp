@@ -66,7 +66,11 @@ TEST(Store, DoneIsNeverReplacedFailedIs) {
 
 TEST(Store, IsWalAndReopens) {
   const TempDir dir;
-  { Store s(dir.file("a.sqlite")); s.insert({row("x", "done")}); s.set_meta("spec", "{}"); }
+  {
+    Store s(dir.file("a.sqlite"));
+    s.insert({row("x", "done")});
+    s.set_meta("spec", "{}");
+  }
   EXPECT_TRUE(std::filesystem::exists(dir.file("a.sqlite")));
   const Store again(dir.file("a.sqlite"), true);
   EXPECT_EQ(again.count(), 1u);
