@@ -58,7 +58,10 @@ std::vector<std::string> varying_options(const std::vector<StoredPoint>& points)
     for (const auto& [key, value] : p.options.items()) values[key].insert(value.dump());
   }
   std::vector<std::string> keys;
-  for (const auto& [key, seen] : values) {
+  for (const auto& entry : values) {
+    const std::string& key =
+        entry.first;  // (a lambda cannot capture a structured binding in clang 14)
+    const std::set<std::string>& seen = entry.second;
     const bool everywhere = std::all_of(points.begin(), points.end(), [&](const StoredPoint& p) {
       return p.options.contains(key);
     });
