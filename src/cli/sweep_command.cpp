@@ -88,14 +88,17 @@ class SweepCommand : public Command {
     store_opt_ = app_->add_option("--store", store_, "The SQLite file (created if absent)");
     workers_opt_ =
         app_->add_option("--workers", workers_, "Solver threads (default: the cores not busy now)")
-            ->check(CLI::Range(1u, 4096u));
+            ->check(CLI::Range(1u, 4096u))
+            ->default_str("");  // (not 1: the cores not busy now)
     app_->add_flag("--retry-failed", retry_failed_, "Rerun the points stored as failed");
     index_opt_ = app_->add_option("--task-index", task_index_,
                                   "This task's share of the points: those whose hash modulo "
-                                  "--task-count is I (default: from SLURM_ARRAY_TASK_ID)");
+                                  "--task-count is I (default: from SLURM_ARRAY_TASK_ID)")
+                     ->default_str("");
     count_opt_ = app_->add_option("--task-count", task_count_,
                                   "The number of tasks (default: SLURM_ARRAY_TASK_COUNT)")
-                     ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20));
+                     ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
+                     ->default_str("");
     app_->add_flag("--json", json_, "Print the sweep's counts as one JSON object");
 
     status_ = app_->add_subcommand("status", "Done, failed and pending points against the spec");
