@@ -1,8 +1,11 @@
 """A typed use of the Python module, checked by mypy against the generated stubs
 (tests/python/test_packaging.py): eta against n for the cushioned chain, with one spectrum
-reused, results pickled for a process pool, and the arrays read as views."""
+reused, results pickled for a process pool, the arrays read as views, and a small sweep into a
+SQLite store read back as numpy arrays."""
 import pickle
+import tempfile
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
 
@@ -25,6 +28,11 @@ def main() -> None:
     copy = pickle.loads(pickle.dumps(r))
     assert copy == r
     print(sizes, [round(e, 6) for e in etas], energies.shape, r.stop_reason)
+    with tempfile.TemporaryDirectory() as d:
+        spec = {"solver": "hard", "options": {"preset": "random", "n": 20, "seed": "1:20"}}
+        store: rs.Store = rs.sweep(spec, store=Path(d) / "s.sqlite", workers=2)
+        rows: np.ndarray = store.to_numpy(["eta"])
+        print(len(store), round(float(rows["eta"].mean()), 6), store.summary([])["count"][0])
 
 
 if __name__ == "__main__":
