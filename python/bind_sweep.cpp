@@ -6,6 +6,7 @@
 #include "bind.hpp"
 #include "cli/sweep_runner.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/threads.hpp"
 #include "sweep/report.hpp"
 
 namespace restitution::python {
@@ -162,7 +163,7 @@ PyStore run_sweep(const py::object& spec_arg, const py::object& store_arg,
   const std::string store_path = path_from(store_arg, "store");
   unsigned workers = 0;
   if (workers_arg.is_none()) {
-    workers = cli::free_cores();
+    workers = static_cast<unsigned>(free_cores());
   } else {
     const long w = workers_arg.cast<long>();
     if (w < 1 || w > 4096) throw InputError("workers", "must be 1..4096, got " + std::to_string(w));

@@ -31,14 +31,6 @@ const bool fork_handler_installed = [] {
 
 using Clock = std::chrono::steady_clock;
 
-// Cores this process may run on.
-int allowed_cores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
-  return std::max(1, CPU_COUNT(&set));
-}
-
 // Runnable tasks of the whole system (the running and the waiting), from /proc/stat.
 int system_runnable() {
   std::FILE* f = std::fopen("/proc/stat", "r");
@@ -112,10 +104,9 @@ constexpr long long window_ns = 100'000'000;  // 0.1 s
 // a parallel loop waits for its slowest thread, so waiting costs every thread's time.
 constexpr double contended_share = 0.05;
 
-// Whether other processes leave `want` cores free (the system's runnable count less our own).
+// Whether other processes leave `want` (> 1) cores free.
 bool cores_look_free(int want) {
-  const int others = system_runnable() - own_threads().runnable;
-  return allowed_cores() - std::max(0, others) >= want;
+  return free_cores() >= want;
 }
 
 int decide(int requested) {
@@ -158,6 +149,18 @@ int decide(int requested) {
 }
 
 }  // namespace
+
+int allowed_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
+  return std::max(1, CPU_COUNT(&set));
+}
+
+int free_cores() {
+  const int others = system_runnable() - own_threads().runnable;
+  return std::max(1, allowed_cores() - std::max(0, others));
+}
 
 void set_max_threads(int threads) {
   requested_threads = std::max(0, threads);

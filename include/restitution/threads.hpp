@@ -23,4 +23,11 @@ void set_adaptive_threads(bool adaptive);
 // The most threads any loop of this process has used so far (for reports).
 int threads_used();
 
+// The cores this process may run on (its CPU affinity: a Slurm task's share, say), and of those
+// the ones other processes do not hold now: allowed_cores() less the system's runnable tasks
+// that are not this process's threads (/proc/stat, /proc/self/task), at least 1. The default
+// of `sweep --workers`, and what the adaptive thread count starts from.
+int allowed_cores();
+int free_cores();
+
 }  // namespace restitution

@@ -1,7 +1,6 @@
 #include "point.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <memory>
 
 #include "app.hpp"
@@ -38,14 +37,6 @@ struct Parsed {
     parent.parse(static_cast<int>(argv.size()), argv.data());
   }
 };
-
-std::string number_text(const nlohmann::json& v) {
-  if (v.is_number_integer()) return v.dump();
-  const double x = v.get<double>();
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, end);
-}
 
 // "--zeta" (a flag) or "zeta" (a library parameter) as the spec's key.
 std::string spec_field(const CLI::App& app, const std::string& field) {
@@ -84,7 +75,7 @@ std::vector<std::string> point_arguments(const nlohmann::json& given) {
       if (value.get<bool>()) args.push_back("--" + key);
     } else if (value.is_number()) {
       args.push_back("--" + key);
-      args.push_back(number_text(value));
+      args.push_back(value.is_number_integer() ? value.dump() : format_number(value.get<double>()));
     } else if (value.is_string()) {
       args.push_back("--" + key);
       args.push_back(value.get<std::string>());

@@ -28,12 +28,6 @@ std::string utc_now() {
   return buffer;
 }
 
-std::string host_name() {
-  char buffer[256] = {};
-  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
-  return buffer;
-}
-
 // A command-line value as JSON: an integer, a number, a list ("[a,b]", CLI11's default string of
 // a vector), or the string itself.
 nlohmann::json typed(const std::string& text) {
@@ -63,6 +57,12 @@ nlohmann::json typed(const std::string& text) {
 }
 
 }  // namespace
+
+std::string host_name() {
+  char buffer[256] = {};
+  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
 
 void record_invocation(int argc, const char* const* argv) {
   invocation.assign(argv, argv + argc);

@@ -13,6 +13,9 @@ inline constexpr int json_schema_version = 1;
 // Called once at startup: the command line and the start time that provenance_json() reports.
 void record_invocation(int argc, const char* const* argv);
 
+// This machine's name ("unknown" when it has none).
+std::string host_name();
+
 // version, git_hash (the commit built, "-dirty" with uncommitted changes), compiler, build_type,
 // flags, isa, argv, host, start_time (UTC, ISO 8601).
 nlohmann::json provenance_json();

@@ -6,13 +6,12 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
-#include <thread>
 
 #include "commands.hpp"
 #include "output.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/threads.hpp"
 #include "restitution/vocabulary.hpp"
-#include "sweep/canonical.hpp"
 #include "sweep/report.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_runner.hpp"
@@ -176,7 +175,8 @@ class SweepCommand : public Command {
     if (index_opt_->count() == 0) {
       if (const auto t = slurm_task()) std::tie(index, count) = *t;
     }
-    const unsigned workers = workers_opt_->count() > 0 ? workers_ : free_cores();
+    const unsigned workers =
+        workers_opt_->count() > 0 ? workers_ : static_cast<unsigned>(free_cores());
     SweepHooks hooks;
     const Stopwatch clock;
     SweepCounts counts;
@@ -186,10 +186,10 @@ class SweepCommand : public Command {
         throw InputError("--workers", "under mpirun every rank runs one solver: drop --workers");
       MpiSweepRequest request;
       // The plan runs while the other ranks wait (and while they start up, which free_cores()
-      // would count as busy): on every core.
+      // would count as busy): on every core this rank may use.
       request.plan = [&] {
-        return plan_sweep(sweep::read_spec(spec_),
-                          std::max(1u, std::thread::hardware_concurrency()), index, count);
+        return plan_sweep(sweep::read_spec(spec_), static_cast<unsigned>(allowed_cores()), index,
+                          count);
       };
       request.store_path = store_;
       request.retry_failed = retry_failed_;
@@ -259,7 +259,7 @@ class SweepCommand : public Command {
     const auto statuses = store.statuses();
     std::unordered_map<std::string, bool> in_spec;
     if (spec) {
-      const SweepPlan plan = plan_sweep(*spec, free_cores(), index, count);
+      const SweepPlan plan = plan_sweep(*spec, static_cast<unsigned>(free_cores()), index, count);
       points = plan.points.size();
       for (const PlannedPoint& p : plan.points) {
         in_spec[p.hash] = true;

@@ -10,7 +10,6 @@
 #include <unordered_map>
 
 #include "restitution/errors.hpp"
-#include "sweep/canonical.hpp"
 
 #if RESTITUTION_HAVE_MPI
 #include <mpi.h>
@@ -151,20 +150,12 @@ void serve_as_worker(const sweep::Spec& spec) {
     MPI_Recv(chunk.data(), count, MPI_UINT64_T, 0, tag_work, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (chunk.empty()) return;
     for (const std::uint64_t index : chunk) {
-      const std::string started = utc_now_ms();
-      const Stopwatch clock;
-      const PointOutcome outcome = solve_point(spec.solver, spec.point(index));
-      if (outcome.status == PointOutcome::Status::interrupted) {
+      const std::optional<sweep::Row> done = run_point(spec, index, "");
+      if (!done) {
         rows.push_back({{"interrupted", index}});
         continue;
       }
-      PlannedPoint point{index,
-                         outcome.state.is_null()
-                             ? std::string()
-                             : sweep::sha256_hex(sweep::canonical_json(outcome.state)),
-                         0};
-      const double seconds = clock.seconds();
-      nlohmann::json row = row_json(point_row(point, outcome, started, utc_now_ms(), seconds));
+      nlohmann::json row = row_json(*done);
       row["index"] = index;
       rows.push_back(std::move(row));
     }
@@ -233,15 +224,11 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
         const std::vector<std::size_t> one = dispatcher.take(1);
         if (one.empty()) break;
         const PlannedPoint& p = todo[one.front()];
-        const std::string started = utc_now_ms();
-        const Stopwatch clock;
-        const PointOutcome outcome = solve_point(plan.spec.solver, plan.spec.point(p.index));
-        if (outcome.status == PointOutcome::Status::interrupted) {
+        if (auto row = run_point(plan.spec, p.index, p.hash)) {
+          collector.add(std::move(*row));
+        } else {
           collector.interrupted_point();
-          continue;
         }
-        const double seconds = clock.seconds();
-        collector.add(point_row(p, outcome, started, utc_now_ms(), seconds));
       }
     } catch (...) {
       local_error = std::current_exception();

@@ -1,7 +1,6 @@
 #include "sweep_runner.hpp"
 
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,12 +18,6 @@
 
 namespace restitution::cli {
 namespace {
-
-std::string host_name() {
-  char buffer[256] = {};
-  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
-  return buffer;
-}
 
 std::string version_text() {
   return std::string(version) + " (" + RESTITUTION_GIT_HASH + ")";
@@ -44,6 +37,9 @@ double point_cost(const nlohmann::json& state) {
 
 }  // namespace
 
+namespace {
+
+// ISO 8601, UTC, milliseconds.
 std::string utc_now_ms() {
   const auto now = std::chrono::system_clock::now();
   const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
@@ -56,19 +52,7 @@ std::string utc_now_ms() {
   return fmt::format("{}.{:03d}Z", buffer, static_cast<int>(ms.count()));
 }
 
-unsigned free_cores() {
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  long running = 1;
-  if (std::FILE* f = std::fopen("/proc/stat", "r")) {
-    char line[256];
-    while (std::fgets(line, sizeof line, f) != nullptr) {
-      if (std::sscanf(line, "procs_running %ld", &running) == 1) break;
-    }
-    std::fclose(f);
-  }
-  const long others = std::max(0L, running - 1);  // (procs_running counts this process)
-  return static_cast<unsigned>(std::max(1L, static_cast<long>(cores) - others));
-}
+}  // namespace
 
 SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
                      std::size_t task_count) {
@@ -136,20 +120,27 @@ void record_sweep_meta(sweep::Store& store, const SweepPlan& plan) {
   store.set_meta("provenance", provenance_json().dump());
 }
 
-sweep::Row point_row(const PlannedPoint& point, const PointOutcome& outcome,
-                     const std::string& started, const std::string& finished, double seconds) {
+std::optional<sweep::Row> run_point(const sweep::Spec& spec, std::size_t index,
+                                    const std::string& planned_hash) {
   static const std::string host = host_name(), build = version_text();
   sweep::Row row;
-  row.hash = point.hash;
+  row.started = utc_now_ms();
+  const Stopwatch clock;
+  const PointOutcome outcome = solve_point(spec.solver, spec.point(index));
+  if (outcome.status == PointOutcome::Status::interrupted) return std::nullopt;
+  row.seconds = clock.seconds();
+  row.finished = utc_now_ms();
   row.params = sweep::canonical_json(outcome.state);
-  if (!outcome.state.is_null() && sweep::sha256_hex(row.params) != point.hash)
-    throw std::logic_error("a point resolved to another state point when run");
+  row.hash = planned_hash;
+  if (!outcome.state.is_null()) {
+    const std::string hash = sweep::sha256_hex(row.params);
+    if (!planned_hash.empty() && hash != planned_hash)
+      throw std::logic_error("a point resolved to another state point when run");
+    row.hash = hash;
+  }
   row.status = outcome.status == PointOutcome::Status::done ? "done" : "failed";
   if (outcome.status == PointOutcome::Status::done) row.result = outcome.result.dump();
   row.error = outcome.error;
-  row.started = started;
-  row.finished = finished;
-  row.seconds = seconds;
   row.host = host;
   row.version = build;
   row.timing = outcome.timing.is_null() ? "{}" : outcome.timing.dump();
@@ -228,15 +219,11 @@ SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& to
     } leave{running};
     try {
       for (std::size_t i; !stop && (i = next.fetch_add(1)) < todo.size();) {
-        const std::string started = utc_now_ms();
-        const Stopwatch clock;
-        const PointOutcome outcome = solve_point(plan.spec.solver, plan.spec.point(todo[i].index));
-        if (outcome.status == PointOutcome::Status::interrupted) {
+        if (auto row = run_point(plan.spec, todo[i].index, todo[i].hash)) {
+          collector.add(std::move(*row));
+        } else {
           collector.interrupted_point();
-          continue;
         }
-        const double seconds = clock.seconds();
-        collector.add(point_row(todo[i], outcome, started, utc_now_ms(), seconds));
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_mutex);

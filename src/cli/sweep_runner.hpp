@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,13 +45,11 @@ std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const sweep::Sto
 // The spec, the task and the build, recorded in the store's meta table.
 void record_sweep_meta(sweep::Store& store, const SweepPlan& plan);
 
-// The store's row for a finished point (done or failed).
-sweep::Row point_row(const PlannedPoint& point, const PointOutcome& outcome,
-                     const std::string& started, const std::string& finished, double seconds);
-std::string utc_now_ms();  // ISO 8601, UTC, milliseconds
-
-// Cores not busy now: the machine's cores less the other runnable processes (/proc/stat), >= 1.
-unsigned free_cores();
+// Runs spec point `index` on this thread and times it: its row for the store (done or failed),
+// or nullopt when a signal stopped it (it stays pending). The row's hash is the plan's, checked
+// against the point as run; with planned_hash empty (a worker rank) it is derived.
+std::optional<sweep::Row> run_point(const sweep::Spec& spec, std::size_t index,
+                                    const std::string& planned_hash);
 
 struct SweepCounts {
   std::size_t total = 0;    // this task's distinct points

@@ -1,7 +1,6 @@
 #include "report.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <map>
 #include <set>
 
@@ -13,11 +12,7 @@ namespace {
 // A cell: numbers in their shortest round-trip form, strings quoted when they must be.
 std::string cell(const nlohmann::json& v) {
   if (v.is_null()) return "";
-  if (v.is_number_float()) {
-    char buffer[32];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v.get<double>());
-    return std::string(buffer, end);
-  }
+  if (v.is_number_float()) return format_number(v.get<double>());
   if (!v.is_string()) return v.dump();
   const std::string s = v.get<std::string>();
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
