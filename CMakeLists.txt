@@ -160,6 +160,8 @@ add_library(restitution_cli STATIC
   src/cli/hard_command.cpp
   src/cli/md_command.cpp
   src/cli/soft_command.cpp
+  src/cli/scan.cpp
+  src/cli/plotting.cpp
   src/cli/spectrum_command.cpp
   src/cli/reproduce_command.cpp
   src/cli/schema_command.cpp
@@ -250,7 +252,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS restitution_core EXPORT restitutionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS restitution RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES scripts/plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/restitution)
+install(FILES scripts/plot_figures.py scripts/plot_beyond.py DESTINATION ${CMAKE_INSTALL_DATADIR}/restitution)
 # The public face only: src/engine/ is the engine room and stays out of the installed tree.
 install(DIRECTORY include/restitution DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/restitution/version.hpp

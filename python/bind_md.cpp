@@ -18,7 +18,9 @@ void bind_md(py::module_& m) {
   m.def(
       "md",
       [](const Chain& c, const std::string& integrator, double dt, const std::string& wall,
-         double zeta, double velocity, const std::string& impact, double duration) {
+         double zeta, double velocity, const std::string& impact, double duration,
+         const std::string& bond, double alpha, double beta, double toda_a, double toda_b,
+         double epsilon, double hertz_k) {
         validate(c);
         MdOptions o;
         o.integrator = parse<Integrator>(integrator, "integrator");
@@ -28,6 +30,13 @@ void bind_md(py::module_& m) {
         o.zeta = zeta;
         o.velocity = velocity;
         o.duration = duration;
+        o.bond = parse<BondKind>(bond, "bond");
+        o.alpha = alpha;
+        o.beta = beta;
+        o.toda_a = toda_a;
+        o.toda_b = toda_b;
+        o.epsilon = epsilon;
+        o.hertz_k = hertz_k;
         PythonInterrupt interrupt;
         MdResult r;
         {
@@ -40,13 +49,20 @@ void bind_md(py::module_& m) {
       },
       py::arg("chain"), py::arg("integrator") = "velocity-verlet", py::arg("dt") = 0.0,
       py::arg("wall") = "hard", py::arg("zeta") = 0.0, py::arg("velocity") = 1.0,
-      py::arg("impact") = "auto", py::arg("duration") = 0.0,
+      py::arg("impact") = "auto", py::arg("duration") = 0.0, py::arg("bond") = "harmonic",
+      py::arg("alpha") = 0.0, py::arg("beta") = 0.0, py::arg("toda_a") = 0.0,
+      py::arg("toda_b") = 0.0, py::arg("epsilon") = 0.0, py::arg("hertz_k") = 0.0,
       docstring(
           "Molecular dynamics of the chain in particle coordinates (paper Sec. II).",
-          OptionGroup::md, {"integrator", "dt", "wall", "zeta", "velocity", "impact", "duration"},
+          OptionGroup::md,
+          {"integrator", "dt", "wall", "zeta", "velocity", "impact", "duration", "bond", "alpha",
+           "beta", "toda-a", "toda-b", "epsilon", "hertz-k"},
           R"(>>> r = restitution.md(restitution.homogeneous(9, k=8.0), integrator="euler-cromer")
 >>> r.collisions, r.energy_drift < 5e-4
 (8, True)
+>>> h = restitution.md(restitution.homogeneous(20), integrator="yoshida4", bond="hertz")
+>>> round(h.eta, 6), h.stop_reason
+(0.840515, 'receded')
 )")
           .c_str());
 }

@@ -104,12 +104,145 @@ MdOptions resolved(const Chain& chain, const MdOptions& options) {
 
 template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
                                        Observer*);
+template MdResult run_md<FpuAlphaBond>(const Chain&, const FpuAlphaBond&, const MdOptions&,
+                                       Observer*);
+template MdResult run_md<FpuBetaBond>(const Chain&, const FpuBetaBond&, const MdOptions&,
+                                      Observer*);
+template MdResult run_md<TodaBond>(const Chain&, const TodaBond&, const MdOptions&, Observer*);
+template MdResult run_md<LennardJonesBond>(const Chain&, const LennardJonesBond&, const MdOptions&,
+                                           Observer*);
+template MdResult run_md<HertzBond>(const Chain&, const HertzBond&, const MdOptions&, Observer*);
 
 }  // namespace engine
+
+namespace {
+
+// A nonlinear bond's parameters, one per bond, and the chain with each spring replaced by the
+// bond's stiffness at small stretch (for hertz: at the two-bead compression of speed v_c), which
+// sets the default step, the caps, the stability check and the end proof's first test.
+struct NonlinearBonds {
+  Chain linear;
+  std::vector<double> p, q;  // toda: a_i, b_i; lennard-jones: eps_i; hertz: k_H,i
+};
+
+void require_only(const MdOptions& o, BondKind kind, double value, const char* field,
+                  BondKind owner) {
+  if (value != 0.0 && kind != owner)
+    throw InputError(field, std::string("applies only to bond ") + to_string(owner));
+  if (!std::isfinite(value)) throw InputError(field, "must be finite");
+  (void)o;
+}
+
+NonlinearBonds nonlinear_bonds(const Chain& chain, const MdOptions& o) {
+  const BondKind b = o.bond;
+  require_only(o, b, o.alpha, "alpha", BondKind::fpu_alpha);
+  require_only(o, b, o.beta, "beta", BondKind::fpu_beta);
+  require_only(o, b, o.toda_a, "toda_a", BondKind::toda);
+  require_only(o, b, o.toda_b, "toda_b", BondKind::toda);
+  require_only(o, b, o.epsilon, "epsilon", BondKind::lennard_jones);
+  require_only(o, b, o.hertz_k, "hertz_k", BondKind::hertz);
+  for (const auto& [value, field] : {std::pair{o.toda_a, "toda_a"}, {o.toda_b, "toda_b"},
+                                     {o.epsilon, "epsilon"}, {o.hertz_k, "hertz_k"}}) {
+    if (value < 0.0) throw InputError(field, "must be positive");
+  }
+  NonlinearBonds out{chain, {}, {}};
+  const std::size_t bonds = chain.springs.size();
+  std::vector<double>& k = out.linear.springs;
+  switch (b) {
+    case BondKind::harmonic:
+    case BondKind::fpu_alpha:
+    case BondKind::fpu_beta:
+      break;
+    case BondKind::toda:
+      if (o.toda_a == 0.0 && o.toda_b == 0.0)
+        throw InputError("toda_b", "bond toda needs toda_b (or toda_a, or both)");
+      for (std::size_t i = 0; i < bonds; ++i) {
+        const double a = o.toda_a > 0 ? o.toda_a : k[i] / o.toda_b;
+        const double bb = o.toda_b > 0 ? o.toda_b : k[i] / o.toda_a;
+        out.p.push_back(a);
+        out.q.push_back(bb);
+        k[i] = a * bb;
+      }
+      break;
+    case BondKind::lennard_jones: {
+      const double l2 = chain.spacing * chain.spacing;
+      for (std::size_t i = 0; i < bonds; ++i) {
+        out.p.push_back(o.epsilon > 0 ? o.epsilon : k[i] * l2 / 72.0);
+        k[i] = 72.0 * out.p.back() / l2;
+      }
+      break;
+    }
+    case BondKind::hertz:
+      for (std::size_t i = 0; i < bonds; ++i) {
+        const double kh = o.hertz_k > 0 ? o.hertz_k : k[i];
+        const double m1 = chain.masses[i], m2 = chain.masses[i + 1];
+        const double mu = m1 * m2 / (m1 + m2);
+        // mu v^2 / 2 = (2/5) k_H delta^(5/2): the compression of two beads meeting at v_c.
+        const double delta = std::pow(1.25 * mu * o.velocity * o.velocity / kh, 0.4);
+        out.p.push_back(kh);
+        k[i] = 1.5 * kh * std::sqrt(delta);
+      }
+      break;
+  }
+  return out;
+}
+
+bool nonlinear(const MdOptions& o) {
+  return o.bond != BondKind::harmonic || o.alpha != 0.0 || o.beta != 0.0 || o.toda_a != 0.0 ||
+         o.toda_b != 0.0 || o.epsilon != 0.0 || o.hertz_k != 0.0;
+}
+
+void check_units(const Chain& linear, const MdOptions& o) {
+  if (!engine::scaling_for(linear, o.velocity).identity()) {
+    throw InputError("velocity",
+                     "nonlinear bonds run in the units given: keep every k, m and v_c within "
+                     "[2^-40, 2^40] (~1e-12 .. 1e12)");
+  }
+}
+
+}  // namespace
+
+void check_md_options(const Chain& chain, const MdOptions& options) {
+  validate(chain);
+  require_positive(options.velocity, "velocity");
+  if (!nonlinear(options)) {
+    const engine::Scaling scale = engine::scaling_for(
+        chain, options.velocity,
+        options.wall != WallKind::hard && options.zeta > 0 ? options.zeta : 0.0);
+    if (scale.identity()) engine::resolved(chain, options);
+    return;  // (scaled runs: md() checks them in their own units)
+  }
+  const NonlinearBonds bonds = nonlinear_bonds(chain, options);
+  check_units(bonds.linear, options);
+  engine::resolved(bonds.linear, options);
+}
 
 MdResult md(const Chain& chain, const MdOptions& options, Observer* observer) {
   validate(chain);
   require_positive(options.velocity, "velocity");
+  if (nonlinear(options)) {
+    const NonlinearBonds bonds = nonlinear_bonds(chain, options);
+    const Chain& c = bonds.linear;
+    check_units(c, options);
+    const MdOptions opt = engine::resolved(c, options);
+    const double* k = chain.springs.data();
+    switch (options.bond) {
+      case BondKind::harmonic:
+        break;
+      case BondKind::fpu_alpha:
+        return engine::run_md(c, engine::FpuAlphaBond{k, options.alpha}, opt, observer);
+      case BondKind::fpu_beta:
+        return engine::run_md(c, engine::FpuBetaBond{k, options.beta}, opt, observer);
+      case BondKind::toda:
+        return engine::run_md(c, engine::TodaBond{bonds.p.data(), bonds.q.data()}, opt,
+                              observer);
+      case BondKind::lennard_jones:
+        return engine::run_md(c, engine::LennardJonesBond{bonds.p.data(), chain.spacing}, opt,
+                              observer);
+      case BondKind::hertz:
+        return engine::run_md(c, engine::HertzBond{bonds.p.data()}, opt, observer);
+    }
+  }
   const engine::Scaling scale =
       engine::scaling_for(chain, options.velocity,
                           options.wall != WallKind::hard && options.zeta > 0 ? options.zeta : 0.0);

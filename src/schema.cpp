@@ -89,7 +89,10 @@ constexpr Field<D> md_fields[] = {
     {"end_time", "t0", "when the run stopped", true, &D::end_time},
     {"dt", "t0", "the time step used", true, &D::dt},
     {"duration", "t0", "the time limit used (well: the run time)", false, &D::duration},
-    {"stop_reason", "", "receded (proved over), duration (well) or horizon (not final)", true,
+    {"stop_reason", "",
+     "receded (proved over), duration (well), quiet (bonds that can break: no contact for the "
+     "stated time) or horizon, unstable (not final)",
+     true,
      &D::stop_reason},
     {"impact_times", "t0", "hard wall: t_p; soft walls: contact starts", false, &D::impact_times},
     {"impact_speeds", "a/t0", "hard wall: v_p; soft walls: entry speeds", false, &D::impact_speeds},
@@ -174,7 +177,9 @@ constexpr OptionDoc soft_docs[] = {
 };
 
 constexpr OptionDoc md_docs[] = {
-    {"integrator", "", "euler-cromer (order 1, the paper's) or velocity-verlet (order 2)"},
+    {"integrator", "",
+     "euler-cromer (order 1, the paper's), velocity-verlet (order 2) or yoshida4 (Yoshida's "
+     "composition of three Verlet steps, order 4)"},
     {"dt", "t0", "time step (0: 0.001 sqrt(m_min / k_max), with zeta counted for soft walls)"},
     {"wall", "", "hard, soft (one-sided -zeta x_1 for x_1 < 0) or well (zeta x_1^2 / 2)"},
     {"zeta", "m/t0^2", "soft wall stiffness (needed by soft and well)"},
@@ -187,6 +192,18 @@ constexpr OptionDoc md_docs[] = {
      "well: run time (0: half the period of its lowest mode); hard, soft: give up after it "
      "(0: 100 (2 n sqrt(m_max / k_min) + 10))"},
     {"record-dt", "t0", "trajectory sampling interval (default: 100 steps)"},
+    {"bond", "",
+     "force law between neighbours, r the stretch: harmonic (k r^2/2), fpu-alpha (+ alpha "
+     "r^3/3), fpu-beta (+ beta r^4/4), toda ((a/b) e^(-b r) + a r), lennard-jones (minimum at "
+     "r = 0, k = 72 eps/a^2), hertz (contact only, force k_H (-r)^(3/2))"},
+    {"alpha", "m/(t0^2 a)", "fpu-alpha cubic coefficient"},
+    {"beta", "m/(t0^2 a^2)", "fpu-beta quartic coefficient"},
+    {"toda-a", "m a/t0^2", "toda force scale a (default k / b)"},
+    {"toda-b", "1/a", "toda inverse length b (default k / a)"},
+    {"epsilon", "m a^2/t0^2", "lennard-jones well depth (default k a^2 / 72)"},
+    {"hertz-k", "m/(t0^2 a^(1/2))", "hertz stiffness k_H (default: the chain's k)"},
+    {"velocity-scan", "a/t0",
+     "FROM:TO:COUNT: eta at COUNT log-spaced speeds into --out (velocity_scan.csv and a figure)"},
 };
 
 constexpr OptionDoc spectrum_docs[] = {

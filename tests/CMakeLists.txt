@@ -28,6 +28,7 @@ add_executable(restitution_tests
   test_checkpoint.cpp
   engine/test_accurate_trig.cpp
   engine/test_simd.cpp
+  engine/test_bonds.cpp
   engine/test_first_return.cpp
   engine/test_fast_pass.cpp
   engine/test_modal_state.cpp

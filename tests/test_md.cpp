@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "engine/md_integration.hpp"
 #include "restitution/errors.hpp"
@@ -43,16 +45,7 @@ std::string describe(const Convergence& c) {
   return s + "order " + std::to_string(c.order);
 }
 
-// FPU-beta spring: V = k r^2 / 2 + beta r^4 / 4.
-struct FpuBond {
-  static constexpr bool linear = false;
-  const double* k;
-  double beta;
-  double tension(std::size_t i, double r) const { return k[i] * r + beta * r * r * r; }
-  double energy(std::size_t i, double r) const {
-    return 0.5 * k[i] * r * r + 0.25 * beta * r * r * r * r;
-  }
-};
+using FpuBond = engine::FpuBetaBond;
 
 }  // namespace
 
@@ -149,27 +142,128 @@ TEST(Md, ComplianceMatchesTheSpectrum) {
       near_relative(first_particle_compliance(homogeneous(2, 3.0)), 1.0 / 12.0, 1e-15));  // 1/(4k)
 }
 
-// A new force law is a small evaluator: FPU-beta with beta = 0 is the harmonic chain; with beta > 0
-// Verlet's energy error is O(dt^2).
+// A new force law is a small evaluator: FPU-beta with beta = 0 is the harmonic chain, proved over
+// by the nonlinear bonds' own bound; with beta > 0 Verlet's energy error is O(dt^2).
 TEST(Md, PluggableBond) {
   const Chain c = homogeneous(16, 1.0);
   MdOptions o;
-  o.duration = 40.0;  // nonlinear bonds have no end proof: run a fixed time
   const MdResult harmonic =
       engine::run_md(c, engine::HarmonicBond{c.springs.data()}, engine::resolved(c, o), nullptr);
   const MdResult zero_beta =
       engine::run_md(c, FpuBond{c.springs.data(), 0.0}, engine::resolved(c, o), nullptr);
   EXPECT_TRUE(near_relative(zero_beta.eta, harmonic.eta, 1e-12));
   EXPECT_EQ(zero_beta.collisions, harmonic.collisions);
-  EXPECT_EQ(zero_beta.stop_reason, StopReason::horizon);
+  EXPECT_EQ(zero_beta.stop_reason, StopReason::receded);
   const MdResult fpu =
       engine::run_md(c, FpuBond{c.springs.data(), 2.0}, engine::resolved(c, o), nullptr);
   o.dt = default_md_step(c, o) / 2;
   const MdResult fpu_fine =
       engine::run_md(c, FpuBond{c.springs.data(), 2.0}, engine::resolved(c, o), nullptr);
+  EXPECT_EQ(fpu.stop_reason, StopReason::receded);
   EXPECT_LT(fpu.energy_drift, 1e-6);
   EXPECT_NEAR(fpu.energy_drift / fpu_fine.energy_drift, 4.0, 0.8);
   EXPECT_GT(std::abs(fpu.eta - harmonic.eta), 1e-6);  // the anharmonicity matters
+}
+
+// Yoshida's composition keeps order 4 through located impacts (hard) and crossings (soft).
+TEST(Md, Yoshida4IsFourthOrderThroughTheWall) {
+  struct Case {
+    Chain chain;
+    WallKind wall;
+    double zeta;
+  };
+  for (const Case& k : {Case{homogeneous(20, 1.0), WallKind::hard, 0.0},
+                        Case{cushioned(15, 0.3), WallKind::hard, 0.0},
+                        Case{random_chain(12, 21, 0.4, 0.5), WallKind::hard, 0.0},
+                        Case{homogeneous(9, 8.0), WallKind::soft, 10.0},
+                        Case{cushioned(15, 0.3), WallKind::soft, 2.0}}) {
+    const ExactResult exact = exact_eta(k.chain, k.wall, k.zeta, 1.0);
+    MdOptions o;
+    o.integrator = Integrator::yoshida4;
+    o.wall = k.wall;
+    o.zeta = k.zeta;
+    // From 100x the paper's step down: at its step the error is already near rounding.
+    const double dt0 = 100.0 * default_md_step(k.chain, o);
+    const Convergence y4 = convergence(k.chain, o, exact.eta, dt0, 4);
+    EXPECT_NEAR(y4.order, 4.0, 0.3) << k.chain.name << " zeta " << k.zeta << ": " << describe(y4);
+    EXPECT_LT(y4.errors.back(), 1e-6) << k.chain.name;
+    o.dt = dt0 / 8;
+    EXPECT_EQ(md(k.chain, o).collisions, exact.collisions) << k.chain.name;
+  }
+}
+
+namespace {
+
+MdOptions bond_options(BondKind bond, double velocity) {
+  MdOptions o;
+  o.integrator = Integrator::yoshida4;
+  o.bond = bond;
+  o.velocity = velocity;
+  o.dt = 0.01;  // Yoshida at 10x the paper's step: errors ~1e-11 here
+  if (bond == BondKind::fpu_alpha) o.alpha = 0.5;
+  if (bond == BondKind::fpu_beta) o.beta = 1.0;
+  if (bond == BondKind::toda) o.toda_b = 1.0;
+  return o;
+}
+
+}  // namespace
+
+// Every bond with a harmonic limit is the harmonic chain of its k at small v_c; fpu-alpha and
+// fpu-beta approach it as v and v^2 (the first correction of eta is odd in alpha, even in
+// beta: a scaling argument gives exponents 1 and 2, fitted here).
+TEST(Md, NonlinearBondsApproachTheHarmonicLimit) {
+  const Chain c = homogeneous(20, 1.0);
+  const double harmonic = exact_eta(c, WallKind::hard, 0.0, 1.0).eta;
+  for (BondKind bond : {BondKind::fpu_alpha, BondKind::fpu_beta, BondKind::toda,
+                        BondKind::lennard_jones}) {
+    std::vector<double> speeds, gaps;
+    for (double v = 1e-3; v <= 1.01e-2; v *= std::sqrt(10.0)) {
+      const MdResult r = md(c, bond_options(bond, v));
+      EXPECT_EQ(r.stop_reason, StopReason::receded) << to_string(bond) << " v " << v;
+      EXPECT_LT(r.energy_drift, 1e-9) << to_string(bond);
+      speeds.push_back(v);
+      gaps.push_back(std::abs(r.eta - harmonic));
+    }
+    const double exponent = fitted_power(speeds, gaps);
+    EXPECT_LT(gaps.front(), 1e-3) << to_string(bond);
+    if (bond == BondKind::fpu_beta) {
+      EXPECT_NEAR(exponent, 2.0, 0.05) << to_string(bond);
+    } else {
+      EXPECT_NEAR(exponent, 1.0, 0.1) << to_string(bond);
+    }
+    RecordProperty(std::string(to_string(bond)) + "_exponent", std::to_string(exponent));
+  }
+}
+
+// Hertz's equations are scale invariant and so is the default step (md.hpp): eta is the same
+// at v_c = 1e-3, 1 and 1e3 to rounding, and differs from the harmonic chain's.
+TEST(Md, HertzEtaIsIndependentOfSpeed) {
+  const Chain c = homogeneous(20, 1.0);
+  MdOptions o = bond_options(BondKind::hertz, 1.0);
+  o.dt = 0.0;
+  const MdResult base = md(c, o);
+  EXPECT_EQ(base.stop_reason, StopReason::receded);
+  for (double v : {1e-3, 1e3}) {
+    o.velocity = v;
+    const MdResult r = md(c, o);
+    EXPECT_NEAR(r.eta, base.eta, 1e-11) << v;
+    EXPECT_EQ(r.collisions, base.collisions) << v;
+    EXPECT_EQ(r.stop_reason, StopReason::receded);
+  }
+  EXPECT_GT(std::abs(base.eta - exact_eta(c, WallKind::hard, 0.0, 1.0).eta), 1e-3);
+}
+
+// How runs end: proved for bounded bonds and for Hertz beads; a Lennard-Jones chain whose bonds
+// can break (E_int above the well depth) by the stated criterion; fpu-alpha compressed past its
+// barrier collapses (unstable, not final).
+TEST(Md, NonlinearRunsEndWithTheirReason) {
+  const Chain c = homogeneous(20, 1.0);
+  EXPECT_EQ(md(c, bond_options(BondKind::toda, 1.0)).stop_reason, StopReason::receded);
+  EXPECT_EQ(md(c, bond_options(BondKind::fpu_beta, 1.0)).stop_reason, StopReason::receded);
+  const MdResult lj = md(c, bond_options(BondKind::lennard_jones, 1.0));
+  EXPECT_EQ(lj.stop_reason, StopReason::quiet);
+  EXPECT_TRUE(is_final(lj.stop_reason));
+  EXPECT_EQ(md(c, bond_options(BondKind::fpu_alpha, 1.0)).stop_reason, StopReason::unstable);
 }
 
 TEST(Md, BadOptionsNameTheField) {
@@ -194,4 +288,20 @@ TEST(Md, BadOptionsNameTheField) {
   o = {};
   o.duration = std::nan("");
   EXPECT_EQ(field_of(o), "duration");
+  o = {};
+  o.alpha = 1.0;  // a parameter of another bond
+  EXPECT_EQ(field_of(o), "alpha");
+  o = {};
+  o.bond = BondKind::toda;  // neither toda parameter
+  EXPECT_EQ(field_of(o), "toda_b");
+  o.toda_b = -1.0;
+  EXPECT_EQ(field_of(o), "toda_b");
+  o = {};
+  o.bond = BondKind::fpu_beta;
+  o.beta = std::nan("");
+  EXPECT_EQ(field_of(o), "beta");
+  o = {};
+  o.bond = BondKind::hertz;
+  o.velocity = 1e20;  // nonlinear bonds are not rescaled
+  EXPECT_EQ(field_of(o), "velocity");
 }

@@ -31,6 +31,7 @@ TEST(Vocabulary, EveryNameRoundTrips) {
   round_trips<Precision>();
   round_trips<HardWallEngine>();
   round_trips<SoftModel>();
+  round_trips<BondKind>();
 }
 
 TEST(Vocabulary, UnknownNameNamesTheFieldAndTheChoices) {

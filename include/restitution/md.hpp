@@ -4,6 +4,8 @@
 //
 //   Euler-Cromer (symplectic Euler):  v <- v + dt a(x);  x <- x + dt v                  order 1
 //   velocity Verlet:                  v <- v + dt/2 a;  x <- x + dt v;  v <- v + dt/2 a(x)  order 2
+//   yoshida4: Verlet steps w dt, (1 - 2w) dt, w dt with w = 1 / (2 - 2^(1/3))            order 4
+//             (Yoshida 1990, Forest & Ruth 1990; the middle step goes back in time)
 //
 // Walls (docs/conventions.md), acting on particle 1 only:
 //   hard  x_1 = 0 reflects. `located`: the step is cut where the integrator's own position of
@@ -26,6 +28,15 @@
 // C = sum_{j>=2} g_j^2 / omega_j^2 the static compliance of particle 1 (O(n) from the spring
 // tensions, no spectrum). V > 0 and Y > R proves no further contact. The well has no end of its
 // own: it runs for `duration` (default: half the period of its lowest mode, paper Sec. V).
+// Nonlinear bonds (engine/bonds.hpp): the same bound with each spring k_i replaced by a floor
+// kappa_i <= 2 V_i(r) / r^2 over the stretches the internal energy allows, where those are
+// bounded (fpu-alpha and lennard-jones only below their barrier); hertz beads are proved apart
+// when every bond is open and the velocities increase along the chain. Without a proof a run
+// stops at `duration` (horizon, not final).
+//
+// Timing, dt and the caps use the bonds' small-stretch stiffness; for hertz, which has none, the
+// stiffness (3/2) k_H delta^(1/2) at the two-bead compression delta of speed v_c, so that the
+// default step scales as the collision does (hertz eta is then independent of v_c to rounding).
 #include <cstddef>
 #include <vector>
 
@@ -46,6 +57,17 @@ struct MdOptions {
   ImpactRule impact = ImpactRule::automatic;  // hard and soft walls: see ImpactRule
   std::size_t energy_every = 10;              // steps between energy samples for energy_drift
   std::size_t end_check_every = 64;           // steps between end-of-contact checks
+  // The bond (conventions.md, "Beyond the paper"). Parameters given (> 0, or != 0 for alpha and
+  // beta) replace the chain's springs; those not given follow from the chain's k_i, so that
+  // every bond's small-stretch stiffness is k_i: toda a_i = k_i / b (or b_i = k_i / a),
+  // lennard-jones eps_i = k_i a^2 / 72 (a the spacing), hertz k_H,i = k_i.
+  BondKind bond = BondKind::harmonic;
+  double alpha = 0.0;    // fpu-alpha (m/(t0^2 a))
+  double beta = 0.0;     // fpu-beta (m/(t0^2 a^2))
+  double toda_a = 0.0;   // toda force scale a (m a/t0^2)
+  double toda_b = 0.0;   // toda inverse length b (1/a)
+  double epsilon = 0.0;  // lennard-jones well depth (m a^2/t0^2)
+  double hertz_k = 0.0;  // hertz k_H (m/(t0^2 a^(1/2)))
 };
 
 struct MdResult {
@@ -61,7 +83,8 @@ struct MdResult {
   double dt = 0;            // the step used (t0)
   double duration = 0;      // the time limit used (t0)
   ImpactRule impact_rule = ImpactRule::automatic;  // the rule used (none for the well)
-  StopReason stop_reason = StopReason::horizon;    // receded, duration (well) or horizon
+  // receded (proved over), duration (well), horizon (time limit: not final) or unstable
+  StopReason stop_reason = StopReason::horizon;
   std::vector<double> impact_times;                // hard wall: t_p; soft: contact starts (t0)
   std::vector<double> impact_speeds;               // hard wall: v_p; soft: entry speeds (a/t0)
 };
@@ -84,8 +107,10 @@ double expected_md_steps(const Chain& chain, const MdOptions& options);
 inline constexpr std::size_t max_md_steps = 10'000'000'000;
 inline constexpr double max_md_particle_steps = 1e13;
 
-// Harmonic springs (the chain's k_i). Throws InputError for a bad step, a zeta that does not
-// fit the wall, or a bad duration.
+// Any bond of MdOptions::bond (harmonic: the chain's k_i). Throws InputError for a bad step, a
+// zeta that does not fit the wall, a bad duration or bond parameter.
 MdResult md(const Chain& chain, const MdOptions& options = {}, Observer* observer = nullptr);
+// What md() refuses, without running: throws the same InputError.
+void check_md_options(const Chain& chain, const MdOptions& options);
 
 }  // namespace restitution

@@ -30,11 +30,13 @@ enum class StopReason {
   half_period,  // exact harmonic well: half a period of its lowest mode (paper Sec. V)
   unstable,     // MD: the state became non-finite or the energy drifted beyond 100 %; not final
   interrupted,  // stopped on request (a signal, KeyboardInterrupt); not final
+  quiet,        // MD, nonlinear bonds without a proof (a bond that can break): no contact for
+                // max(2 n sqrt(m_max / k_min), the contact so far) while receding; a criterion
 };
 // Whether a run that stopped for this reason has its final answer.
 constexpr bool is_final(StopReason reason) noexcept {
   return reason == StopReason::receded || reason == StopReason::duration ||
-         reason == StopReason::half_period;
+         reason == StopReason::half_period || reason == StopReason::quiet;
 }
 
 enum class WallKind {
@@ -42,7 +44,20 @@ enum class WallKind {
   soft,  // one-sided: force -zeta x_1 while x_1 < 0
   well,  // harmonic well zeta x_1^2 / 2 on both sides (paper Sec. V)
 };
-enum class Integrator { euler_cromer, velocity_verlet };
+enum class Integrator {
+  euler_cromer,     // symplectic Euler, order 1 (the paper's)
+  velocity_verlet,  // order 2
+  yoshida4,         // Yoshida's (Forest-Ruth's) composition of three Verlet steps, order 4
+};
+// MD's force law between neighbours (conventions.md, "Beyond the paper"); r the bond's stretch.
+enum class BondKind {
+  harmonic,       // k r^2 / 2
+  fpu_alpha,      // k r^2 / 2 + alpha r^3 / 3
+  fpu_beta,       // k r^2 / 2 + beta r^4 / 4
+  toda,           // (a / b) e^{-b r} + a r, k = a b
+  lennard_jones,  // 4 eps [(s / (a + r))^12 - (s / (a + r))^6], s = 2^(-1/6) a, k = 72 eps / a^2
+  hertz,          // contact only: force k_H (-r)^(3/2) for r < 0
+};
 enum class ImpactRule {
   automatic,  // step_end for Euler-Cromer (the paper's rule), located for velocity Verlet
   located,    // cut the step where the integrator's own x_1 reaches 0
@@ -72,14 +87,15 @@ template <class E>
 struct EnumNames;
 template <>
 struct EnumNames<StopReason> {
-  static constexpr std::array<std::pair<StopReason, const char*>, 7> table{
+  static constexpr std::array<std::pair<StopReason, const char*>, 8> table{
       {{StopReason::receded, "receded"},
        {StopReason::max_impacts, "max_impacts"},
        {StopReason::horizon, "horizon"},
        {StopReason::duration, "duration"},
        {StopReason::half_period, "half_period"},
        {StopReason::unstable, "unstable"},
-       {StopReason::interrupted, "interrupted"}}};
+       {StopReason::interrupted, "interrupted"},
+       {StopReason::quiet, "quiet"}}};
 };
 template <>
 struct EnumNames<WallKind> {
@@ -88,9 +104,20 @@ struct EnumNames<WallKind> {
 };
 template <>
 struct EnumNames<Integrator> {
-  static constexpr std::array<std::pair<Integrator, const char*>, 2> table{
+  static constexpr std::array<std::pair<Integrator, const char*>, 3> table{
       {{Integrator::euler_cromer, "euler-cromer"},
-       {Integrator::velocity_verlet, "velocity-verlet"}}};
+       {Integrator::velocity_verlet, "velocity-verlet"},
+       {Integrator::yoshida4, "yoshida4"}}};
+};
+template <>
+struct EnumNames<BondKind> {
+  static constexpr std::array<std::pair<BondKind, const char*>, 6> table{
+      {{BondKind::harmonic, "harmonic"},
+       {BondKind::fpu_alpha, "fpu-alpha"},
+       {BondKind::fpu_beta, "fpu-beta"},
+       {BondKind::toda, "toda"},
+       {BondKind::lennard_jones, "lennard-jones"},
+       {BondKind::hertz, "hertz"}}};
 };
 template <>
 struct EnumNames<ImpactRule> {

@@ -4,13 +4,18 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <fstream>
+#include <limits>
 #include <optional>
+#include <tuple>
 
 #include "chain_options.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "progress.hpp"
+#include "plotting.hpp"
 #include "provenance.hpp"
+#include "scan.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/exact.hpp"
 #include "restitution/io.hpp"
@@ -30,11 +35,12 @@ class MdCommand : public Command {
         "Euler-Cromer or velocity Verlet, against a hard wall, a one-sided soft wall (force\n"
         "-zeta x_1 while x_1 < 0) or a harmonic well (zeta x_1^2 / 2). Same initial state as\n"
         "`hard`. The run ends when the state proves no further contact (hard, soft), or after\n"
-        "--duration (well).");
+        "--duration (well). Nonlinear bonds (--bond) beyond the paper: conventions.md.");
     app_->footer(
         "Examples:\n"
         "  restitution md --n 100 --integrator euler-cromer --compare     the paper's check\n"
         "  restitution md --preset cushioned --n 33 --wall soft --zeta 50 --json\n"
+        "  restitution md --n 20 --bond fpu-beta --beta 1 --velocity-scan 0.01:3:13 --out scan\n"
         "Units: m = a = v_c = 1; times in t0 (= a/v_c at the default --velocity 1). Exit codes as\n"
         "for `hard`.");
     const auto help = [](const char* name) { return option_help(OptionGroup::md, name); };
@@ -53,6 +59,20 @@ class MdCommand : public Command {
     app_->add_option("--velocity", velocity_, help("velocity") + " (default 1)")
         ->check(positive_finite());
     app_->add_option("--duration", duration_, help("duration"))->check(positive_finite());
+    app_->add_option("--bond", bond_, help("bond"))
+        ->check(CLI::IsMember(enum_names<BondKind>()))
+        ->default_str("harmonic");
+    for (const auto& [flag, name, target] :
+         {std::tuple{"--alpha", "alpha", &alpha_}, {"--beta", "beta", &beta_}}) {
+      app_->add_option(flag, *target, help(name))->check(number_in(-std::numeric_limits<double>::infinity(),
+                                                     std::numeric_limits<double>::infinity(), false, false));
+    }
+    for (const auto& [flag, name, target] :
+         {std::tuple{"--toda-a", "toda-a", &toda_a_}, {"--toda-b", "toda-b", &toda_b_},
+          {"--epsilon", "epsilon", &epsilon_}, {"--hertz-k", "hertz-k", &hertz_k_}}) {
+      app_->add_option(flag, *target, help(name))->check(positive_finite());
+    }
+    scan_opt_ = app_->add_option("--velocity-scan", scan_, help("velocity-scan"));
     app_->add_flag("--json", json_, "Print one JSON object on stdout instead of the summary");
     app_->add_flag("--jsonl", jsonl_,
                    "Print the JSON object on one line (JSON Lines: one result per line)");
@@ -74,7 +94,18 @@ class MdCommand : public Command {
   CLI::App* app() const override { return app_; }
 
   void check() const override {
-    if (out_opt_->count() > 0 && record_.empty()) throw InputError("--out", "needs --record");
+    const bool scanning = scan_opt_->count() > 0;
+    if (out_opt_->count() > 0 && record_.empty() && !scanning)
+      throw InputError("--out", "needs --record or --velocity-scan");
+    if (scanning) {
+      parse_scan(scan_, "--velocity-scan");
+      if (app_->get_option("--velocity")->count() > 0)
+        throw InputError("--velocity", "conflicts with --velocity-scan");
+      if (!record_.empty())
+        throw InputError("--record", "applies to one run, not to --velocity-scan");
+      if (compare_) throw InputError("--compare", "applies to one run, not to --velocity-scan");
+    }
+    from_string<BondKind>(bond_, "--bond");
     if (record_dt_opt_->count() > 0 && !wants("trajectory"))
       throw InputError("--record-dt", "needs --record trajectory");
     from_string<Integrator>(integrator_, "--integrator");
@@ -105,6 +136,14 @@ class MdCommand : public Command {
     options.velocity = velocity_;
     options.dt = dt_;
     options.duration = duration_;
+    options.bond = from_string<BondKind>(bond_, "--bond");
+    options.alpha = alpha_;
+    options.beta = beta_;
+    options.toda_a = toda_a_;
+    options.toda_b = toda_b_;
+    options.epsilon = epsilon_;
+    options.hertz_k = hertz_k_;
+    if (scan_opt_->count() > 0) return run_scan(chain, options, parse_scan(scan_, "--velocity-scan"));
 
     std::optional<TrajectoryRecorder> trajectory;
     if (want_traj) {
@@ -146,6 +185,7 @@ class MdCommand : public Command {
       nlohmann::json doc = to_json(result);
       doc.update(metadata(chain, velocity_, *app_));
       doc["integrator"] = to_string(options.integrator);
+      doc["bond"] = bond_json(options);
       doc["wall"] = to_string(options.wall);
       doc["zeta"] = options.zeta;
       doc["impact_rule"] = rule;
@@ -162,8 +202,8 @@ class MdCommand : public Command {
       }
       print_json(doc, jsonl_);
     } else {
-      fmt::print("md ({}, {} wall{}, impact rule {}): {}\n", to_string(options.integrator),
-                 to_string(options.wall),
+      fmt::print("md ({}, {} bonds, {} wall{}, impact rule {}): {}\n",
+                 to_string(options.integrator), to_string(options.bond), to_string(options.wall),
                  options.wall == WallKind::hard ? "" : fmt::format(", zeta = {}", options.zeta),
                  rule, chain.name);
       print_summary(result);
@@ -186,6 +226,90 @@ class MdCommand : public Command {
   CLI::App* app_ = nullptr;
   ChainOptions chain_;
   std::string integrator_ = "velocity-verlet", wall_ = "hard", impact_ = "auto";
+  std::string bond_ = "harmonic", scan_;
+  double alpha_ = 0.0, beta_ = 0.0, toda_a_ = 0.0, toda_b_ = 0.0, epsilon_ = 0.0, hertz_k_ = 0.0;
+  CLI::Option* scan_opt_ = nullptr;
+
+  // The bond and the parameters given (0: from the chain's k, md.hpp).
+  static nlohmann::json bond_json(const MdOptions& o) {
+    nlohmann::json b = {{"kind", to_string(o.bond)}};
+    for (const auto& [key, value] : {std::pair{"alpha", o.alpha}, {"beta", o.beta},
+                                     {"toda_a", o.toda_a}, {"toda_b", o.toda_b},
+                                     {"epsilon", o.epsilon}, {"hertz_k", o.hertz_k}}) {
+      if (value != 0.0) b[key] = value;
+    }
+    return b;
+  }
+
+  // eta(v) at log-spaced speeds: one CSV row per speed, flushed (a killed scan keeps its rows),
+  // then the figure; --json prints the rows as one object as well.
+  int run_scan(const Chain& chain, MdOptions options, const Scan& scan) const {
+    const std::filesystem::path dir = record_directory(out_, force_);
+    const std::filesystem::path path = dir / "velocity_scan.csv";
+    std::ofstream out(path);
+    if (!out) throw InputError("--out", "cannot write " + path.string());
+    for (const double v : {scan.from, scan.to}) {  // refused before any row is written
+      options.velocity = v;
+      try {
+        check_md_options(chain, options);
+      } catch (const InputError& e) {
+        throw InputError(e.field() == "velocity" ? "velocity_scan" : e.field(),
+                         e.message() + " (at --velocity-scan v = " + format_number(v) + ")");
+      }
+    }
+    out << provenance_comment();
+    out << "velocity[a/t0],eta,velocity_ratio,collisions,contact_time[t0],energy_drift,steps,dt[t0],"
+           "stop_reason\n";
+    out.precision(17);
+    nlohmann::json rows = nlohmann::json::array();
+    StopReason worst = StopReason::receded;
+    ProgressLine line("velocity scan");
+    const Stopwatch clock;
+    for (std::size_t i = 0; i < scan.count; ++i) {
+      if (interrupted()) return exit_code(StopReason::interrupted, "the scan");
+      options.velocity = scan.value(i);
+      const MdResult r = md(chain, options);
+      if (r.stop_reason == StopReason::interrupted)
+        return exit_code(StopReason::interrupted, "the scan");  // (no half row)
+      if (!is_final(r.stop_reason)) worst = r.stop_reason;
+      out << options.velocity << ',' << r.eta << ',' << r.velocity_ratio << ',' << r.collisions
+          << ',' << r.contact_time << ',' << r.energy_drift << ',' << r.steps << ',' << r.dt << ','
+          << to_string(r.stop_reason) << '\n';
+      out.flush();
+      rows.push_back({{"velocity", options.velocity},
+                      {"eta", r.eta},
+                      {"collisions", r.collisions},
+                      {"energy_drift", r.energy_drift},
+                      {"stop_reason", to_string(r.stop_reason)}});
+      line.update(static_cast<double>(i + 1) / static_cast<double>(scan.count),
+                  "v " + std::to_string(i + 1) + " of " + std::to_string(scan.count));
+    }
+    out.close();
+    const bool drawn = run_script("plot_beyond.py", {"velocity-scan", path.string(),
+                                                     (dir / "velocity_scan").string(), chain.name,
+                                                     to_string(options.bond),
+                                                     to_string(options.integrator)});
+    if (json_ || jsonl_) {
+      nlohmann::json doc = metadata(chain, scan.from, *app_);
+      doc["bond"] = bond_json(options);
+      doc["integrator"] = to_string(options.integrator);
+      doc["wall"] = to_string(options.wall);
+      doc["velocity_scan"] = rows;
+      doc["csv"] = path.string();
+      doc["timing"] = {{"md_s", clock.seconds()}};
+      print_json(doc, jsonl_);
+    } else {
+      fmt::print("velocity scan ({} bonds, {}): {} speeds from {} to {}\n", to_string(options.bond),
+                 chain.name, scan.count, scan.from, scan.to);
+      for (const auto& row : rows)
+        fmt::print("  v = {:<12.6g} eta = {:.12f}  collisions {}  ({})\n",
+                   row["velocity"].get<double>(), row["eta"].get<double>(),
+                   row["collisions"].get<std::size_t>(), row["stop_reason"].get<std::string>());
+      fmt::print("wrote {}{}\n", path.string(), drawn ? " and velocity_scan.png/.svg/.pdf" : "");
+    }
+    if (!drawn) return 1;
+    return exit_code(worst, "a run of the scan");
+  }
   double dt_ = 0.0, zeta_ = 0.0, velocity_ = 1.0, duration_ = 0.0, record_dt_ = 0.0;
   bool json_ = false, jsonl_ = false, compare_ = false;
   std::vector<std::string> record_;

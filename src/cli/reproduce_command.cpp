@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "paths.hpp"
+#include "plotting.hpp"
 #include "progress.hpp"
 #include "reproduce/reproduce.hpp"
 #include "restitution/errors.hpp"
@@ -26,19 +27,6 @@ void write_file(const fs::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
   if (!out) throw InputError("--out", "cannot write " + path.string());
-}
-
-// The first that exists: $RESTITUTION_PLOT_SCRIPT, the source tree's, the installed one.
-std::string plot_script() {
-  if (const char* env = std::getenv("RESTITUTION_PLOT_SCRIPT")) return env;
-  if (fs::exists(plot_script_source)) return plot_script_source;
-  return plot_script_installed;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 class ReproduceCommand : public Command {
@@ -144,14 +132,8 @@ class ReproduceCommand : public Command {
                    run.c_str());
     const int status_of_runs = result.not_final.empty() ? 0 : 3;
     if (no_figures_) return status_of_runs;
-    const char* env = std::getenv("RESTITUTION_PYTHON");
-    const std::string python = env ? env : python_executable;
-    const std::string command =
-        shell_quote(python) + " " + shell_quote(plot_script()) + " " + shell_quote(dir.string());
-    const int status = std::system(command.c_str());
-    if (status != 0) {
-      std::fprintf(stderr, "error: figures: `%s` failed (exit %d); claims and data are in %s\n",
-                   command.c_str(), WIFEXITED(status) ? WEXITSTATUS(status) : status, dir.c_str());
+    if (!run_script("plot_figures.py", {dir.string()})) {
+      std::fprintf(stderr, "claims and data are in %s\n", dir.c_str());
       return 1;
     }
     const double s =

@@ -11,6 +11,7 @@
 #include "chain_options.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "scan.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "restitution/checkpoint.hpp"
@@ -22,28 +23,6 @@
 
 namespace restitution::cli {
 namespace {
-
-struct Scan {
-  double from = 0, to = 0;
-  std::size_t count = 0;
-};
-
-Scan parse_scan(const std::string& text) {
-  Scan s;
-  char c1 = 0, c2 = 0;
-  std::istringstream in(text);
-  long long count = 0;
-  if (!(in >> s.from >> c1 >> s.to >> c2 >> count) || c1 != ':' || c2 != ':' || !in.eof() ||
-      !(std::isfinite(s.from) && std::isfinite(s.to) && s.from > 0 && s.to >= s.from) ||
-      count < 1 || count > 100000) {
-    throw InputError("--zeta-scan",
-                     "expected FROM:TO:COUNT with 0 < FROM <= TO and 1 <= COUNT <= 100000 "
-                     "(log-spaced), got '" +
-                         text + "'");
-  }
-  s.count = static_cast<std::size_t>(count);
-  return s;
-}
 
 struct Row {  // everything one zeta gives
   double zeta = 0;
@@ -127,7 +106,7 @@ class SoftCommand : public Command {
     if (scanning && (json_ || jsonl_))
       throw InputError(json_ ? "--json" : "--jsonl",
                        "conflicts with --zeta-scan (which writes CSV)");
-    if (scanning) parse_scan(scan_);
+    if (scanning) parse_scan(scan_, "--zeta-scan");
     from_string<SoftModel>(model_, "--model");
     chain_.check();
   }
@@ -141,7 +120,7 @@ class SoftCommand : public Command {
       SpectrumProgressLine line;
       return spectrum(chain, chain_.spectrum_solver(), line.callback());
     }();
-    return scanning ? run_scan(chain, free, parse_scan(scan_)) : run_one(chain, free);
+    return scanning ? run_scan(chain, free, parse_scan(scan_, "--zeta-scan")) : run_one(chain, free);
   }
 
  private:
@@ -248,11 +227,7 @@ class SoftCommand : public Command {
     ProgressLine line("zeta scan");
     for (std::size_t i = 0; i < scan.count; ++i) {
       if (interrupted()) return exit_code(StopReason::interrupted, "the scan");
-      const double zeta =
-          scan.count == 1
-              ? scan.from
-              : scan.from * std::pow(scan.to / scan.from,
-                                     static_cast<double>(i) / static_cast<double>(scan.count - 1));
+      const double zeta = scan.value(i);
       const Row row = solve(chain, free, zeta, true, true);
       if (interrupted()) return exit_code(StopReason::interrupted, "the scan");  // (no half row)
       all_proved = all_proved && is_final(row.one_sided.stop_reason);

@@ -16,15 +16,17 @@
 #include <string>
 #include <vector>
 
+#include "engine/bonds.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/md.hpp"
 #include "restitution/observer.hpp"
 
 namespace restitution::engine {
 
-// Bond evaluators: tension(i, stretch) = -dV_i/d(stretch), energy(i, stretch) = V_i.
+// Bond evaluators: tension(i, stretch) = dV_i/d(stretch) (positive when stretched), energy(i,
+// stretch) = V_i; the nonlinear ones are in bonds.hpp.
 struct HarmonicBond {
-  static constexpr bool linear = true;
+  static constexpr bool linear = true, contact_only = false;
   const double* k;  // spring constants k_i
   double tension(std::size_t i, double stretch) const { return k[i] * stretch; }
   double energy(std::size_t i, double stretch) const { return 0.5 * k[i] * stretch * stretch; }
@@ -47,6 +49,9 @@ class Integration {
     mass_ = chain.total_mass();
     energy0_ = 0.5 * mass_ * opt.velocity * opt.velocity;
     if constexpr (Bond::linear) compliance_ = first_particle_compliance(chain);
+    const double m_max = *std::max_element(chain.masses.begin(), chain.masses.end());
+    const double k_min = *std::min_element(chain.springs.begin(), chain.springs.end());
+    quiet_span_ = 2.0 * static_cast<double>(n_) * std::sqrt(m_max / k_min);
     result_.n = n_;
     result_.dt = opt.dt;
     result_.duration = opt.duration;
@@ -65,6 +70,8 @@ class Integration {
       const double h = opt_.wall == WallKind::well ? std::min(dt, opt_.duration - time_) : dt;
       if (opt_.integrator == Integrator::velocity_verlet) {
         verlet_step(h);
+      } else if (opt_.integrator == Integrator::yoshida4) {
+        yoshida_step(h);
       } else {
         euler_cromer_step(h);
       }
@@ -91,6 +98,9 @@ class Integration {
         }
       } else if (result_.steps % opt_.end_check_every == 0 && no_further_contact()) {
         result_.stop_reason = StopReason::receded;
+        break;
+      } else if (!Bond::linear && result_.steps % opt_.end_check_every == 0 && quiet()) {
+        result_.stop_reason = StopReason::quiet;
         break;
       } else if (time_ >= opt_.duration || result_.steps >= max_md_steps) {
         result_.stop_reason = StopReason::horizon;
@@ -142,13 +152,17 @@ class Integration {
   }
   std::vector<double> u_, v_, a_, tension_, inv_mass_;
   mutable std::vector<double> positions_;  // x_i = u_i + i a, for observers
-  double mass_ = 0, energy0_ = 0, compliance_ = 0, time_ = 0;
+  double mass_ = 0, energy0_ = 0, compliance_ = 0, time_ = 0, quiet_span_ = 0;
   bool in_contact_ = false;
   double last_contact_end_ = 0;
   MdResult result_;
 
+  // side_: which branch of the soft wall's force law a Yoshida step uses (-1: by x_1's sign).
+  int side_ = -1;
+
   double wall_force(double x1) const {
-    if (opt_.wall == WallKind::well || (opt_.wall == WallKind::soft && x1 < 0.0))
+    if (opt_.wall == WallKind::well ||
+        (opt_.wall == WallKind::soft && (side_ < 0 ? x1 < 0.0 : side_ == 1)))
       return -opt_.zeta * x1;
     return 0.0;
   }
@@ -204,6 +218,93 @@ class Integration {
     time_ += dt;
     reflect_at_step_end();
   }
+
+  // Yoshida's composition: Verlet steps w h, (1 - 2 w) h, w h; the middle one goes back in time,
+  // so its stages leave the interval [t, t + h]. Each step therefore uses one branch of the soft
+  // wall's force law throughout (side_, smooth on that side), and a crossing of x_1 = 0 within the
+  // step is located on the composed map itself: s in (0, h] with x_1(Phi_s) = 0, by regula falsi
+  // on trial steps from the saved state. The step is cut there, as in cut_at_crossing, which
+  // keeps the order 4 (fitted in tests/test_md.cpp).
+  static constexpr double yoshida_w = 1.3512071919596576;  // 1 / (2 - 2^(1/3))
+
+  void yoshida_substeps(double h) {
+    verlet_substep(yoshida_w * h);
+    verlet_substep((1.0 - 2.0 * yoshida_w) * h);
+    verlet_substep(yoshida_w * h);
+  }
+
+  void yoshida_step(double dt) {
+    const bool events = opt_.impact == ImpactRule::located && opt_.wall != WallKind::well;
+    if (!events) {
+      yoshida_substeps(dt);
+      time_ += dt;
+      reflect_at_step_end();
+      return;
+    }
+    const bool inside = opt_.wall == WallKind::soft && touching();
+    if (side_ != (inside ? 1 : 0)) {  // a new branch: its accelerations
+      side_ = inside ? 1 : 0;
+      accelerations();
+    }
+    // A step moves x_1 by about dt |v_1| + dt^2 |a_1| / 2: only near the wall can it cross.
+    const double reach = 8.0 * (dt * std::abs(v_[0]) + dt * dt * std::abs(a_[0])) + 1e-300;
+    if (std::abs(u_[0]) > reach) {
+      yoshida_substeps(dt);
+      time_ += dt;
+      return;
+    }
+    saved_u_ = u_;
+    saved_v_ = v_;
+    saved_a_ = a_;
+    // f(s) = x_1 after a step s, signed so that f(0) >= 0 and a crossing is f < 0.
+    const double sign = inside ? -1.0 : 1.0;
+    const auto trial = [&](double s) {
+      u_ = saved_u_;
+      v_ = saved_v_;
+      a_ = saved_a_;
+      yoshida_substeps(s);
+      return sign * u_[0];
+    };
+    double f_hi = trial(dt);
+    if (f_hi >= 0.0 && !(inside && f_hi == 0.0)) {
+      time_ += dt;
+      return;  // no crossing: the trial step is the step
+    }
+    double lo = 0.0, hi = dt, f_lo = sign * saved_u_[0];
+    int stuck = 0;  // Illinois: halve the weight of an end that stays put
+    for (int it = 0; it < 100 && hi - lo > 4e-16 * dt; ++it) {
+      double s = f_lo - f_hi > 0.0 ? lo + (hi - lo) * f_lo / (f_lo - f_hi) : 0.5 * (lo + hi);
+      if (!(s > lo && s < hi)) s = 0.5 * (lo + hi);
+      const double f = trial(s);
+      if (f >= 0.0) {
+        lo = s;
+        f_lo = f;
+        if (stuck < 0) f_hi *= 0.5;
+        stuck = stuck < 0 ? stuck - 1 : -1;
+      } else {
+        hi = s;
+        f_hi = f;
+        if (stuck > 0) f_lo *= 0.5;
+        stuck = stuck > 0 ? stuck + 1 : 1;
+      }
+    }
+    if (lo > 0.0) {
+      trial(lo);
+    } else {
+      u_ = saved_u_;
+      v_ = saved_v_;
+      a_ = saved_a_;
+    }
+    time_ += lo;
+    u_[0] = 0.0;  // on the wall (the root, to rounding)
+    if (opt_.wall == WallKind::hard) {
+      reflect(time_);
+    } else {
+      side_ = inside ? 0 : 1;  // the other branch from here
+      accelerations();
+    }
+  }
+  std::vector<double> saved_u_, saved_v_, saved_a_;
 
   // With located events: if the integrator's own x_1(s) crosses 0 within this step (into the
   // wall, or out of a soft wall), take the step only to the crossing, put x_1 on the wall and
@@ -326,7 +427,18 @@ class Integration {
   // x_1 >= Y + V t - R for the free chain, R = sqrt(2 E_int C / m_1) (md.hpp).
   bool no_further_contact() const {
     if constexpr (!Bond::linear) {
-      return false;
+      if (u_[0] <= 0.0 || result_.impact_times.empty()) return false;
+      if constexpr (Bond::contact_only) {
+        if (v_[0] <= 0.0) return false;
+        // Free beads: every bond open and the velocities increasing along the chain keep every
+        // gap growing and particle 1 moving away, forever.
+        for (std::size_t i = 0; i + 1 < n_; ++i) {
+          if (u_[i + 1] - u_[i] < 0.0 || v_[i + 1] < v_[i]) return false;
+        }
+        return true;
+      } else {
+        return bounded_bonds_receded();
+      }
     } else {
       if (u_[0] <= 0.0 || result_.impact_times.empty()) return false;
       const double y_cm = cm_position(), v_cm = cm_velocity();
@@ -337,6 +449,43 @@ class Integration {
       const double reach = std::sqrt(2.0 * internal * compliance_ / chain_.masses[0]);
       return y_cm > reach;
     }
+  }
+
+  // The stated criterion where no proof exists (vocabulary.hpp, StopReason::quiet): receding,
+  // off the wall, and no contact for max(2 n sqrt(m_max / k_min), the contact so far).
+  bool quiet() const {
+    if (result_.impact_times.empty() || u_[0] <= 0.0 || in_contact_) return false;
+    const double first = result_.impact_times.front();
+    const double last = opt_.wall == WallKind::hard ? result_.impact_times.back() : last_contact_end_;
+    return cm_velocity() > 0.0 && time_ - last >= std::max(quiet_span_, last - first);
+  }
+
+  // The free chain's Y - x_1 = sum_i w_i r_i, w_i the mass beyond bond i over M; Cauchy-Schwarz
+  // with V_i(r) >= kappa_i r^2 / 2 on the stretches E_int allows (bonds.hpp) gives
+  // |Y - x_1| <= R = sqrt(2 E_int sum_i w_i^2 / kappa_i), which holds as long as x_1 > 0 (E_int
+  // is then conserved). V > 0 and Y > R prove no further contact.
+  bool bounded_bonds_receded() const {
+    const double y_cm = cm_position(), v_cm = cm_velocity();
+    if (v_cm <= 0.0) return false;
+    const double internal = std::max(0.0, energy() - 0.5 * mass_ * v_cm * v_cm) +
+                            energy0_ * std::max(result_.energy_drift, 1e-12);
+    // First with the springs k_i (kappa_i <= k_i: if Y is within that reach, no proof).
+    long double beyond = mass_, harmonic = 0, floor = 0;
+    for (std::size_t i = 0; i + 1 < n_; ++i) {
+      beyond -= chain_.masses[i];
+      const long double w = beyond / mass_;
+      harmonic += w * w / chain_.springs[i];
+    }
+    if (!(y_cm > std::sqrt(2.0 * internal * static_cast<double>(harmonic)))) return false;
+    beyond = mass_;
+    for (std::size_t i = 0; i + 1 < n_; ++i) {
+      beyond -= chain_.masses[i];
+      const long double w = beyond / mass_;
+      const double kappa = bond_.stiffness_floor(i, internal);
+      if (!(kappa > 0.0)) return false;  // a bond that could break
+      floor += w * w / kappa;
+    }
+    return y_cm > std::sqrt(2.0 * internal * static_cast<double>(floor));
   }
 
   void finish() {
@@ -364,5 +513,15 @@ MdResult run_md(const Chain& chain, const Bond& bond, const MdOptions& resolved_
 
 extern template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
                                               Observer*);
+extern template MdResult run_md<FpuAlphaBond>(const Chain&, const FpuAlphaBond&, const MdOptions&,
+                                              Observer*);
+extern template MdResult run_md<FpuBetaBond>(const Chain&, const FpuBetaBond&, const MdOptions&,
+                                             Observer*);
+extern template MdResult run_md<TodaBond>(const Chain&, const TodaBond&, const MdOptions&,
+                                          Observer*);
+extern template MdResult run_md<LennardJonesBond>(const Chain&, const LennardJonesBond&,
+                                                  const MdOptions&, Observer*);
+extern template MdResult run_md<HertzBond>(const Chain&, const HertzBond&, const MdOptions&,
+                                           Observer*);
 
 }  // namespace restitution::engine
