@@ -60,6 +60,8 @@ add_library(restitution_core
   src/hard_wall.cpp
   src/soft_wall.cpp
   src/md.cpp
+  src/collide.cpp
+  src/thermal.cpp
   src/exact.cpp
   src/perturbation.cpp
   src/recorders.cpp
@@ -75,6 +77,7 @@ add_library(restitution_core
   src/engine/wall_modes.cpp
   src/engine/scaling.cpp
   src/engine/checkpoint_io.cpp
+  src/engine/two_chains.cpp
 )
 add_library(restitution::core ALIAS restitution_core)
 set_target_properties(restitution_core PROPERTIES EXPORT_NAME core OUTPUT_NAME restitution
@@ -160,6 +163,8 @@ add_library(restitution_cli STATIC
   src/cli/hard_command.cpp
   src/cli/md_command.cpp
   src/cli/soft_command.cpp
+  src/cli/collide_command.cpp
+  src/cli/thermal_options.cpp
   src/cli/scan.cpp
   src/cli/plotting.cpp
   src/cli/spectrum_command.cpp

@@ -3,6 +3,7 @@
 
 Usage:
   plot_beyond.py velocity-scan CSV OUTSTEM CHAIN BOND INTEGRATOR   eta(v) of `md --velocity-scan`
+  plot_beyond.py histogram CSV OUTSTEM CHAIN T                   eta of thermal draws
   plot_beyond.py page DIR                                 the figures of `restitution beyond`
 
 Each figure is written as OUTSTEM.png (300 dpi), .svg and .pdf in the style of plot_figures.py.
@@ -50,6 +51,21 @@ def velocity_scan(csv_path, stem, chain, bond, integrator):
     ax.set_xlabel(r"approach speed $v_c$ ($a/t_0$)")
     ax.set_ylabel(r"$\eta$")
     ax.set_title(f"Coefficient of restitution against speed\n{chain}, {bond} bonds")
+    ax.legend()
+    save(fig, stem)
+
+
+def histogram(csv_path, stem, chain, temperature):
+    d = read_csv(csv_path)
+    eta = np.array(d["eta"], float)
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    ax.hist(eta, bins=max(10, min(60, len(eta) // 20)), color="C0")
+    ax.axvline(1.0, color="C3", ls=":", label=r"$\eta = 1$")
+    ax.set_xlabel(r"$\eta$")
+    ax.set_ylabel("draws")
+    above = float(np.mean(eta > 1.0))
+    ax.set_title(f"Thermal draws: {chain}, T = {temperature}\n"
+                 f"{len(eta)} draws, P(eta > 1) = {above:.3f}")
     ax.legend()
     save(fig, stem)
 
@@ -103,6 +119,8 @@ def page(directory):
 def main():
     if len(sys.argv) == 7 and sys.argv[1] == "velocity-scan":
         velocity_scan(*sys.argv[2:])
+    elif len(sys.argv) == 6 and sys.argv[1] == "histogram":
+        histogram(*sys.argv[2:])
     elif len(sys.argv) == 3 and sys.argv[1] == "page":
         page(sys.argv[2])
     else:

@@ -98,6 +98,35 @@ constexpr Field<D> md_fields[] = {
     {"impact_speeds", "a/t0", "hard wall: v_p; soft walls: entry speeds", false, &D::impact_speeds},
 };
 
+using C = CollideResult;
+constexpr Field<C> collide_fields[] = {
+    {"n", "", "particles of chain A (left, moving right at v_A)", true, &C::n},
+    {"other_n", "", "particles of chain B (right, moving left at v_B)", true, &C::other_n},
+    {"restitution_coefficient", "", "e = (V_B' - V_A') / (V_A - V_B), c.m. velocities", true,
+     &C::restitution_coefficient},
+    {"eta", "", "e^2: relative c.m. kinetic energy after / before", true, &C::eta},
+    {"collisions", "", "contacts of A's last and B's first mass (t = 0 included)", true,
+     &C::collisions},
+    {"contact_time", "t0", "first contact to the last", true, &C::contact_time},
+    {"energy_error", "", "abs(E_end - E_0) / E_0, E the total energy", true, &C::energy_error},
+    {"momentum_error", "", "abs(P_end - P_0) / (M_A v_A + M_B v_B)", true, &C::momentum_error},
+    {"velocity_a", "a/t0", "V_A' after the last contact", true, &C::velocity_a},
+    {"velocity_b", "a/t0", "V_B' after the last contact", true, &C::velocity_b},
+    {"internal_energy_a", "m a^2/t0^2", "A's internal energy at the end", false,
+     &C::internal_energy_a},
+    {"internal_energy_b", "m a^2/t0^2", "B's internal energy at the end", false,
+     &C::internal_energy_b},
+    {"grazes", "", "touches within rounding with no impulse", false, &C::grazes},
+    {"evaluations", "", "passes over both chains' modes", false, &C::evaluations},
+    {"stop_reason", "", "receded (proved over), max_impacts or horizon (not final)", true,
+     &C::stop_reason},
+    {"impact_times", "t0", "t_p", false, &C::impact_times},
+    {"impact_speeds", "a/t0", "w_p, closing speed of the two contact masses", false,
+     &C::impact_speeds},
+    {"impact_impulses", "m a/t0", "J_p, the impulse on B (-J_p on A)", false,
+     &C::impact_impulses},
+};
+
 using P = PerturbativeResult;
 constexpr Field<P> perturbative_fields[] = {
     {"eta_perturbative", "", "1 - Eq. 20 (second-order perturbation theory, any chain)", true,
@@ -206,6 +235,21 @@ constexpr OptionDoc md_docs[] = {
      "FROM:TO:COUNT: eta at COUNT log-spaced speeds into --out (velocity_scan.csv and a figure)"},
 };
 
+constexpr OptionDoc collide_docs[] = {
+    {"other-preset", "", "chain B's preset (default: A's); B's options not given are A's"},
+    {"other-n", "", "particles of chain B"},
+    {"other-k", "m/t0^2", "chain B's spring constant (homogeneous)"},
+    {"other-ratio", "", "chain B's cushion ratio (cushioned)"},
+    {"other-seed", "", "chain B's seed (random)"},
+    {"other-chain", "", "chain B from a chain file (JSON), its particle 1 the contact one"},
+    {"velocity", "a/t0", "v_A: chain A moves right"},
+    {"other-velocity", "a/t0", "v_B: chain B moves left"},
+    {"max-impacts", "", "stop after this many contacts (default 100 (n_A + n_B + M_A/m_a + M_B/m_b) + 1000)"},
+    {"record", "",
+     "records to write into --out: impacts (impacts.csv: t_p, dt_p, w_p, J_p), modes "
+     "(final_modes_a.csv, final_modes_b.csv: omega_j, E_j at the end)"},
+};
+
 constexpr OptionDoc spectrum_docs[] = {
     {"zeta", "m/t0^2", "wall spring on particle 1: the modes of K' (paper Sec. V)"},
 };
@@ -232,6 +276,10 @@ template <>
 std::span<const Field<PerturbativeResult>> fields<PerturbativeResult>() {
   return perturbative_fields;
 }
+template <>
+std::span<const Field<CollideResult>> fields<CollideResult>() {
+  return collide_fields;
+}
 
 std::span<const OptionDoc> option_docs(OptionGroup group) {
   switch (group) {
@@ -245,6 +293,8 @@ std::span<const OptionDoc> option_docs(OptionGroup group) {
       return md_docs;
     case OptionGroup::spectrum:
       return spectrum_docs;
+    case OptionGroup::collide:
+      return collide_docs;
   }
   return {};
 }

@@ -20,6 +20,8 @@ add_executable(restitution_tests
   test_soft_wall.cpp
   test_perturbation.cpp
   test_md.cpp
+  test_collide.cpp
+  test_thermal.cpp
   test_exact.cpp
   test_schema.cpp
   test_io.cpp

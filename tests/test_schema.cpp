@@ -45,7 +45,7 @@ TEST(Schema, FieldsAreWellFormed) {
 
 TEST(Schema, OptionsAreDescribedOnce) {
   for (OptionGroup g : {OptionGroup::chain, OptionGroup::hard, OptionGroup::soft, OptionGroup::md,
-                        OptionGroup::spectrum}) {
+                        OptionGroup::spectrum, OptionGroup::collide}) {
     std::set<std::string> names;
     for (const OptionDoc& d : option_docs(g)) {
       EXPECT_TRUE(names.insert(d.name).second) << d.name;

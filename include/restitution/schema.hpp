@@ -18,6 +18,7 @@
 #include <variant>
 #include <vector>
 
+#include "restitution/collide.hpp"
 #include "restitution/hard_wall.hpp"
 #include "restitution/md.hpp"
 #include "restitution/perturbation.hpp"
@@ -50,13 +51,15 @@ template <>
 std::span<const Field<MdResult>> fields<MdResult>();
 template <>
 std::span<const Field<PerturbativeResult>> fields<PerturbativeResult>();
+template <>
+std::span<const Field<CollideResult>> fields<CollideResult>();
 
 struct OptionDoc {
   const char* name;
   const char* unit;
   const char* doc;
 };
-enum class OptionGroup { chain, hard, soft, md, spectrum };
+enum class OptionGroup { chain, hard, soft, md, spectrum, collide };
 std::span<const OptionDoc> option_docs(OptionGroup group);
 // The description of one option of a group: "doc (unit)". Throws std::logic_error for a name
 // the group does not document (a programming error, caught by the tests).

@@ -71,6 +71,7 @@ int run(int argc, const char* const* argv, bool check_only) {
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(make_hard_command(app));
   commands.push_back(make_md_command(app));
+  commands.push_back(make_collide_command(app));
   commands.push_back(make_soft_command(app));
   commands.push_back(make_spectrum_command(app));
   commands.push_back(make_reproduce_command(app));

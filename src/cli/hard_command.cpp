@@ -14,6 +14,8 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "progress.hpp"
+#include "thermal_options.hpp"
+#include "restitution/thermal.hpp"
 #include "provenance.hpp"
 #include "restitution/checkpoint.hpp"
 #include "restitution/errors.hpp"
@@ -114,12 +116,31 @@ class HardCommand : public Command {
                                   help("checkpoint-every") + " (default 60)")
                      ->check(positive_finite());
     resume_opt_ = app_->add_option("--resume", resume_, help("resume"))->check(CLI::ExistingFile);
+    thermal_.add_to(*app_);
   }
 
   CLI::App* app() const override { return app_; }
 
   void check() const override {
     const bool want_modes = wants("modes"), want_traj = wants("trajectory");
+    thermal_.check();
+    if (thermal_.thermal()) {
+      // The thermal runs are on the event-driven kernel (thermal.hpp): impacts only.
+      for (const char* name : {"--precision", "--reference", "--check-digits", "--engine",
+                               "--checkpoint", "--checkpoint-every", "--resume", "--modes",
+                               "--record-dt"}) {
+        if (app_->get_option(name)->count() > 0)
+          throw InputError(name, "is not available with --initial thermal");
+      }
+      if (want_modes || want_traj)
+        throw InputError("--record", "--initial thermal records impacts only");
+      if (thermal_.sampling() && !record_.empty())
+        throw InputError("--record", "applies to one draw, not to --samples (use --out alone)");
+      if (out_opt_->count() > 0 && record_.empty() && !thermal_.sampling())
+        throw InputError("--out", "needs --record (or --samples)");
+      chain_.check();
+      return;
+    }
     if (out_opt_->count() > 0 && record_.empty()) throw InputError("--out", "needs --record");
     if (modes_opt_->count() > 0 && !want_modes) throw InputError("--modes", "needs --record modes");
     if (dt_opt_->count() > 0 && !want_traj)
@@ -169,6 +190,7 @@ class HardCommand : public Command {
     options.checkpoint_every = checkpoint_every_;
 
     const Chain chain = chain_.chain();
+    if (thermal_.thermal()) return run_thermal(chain);
     announce_large_run(chain.size(), options.precision == Precision::extended);
     if (chain_.spectrum_solver() == SpectrumSolver::closed_form && !chain.homogeneous()) {
       throw InputError("--solver",
@@ -316,6 +338,44 @@ class HardCommand : public Command {
             r.digits["collisions_extended"].get<std::size_t>(), r.digits["digits"].get<double>());
       }
     }
+  }
+
+  ThermalCli thermal_;
+
+  // --initial thermal: one draw (the usual result and records), or --samples draws.
+  int run_thermal(const Chain& chain) const {
+    const Stopwatch clock;
+    const Spectrum spectrum = restitution::spectrum(chain, chain_.spectrum_solver());
+    const double spectrum_s = clock.seconds();
+    if (thermal_.sampling()) {
+      return thermal_.run_samples(
+          [&](std::uint64_t seed) {
+            const HardWallResult r =
+                hard_wall_thermal(chain, spectrum, velocity_, thermal_.temperature, seed);
+            return ThermalSample{r.eta, r.velocity_ratio, r.collisions, r.stop_reason};
+          },
+          chain, chain.total_mass(), velocity_, json_, jsonl_, *app_,
+          out_opt_->count() ? out_ : std::string(), force_, {{"solver", "hard"}});
+    }
+    RunProgress progress("hard wall (thermal)", velocity_);
+    const HardWallResult result = hard_wall_thermal(chain, spectrum, velocity_,
+                                                    thermal_.temperature, thermal_.seed, &progress);
+    write_records(result, chain, velocity_, nullptr, nullptr, nullptr, nullptr);
+    if (json_ || jsonl_) {
+      nlohmann::json doc = to_json(result);
+      doc.update(metadata(chain, velocity_, *app_));
+      doc.update(thermal_.json());
+      doc["spectrum_solver"] = spectrum.solver;
+      doc["engine"] = "event-driven (thermal)";
+      doc["timing"] = {{"spectrum_s", spectrum_s}, {"dynamics_s", clock.seconds() - spectrum_s}};
+      print_json(doc, jsonl_);
+    } else {
+      fmt::print("hard wall, thermal (T = {}, seed {}): {}\n", thermal_.temperature,
+                 thermal_.seed, chain.name);
+      print_summary(result);
+      fmt::print("  time: {:.3f} s\n", clock.seconds());
+    }
+    return exit_code(result.stop_reason);
   }
 
   // --resume FILE: the checkpoint's run, continued; its inputs come from the file.

@@ -37,9 +37,9 @@ class SchemaCommand : public Command {
         "schema",
         "The JSON keys of a result (name, unit, meaning) as a Markdown table, from the same list\n"
         "that the JSON writer, the text summaries and the Python attributes use.");
-    app_->add_option("result", result_, "hard, soft, well, md or perturbative")
+    app_->add_option("result", result_, "hard, soft, well, md, perturbative or collide")
         ->required()
-        ->check(CLI::IsMember({"hard", "soft", "well", "md", "perturbative"}));
+        ->check(CLI::IsMember({"hard", "soft", "well", "md", "perturbative", "collide"}));
   }
   CLI::App* app() const override { return app_; }
   void check() const override {}
@@ -49,7 +49,8 @@ class SchemaCommand : public Command {
         {"soft", table<SoftWallResult>},
         {"well", table<WellResult>},
         {"md", table<MdResult>},
-        {"perturbative", table<PerturbativeResult>}};
+        {"perturbative", table<PerturbativeResult>},
+        {"collide", table<CollideResult>}};
     fmt::print("{}", tables.at(result_)());
     return 0;
   }
