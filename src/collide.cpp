@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <random>
 #include <string>
 
 #include "engine/scaling.hpp"
@@ -89,10 +88,8 @@ CollideResult collide(const Chain& a, const Chain& b, const CollideOptions& opti
   if (thermal) {
     A.thermalize(options.temperature, options.seed);
     B.thermalize(options.temperature, options.seed ^ 0x5851F42D4C957F2Dull);
-    std::mt19937_64 phase(options.seed ^ 0x9E3779B97F4A7C15ull);
-    const double u = static_cast<double>(phase() >> 11) * 0x1p-53;
     const double period = 2.0 * std::numbers::pi / std::min(sa.omega[1], sb.omega[1]);
-    B.shift(A.excursion_bound() + B.excursion_bound() + closing * period * u);
+    B.shift(A.excursion_bound() + B.excursion_bound() + closing * period * A.phase());
   }
   const std::size_t cap = options.max_impacts ? options.max_impacts : default_cap(a, b);
 

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "engine/md_integration.hpp"
 #include "engine/scaling.hpp"
+#include "engine/thermal_draw.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/spectrum.hpp"
 
@@ -103,15 +105,21 @@ MdOptions resolved(const Chain& chain, const MdOptions& options) {
 }
 
 template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
-                                       Observer*);
+                                       Observer*,
+                                         const MdStart*);
 template MdResult run_md<FpuAlphaBond>(const Chain&, const FpuAlphaBond&, const MdOptions&,
-                                       Observer*);
+                                       Observer*,
+                                         const MdStart*);
 template MdResult run_md<FpuBetaBond>(const Chain&, const FpuBetaBond&, const MdOptions&,
-                                      Observer*);
-template MdResult run_md<TodaBond>(const Chain&, const TodaBond&, const MdOptions&, Observer*);
+                                      Observer*,
+                                         const MdStart*);
+template MdResult run_md<TodaBond>(const Chain&, const TodaBond&, const MdOptions&, Observer*,
+                                         const MdStart*);
 template MdResult run_md<LennardJonesBond>(const Chain&, const LennardJonesBond&, const MdOptions&,
-                                           Observer*);
-template MdResult run_md<HertzBond>(const Chain&, const HertzBond&, const MdOptions&, Observer*);
+                                           Observer*,
+                                         const MdStart*);
+template MdResult run_md<HertzBond>(const Chain&, const HertzBond&, const MdOptions&, Observer*,
+                                         const MdStart*);
 
 }  // namespace engine
 
@@ -187,6 +195,45 @@ NonlinearBonds nonlinear_bonds(const Chain& chain, const MdOptions& o) {
   return out;
 }
 
+// The thermal draw of thermal_draw.hpp in particle coordinates: q = M^(1/2) u = sum_j e_j alpha_j
+// with alpha_j = Re C_j / omega_j, alpha_j' = Im C_j, the chain D + U from the wall.
+engine::MdStart thermal_start(const Chain& chain, const MdOptions& o) {
+  if (!(std::isfinite(o.temperature) && o.temperature >= 0.0))
+    throw InputError("temperature", "must be >= 0 and finite");
+  const std::size_t n = chain.size();
+  if (n > max_normal_modes_size) {
+    throw InputError("n", "a thermal MD start needs the eigenvectors: n <= " +
+                              std::to_string(max_normal_modes_size));
+  }
+  const NormalModes modes = normal_modes(chain);
+  const engine::ThermalDraw d = engine::draw_thermal(n - 1, o.temperature, o.seed);
+  std::vector<double> g(n);
+  for (std::size_t j = 0; j < n; ++j) g[j] = modes.component(0, j);
+  const double y = engine::excursion_bound(g, modes.omega, d, chain.masses[0]) +
+                   o.velocity * 2.0 * std::numbers::pi / modes.omega[1] * d.phase;
+  engine::MdStart start;
+  start.u.assign(n, y);
+  start.v.assign(n, -o.velocity);
+  for (std::size_t j = 1; j < n; ++j) {
+    const double a = d.re[j - 1] / modes.omega[j], b = d.im[j - 1];
+    for (std::size_t i = 0; i < n; ++i) {
+      const double e = modes.component(i, j) / std::sqrt(chain.masses[i]);
+      start.u[i] += e * a;
+      start.v[i] += e * b;
+    }
+  }
+  return start;
+}
+
+// t = 0 at the first contact, as for the exact solvers.
+MdResult from_first_contact(MdResult r) {
+  if (r.impact_times.empty()) return r;
+  const double first = r.impact_times.front();
+  for (double& t : r.impact_times) t -= first;
+  r.end_time -= first;
+  return r;
+}
+
 bool nonlinear(const MdOptions& o) {
   return o.bond != BondKind::harmonic || o.alpha != 0.0 || o.beta != 0.0 || o.toda_a != 0.0 ||
          o.toda_b != 0.0 || o.epsilon != 0.0 || o.hertz_k != 0.0;
@@ -225,22 +272,30 @@ MdResult md(const Chain& chain, const MdOptions& options, Observer* observer) {
     const Chain& c = bonds.linear;
     check_units(c, options);
     const MdOptions opt = engine::resolved(c, options);
+    if (options.thermal && options.bond == BondKind::hertz)
+      throw InputError("temperature", "hertz beads have no harmonic modes to draw a state from");
+    std::optional<engine::MdStart> start;
+    if (options.thermal) start = thermal_start(c, options);
+    const engine::MdStart* s = start ? &*start : nullptr;
     const double* k = chain.springs.data();
     switch (options.bond) {
       case BondKind::harmonic:
         break;
       case BondKind::fpu_alpha:
-        return engine::run_md(c, engine::FpuAlphaBond{k, options.alpha}, opt, observer);
+        return from_first_contact(
+            engine::run_md(c, engine::FpuAlphaBond{k, options.alpha}, opt, observer, s));
       case BondKind::fpu_beta:
-        return engine::run_md(c, engine::FpuBetaBond{k, options.beta}, opt, observer);
+        return from_first_contact(
+            engine::run_md(c, engine::FpuBetaBond{k, options.beta}, opt, observer, s));
       case BondKind::toda:
-        return engine::run_md(c, engine::TodaBond{bonds.p.data(), bonds.q.data()}, opt,
-                              observer);
+        return from_first_contact(engine::run_md(
+            c, engine::TodaBond{bonds.p.data(), bonds.q.data()}, opt, observer, s));
       case BondKind::lennard_jones:
-        return engine::run_md(c, engine::LennardJonesBond{bonds.p.data(), chain.spacing}, opt,
-                              observer);
+        return from_first_contact(engine::run_md(
+            c, engine::LennardJonesBond{bonds.p.data(), chain.spacing}, opt, observer, s));
       case BondKind::hertz:
-        return engine::run_md(c, engine::HertzBond{bonds.p.data()}, opt, observer);
+        return from_first_contact(
+            engine::run_md(c, engine::HertzBond{bonds.p.data()}, opt, observer, s));
     }
   }
   const engine::Scaling scale =
@@ -248,7 +303,17 @@ MdResult md(const Chain& chain, const MdOptions& options, Observer* observer) {
                           options.wall != WallKind::hard && options.zeta > 0 ? options.zeta : 0.0);
   if (scale.identity()) {
     const MdOptions opt = engine::resolved(chain, options);
+    if (options.thermal) {
+      const engine::MdStart start = thermal_start(chain, options);
+      return from_first_contact(
+          engine::run_md(chain, engine::HarmonicBond{chain.springs.data()}, opt, observer, &start));
+    }
     return engine::run_md(chain, engine::HarmonicBond{chain.springs.data()}, opt, observer);
+  }
+  if (options.thermal) {
+    throw InputError("velocity",
+                     "thermal runs are in the units given: keep every k, m, zeta and v_c within "
+                     "[2^-40, 2^40] (~1e-12 .. 1e12)");
   }
   // Extreme units: the same run where they are ordinary (engine/scaling.hpp).
   const Chain c = engine::scaled(chain, scale);

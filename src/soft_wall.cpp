@@ -12,6 +12,7 @@
 #include "engine/first_return.hpp"
 #include "engine/mode_sums.hpp"
 #include "engine/scaling.hpp"
+#include "engine/thermal_draw.hpp"
 #include "engine/wall_modes.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
@@ -39,6 +40,20 @@ class PiecewiseState {
     walls_.to_wall(a, b, a_wall, b_wall);
     energy0_ = 0.5 * mass_ * velocity * velocity;
     enter(true, a_wall, b_wall);
+  }
+
+  // A thermal start (thermal.hpp): free, particle 1 outside the wall, with the free basis's
+  // positions a and velocities b (c.m. first: sqrt(M) Y, sqrt(M) V).
+  PiecewiseState(const Chain& chain, const Spectrum& free, double zeta,
+                 const std::vector<double>& a, const std::vector<double>& b)
+      : walls_(free, zeta / chain.masses[0]),
+        mass_(chain.total_mass()),
+        free_(mode_arrays<double>(free.omega, free.g, 1, free.size() - 1, chain.masses[0])),
+        wall_(mode_arrays<double>(walls_.spectrum().omega, walls_.spectrum().g, 0,
+                                  walls_.spectrum().size(), chain.masses[0])),
+        free_omega_(free.omega) {
+    enter(false, a, b);
+    energy0_ = energy();
   }
 
   bool in_contact() const { return contact_; }
@@ -232,13 +247,17 @@ namespace {
 
 // The one-sided wall in the engine's units. A checkpoint holds the state at the top of the loop
 // (after a switch, before the search for the next): resuming there repeats nothing.
+// `start`: a thermal initial state (its own constructor), else the paper's.
 SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
                              const SoftWallOptions& options, Observer* observer,
-                             const CheckpointHeader& header, CheckpointReader* resume) {
+                             const CheckpointHeader& header, CheckpointReader* resume,
+                             PiecewiseState* start = nullptr) {
   const std::size_t max_impacts =
       options.max_impacts ? options.max_impacts : default_max_impacts(chain);
   const std::size_t max_passes = options.max_passes ? options.max_passes : 1000000;
-  PiecewiseState state(chain, free, options.zeta, options.velocity);
+  const bool thermal = start != nullptr;
+  PiecewiseState state = thermal ? *start : PiecewiseState(chain, free, options.zeta,
+                                                           options.velocity);
   SoftWallResult r;
   r.n = chain.size();
   long double time = 0;
@@ -263,6 +282,8 @@ SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
     state.load(*resume);
     transfer_run(*resume);
     if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
+  } else if (thermal) {
+    if (observer) observer->on_start(view);
   } else {
     r.impact_times.push_back(0.0);
     r.impact_speeds.push_back(options.velocity);
@@ -314,12 +335,20 @@ SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
       }
     }
   }
+  if (thermal && !r.impact_times.empty()) {  // t = 0 is the first contact
+    const double first = r.impact_times.front();
+    for (double& t : r.impact_times) t -= first;
+    for (double& t : r.contact_ends) t -= first;
+  }
   r.collisions = r.impact_times.size();
-  r.contact_time = r.contact_ends.empty() ? 0.0 : r.contact_ends.back() - r.impact_times.front();
+  r.contact_time = r.contact_ends.empty() || r.impact_times.empty()
+                       ? 0.0
+                       : r.contact_ends.back() - r.impact_times.front();
   r.cm_velocity = state.in_contact() ? 0.0 : state.cm_velocity();
   r.eta = r.cm_velocity * r.cm_velocity / (options.velocity * options.velocity);
   r.velocity_ratio = r.cm_velocity / options.velocity;
   r.inelasticity = state.in_contact() ? 1.0 : state.internal_energy() / state.energy0();
+  if (thermal) r.inelasticity = 1.0 - r.eta;  // (E_int / E_0 is not 1 - eta for a warm start)
   r.energy_error = std::abs(state.energy() / state.energy0() - 1.0);
   if (observer) observer->on_finish(view);
   return r;
@@ -362,6 +391,42 @@ SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWal
   header.soft = options;
   header.scaling = scaling_for(chain, options.velocity, options.zeta);
   return run(header, observer, nullptr);
+}
+
+SoftWallResult soft_wall_thermal(const Chain& chain, const Spectrum& free, double zeta,
+                                 double velocity, double temperature, std::uint64_t seed,
+                                 Observer* observer) {
+  validate(chain);
+  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
+  require_positive(zeta, "zeta");
+  require_positive(velocity, "velocity");
+  check_wall_stiffness(chain, zeta);
+  if (!(std::isfinite(temperature) && temperature >= 0.0))
+    throw InputError("temperature", "must be >= 0 and finite");
+  if (!scaling_for(chain, velocity, zeta).identity()) {
+    throw InputError("velocity",
+                     "thermal runs are in the units given: keep every k, m, zeta and v_c within "
+                     "[2^-40, 2^40] (~1e-12 .. 1e12)");
+  }
+  const std::size_t n = chain.size();
+  const ThermalDraw d = draw_thermal(n - 1, temperature, seed);
+  const double period = 2.0 * std::numbers::pi / free.omega[1];
+  const double y = excursion_bound(free.g, free.omega, d, chain.masses[0]) +
+                   velocity * period * d.phase;
+  std::vector<double> a(n), b(n);
+  const double root_m = std::sqrt(chain.total_mass());
+  a[0] = root_m * y;
+  b[0] = -root_m * velocity;
+  for (std::size_t j = 1; j < n; ++j) {
+    a[j] = d.re[j - 1] / free.omega[j];
+    b[j] = d.im[j - 1];
+  }
+  PiecewiseState start(chain, free, zeta, a, b);
+  SoftWallOptions options;
+  options.zeta = zeta;
+  options.velocity = velocity;
+  CheckpointHeader header;
+  return piecewise_run(chain, free, options, observer, header, nullptr, &start);
 }
 
 SoftWallResult resume_soft_wall(const std::filesystem::path& file,

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <random>
 
 #include "engine/hard_wall_engines.hpp"
 #include "engine/scaling.hpp"
@@ -47,11 +46,8 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
   }
   ContactModes c(chain, spectrum, -velocity);
   c.thermalize(temperature, seed);
-  // The random phase: a second stream of the same seed (the golden ratio's bits apart).
-  std::mt19937_64 phase(seed ^ 0x9E3779B97F4A7C15ull);
-  const double u = static_cast<double>(phase() >> 11) * 0x1p-53;
   const double period = 2.0 * std::numbers::pi / spectrum.omega[1];
-  c.shift(c.excursion_bound() + velocity * period * u);
+  c.shift(c.excursion_bound() + velocity * period * c.phase());
 
   HardWallResult r;
   const double e0 = c.total_energy();

@@ -9,6 +9,8 @@
 #include "restitution/collide.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
+#include "restitution/md.hpp"
+#include "restitution/soft_wall.hpp"
 #include "restitution/thermal.hpp"
 #include "support.hpp"
 
@@ -109,5 +111,51 @@ TEST(Thermal, TwoThermalChains) {
     EXPECT_EQ(r.stop_reason, StopReason::receded);
     EXPECT_LT(r.energy_error, 1e-12);
     EXPECT_LT(r.momentum_error, 1e-14);
+  }
+}
+
+// The one-sided soft wall from a thermal start: T = 0 is the cold run, and warm draws conserve
+// energy and end proved.
+TEST(Thermal, SoftWall) {
+  for (const Chain& c : {homogeneous(9, 8.0), cushioned(15, 0.3), homogeneous(20, 1.0)}) {
+    const Spectrum s = spectrum(c);
+    for (double zeta : {0.5, 10.0}) {
+      SoftWallOptions o;
+      o.zeta = zeta;
+      const SoftWallResult cold = soft_wall(c, s, o);
+      const SoftWallResult t0 = soft_wall_thermal(c, s, zeta, 1.0, 0.0, 3);
+      EXPECT_NEAR(t0.eta, cold.eta, 1e-12) << c.name << " zeta " << zeta;
+      EXPECT_EQ(t0.collisions, cold.collisions) << c.name;
+      EXPECT_NEAR(t0.contact_time, cold.contact_time, 1e-9) << c.name;
+      const SoftWallResult warm = soft_wall_thermal(c, s, zeta, 1.0, 0.1, 3);
+      EXPECT_EQ(warm.stop_reason, StopReason::receded);
+      EXPECT_LT(warm.energy_error, 1e-12);
+      EXPECT_NE(warm.eta, cold.eta);
+    }
+  }
+}
+
+// MD from the same draw (the eigenvectors of LAPACK, the same seed) against the exact solvers:
+// one state, two methods that share nothing else.
+TEST(Thermal, MdFromTheSameDrawAgrees) {
+  const Chain c = homogeneous(20, 1.0);
+  const Spectrum s = spectrum(c);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    MdOptions o;
+    o.integrator = Integrator::yoshida4;
+    o.thermal = true;
+    o.temperature = 0.1;
+    o.seed = seed;
+    const HardWallResult exact = hard_wall_thermal(c, s, 1.0, 0.1, seed);
+    const MdResult md_hard = md(c, o);
+    EXPECT_NEAR(md_hard.eta, exact.eta, 1e-9) << seed;
+    EXPECT_EQ(md_hard.collisions, exact.collisions) << seed;
+    EXPECT_NEAR(md_hard.contact_time, exact.contact_time, 1e-6) << seed;
+    o.wall = WallKind::soft;
+    o.zeta = 10.0;
+    const SoftWallResult soft = soft_wall_thermal(c, s, 10.0, 1.0, 0.1, seed);
+    const MdResult md_soft = md(c, o);
+    EXPECT_NEAR(md_soft.eta, soft.eta, 1e-9) << seed;
+    EXPECT_EQ(md_soft.collisions, soft.collisions) << seed;
   }
 }

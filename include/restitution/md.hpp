@@ -38,6 +38,7 @@
 // stiffness (3/2) k_H delta^(1/2) at the two-bead compression delta of speed v_c, so that the
 // default step scales as the collision does (hertz eta is then independent of v_c to rounding).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "restitution/chain.hpp"
@@ -68,6 +69,13 @@ struct MdOptions {
   double toda_b = 0.0;   // toda inverse length b (1/a)
   double epsilon = 0.0;  // lennard-jones well depth (m a^2/t0^2)
   double hertz_k = 0.0;  // hertz k_H (m/(t0^2 a^(1/2)))
+  // A thermal initial state (thermal.hpp) at `temperature` (m a^2/t0^2), drawn from `seed`: the
+  // same draw as the exact solvers' (the modes of the chain, for nonlinear bonds those of their
+  // small-stretch stiffness: the harmonic approximation of the canonical ensemble). Needs the
+  // chain's eigenvectors: n <= max_normal_modes_size. Impact times count from the first contact.
+  bool thermal = false;
+  double temperature = 0.0;
+  std::uint64_t seed = 1;
 };
 
 struct MdResult {

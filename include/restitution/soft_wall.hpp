@@ -14,6 +14,7 @@
 // V(t) = -v_c sum_j c_j^2 cos(omega'_j t). The collision is half a period of the lowest mode
 // (paper Sec. V), so eta = (V(pi / omega'_1) / v_c)^2.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -62,6 +63,12 @@ void check_wall_stiffness(const Chain& chain, double zeta);
 SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
                          Observer* observer = nullptr);
 // Continues the run of a checkpoint file (SoftWallOptions::checkpoint), as resume_hard_wall().
+// The one-sided wall from a thermal initial state (thermal.hpp), in the units given (no
+// rescaling: every k, m, zeta, v_c within [2^-40, 2^40]). Impact times from the first contact.
+SoftWallResult soft_wall_thermal(const Chain& chain, const Spectrum& free, double zeta,
+                                 double velocity, double temperature, std::uint64_t seed,
+                                 Observer* observer = nullptr);
+
 SoftWallResult resume_soft_wall(const std::filesystem::path& file,
                                 const std::filesystem::path& checkpoint = {},
                                 double checkpoint_every = 0.0, Observer* observer = nullptr);

@@ -16,6 +16,7 @@
 #include "plotting.hpp"
 #include "provenance.hpp"
 #include "scan.hpp"
+#include "thermal_options.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/exact.hpp"
 #include "restitution/io.hpp"
@@ -73,6 +74,7 @@ class MdCommand : public Command {
       app_->add_option(flag, *target, help(name))->check(positive_finite());
     }
     scan_opt_ = app_->add_option("--velocity-scan", scan_, help("velocity-scan"));
+    thermal_.add_to(*app_);
     app_->add_flag("--json", json_, "Print one JSON object on stdout instead of the summary");
     app_->add_flag("--jsonl", jsonl_,
                    "Print the JSON object on one line (JSON Lines: one result per line)");
@@ -95,7 +97,7 @@ class MdCommand : public Command {
 
   void check() const override {
     const bool scanning = scan_opt_->count() > 0;
-    if (out_opt_->count() > 0 && record_.empty() && !scanning)
+    if (out_opt_->count() > 0 && record_.empty() && !scanning && !thermal_.sampling())
       throw InputError("--out", "needs --record or --velocity-scan");
     if (scanning) {
       parse_scan(scan_, "--velocity-scan");
@@ -106,6 +108,10 @@ class MdCommand : public Command {
       if (compare_) throw InputError("--compare", "applies to one run, not to --velocity-scan");
     }
     from_string<BondKind>(bond_, "--bond");
+    thermal_.check();
+    if (thermal_.sampling() && (scanning || !record_.empty() || compare_))
+      throw InputError("--samples", "runs draws of one setting (no --velocity-scan, --record or "
+                                    "--compare)");
     if (record_dt_opt_->count() > 0 && !wants("trajectory"))
       throw InputError("--record-dt", "needs --record trajectory");
     from_string<Integrator>(integrator_, "--integrator");
@@ -143,6 +149,21 @@ class MdCommand : public Command {
     options.toda_b = toda_b_;
     options.epsilon = epsilon_;
     options.hertz_k = hertz_k_;
+    options.thermal = thermal_.thermal();
+    options.temperature = thermal_.temperature;
+    options.seed = thermal_.seed;
+    if (thermal_.sampling()) {
+      return thermal_.run_samples(
+          [&](std::uint64_t seed) {
+            MdOptions one = options;
+            one.seed = seed;
+            const MdResult r = md(chain, one);
+            return ThermalSample{r.eta, r.velocity_ratio, r.collisions, r.stop_reason};
+          },
+          chain, chain.total_mass(), velocity_, json_, jsonl_, *app_,
+          out_opt_->count() ? out_ : std::string(), force_,
+          {{"solver", "md"}, {"bond", bond_json(options)}});
+    }
     if (scan_opt_->count() > 0) return run_scan(chain, options, parse_scan(scan_, "--velocity-scan"));
 
     std::optional<TrajectoryRecorder> trajectory;
@@ -186,6 +207,7 @@ class MdCommand : public Command {
       doc.update(metadata(chain, velocity_, *app_));
       doc["integrator"] = to_string(options.integrator);
       doc["bond"] = bond_json(options);
+      doc.update(thermal_.json());
       doc["wall"] = to_string(options.wall);
       doc["zeta"] = options.zeta;
       doc["impact_rule"] = rule;
@@ -229,6 +251,7 @@ class MdCommand : public Command {
   std::string bond_ = "harmonic", scan_;
   double alpha_ = 0.0, beta_ = 0.0, toda_a_ = 0.0, toda_b_ = 0.0, epsilon_ = 0.0, hertz_k_ = 0.0;
   CLI::Option* scan_opt_ = nullptr;
+  ThermalCli thermal_;
 
   // The bond and the parameters given (0: from the chain's k, md.hpp).
   static nlohmann::json bond_json(const MdOptions& o) {

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "scan.hpp"
+#include "thermal_options.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "restitution/checkpoint.hpp"
@@ -76,6 +77,7 @@ class SoftCommand : public Command {
     out_opt_ = app_->add_option("--out", out_, "Directory for zeta_scan.csv (with --zeta-scan)");
     app_->add_flag("--force", force_,
                    "Write into --out even if it holds files (they are overwritten)");
+    thermal_.add_to(*app_);
   }
 
   CLI::App* app() const override { return app_; }
@@ -98,11 +100,22 @@ class SoftCommand : public Command {
       }
       return;
     }
+    thermal_.check();
+    if (thermal_.thermal()) {
+      for (CLI::Option* o : {scan_opt_, checkpoint_opt_, every_opt_}) {
+        if (o->count() > 0)
+          throw InputError(o->get_name(), "is not available with --initial thermal");
+      }
+      if (well) throw InputError("--model", "--initial thermal runs the one-sided wall");
+      if (out_opt_->count() > 0 && !thermal_.sampling())
+        throw InputError("--out", "needs --samples (or --zeta-scan)");
+    }
     if (scanning && zeta_opt_->count() > 0)
       throw InputError("--zeta", "conflicts with --zeta-scan");
     if (!scanning && zeta_opt_->count() == 0)
       throw InputError("--zeta", "is required (or --zeta-scan)");
-    if (out_opt_->count() > 0 && !scanning) throw InputError("--out", "needs --zeta-scan");
+    if (out_opt_->count() > 0 && !scanning && !thermal_.sampling())
+      throw InputError("--out", "needs --zeta-scan");
     if (scanning && (json_ || jsonl_))
       throw InputError(json_ ? "--json" : "--jsonl",
                        "conflicts with --zeta-scan (which writes CSV)");
@@ -120,6 +133,7 @@ class SoftCommand : public Command {
       SpectrumProgressLine line;
       return spectrum(chain, chain_.spectrum_solver(), line.callback());
     }();
+    if (thermal_.thermal()) return run_thermal(chain, free);
     return scanning ? run_scan(chain, free, parse_scan(scan_, "--zeta-scan")) : run_one(chain, free);
   }
 
@@ -135,6 +149,32 @@ class SoftCommand : public Command {
   bool force_ = false;
   bool json_ = false, jsonl_ = false;
   CLI::Option *zeta_opt_ = nullptr, *scan_opt_ = nullptr, *out_opt_ = nullptr;
+
+  ThermalCli thermal_;
+
+  int run_thermal(const Chain& chain, const Spectrum& free) {
+    if (thermal_.sampling()) {
+      return thermal_.run_samples(
+          [&](std::uint64_t seed) {
+            const SoftWallResult r =
+                soft_wall_thermal(chain, free, zeta_, velocity_, thermal_.temperature, seed);
+            return ThermalSample{r.eta, r.velocity_ratio, r.collisions, r.stop_reason};
+          },
+          chain, chain.total_mass(), velocity_, json_, jsonl_, *app_,
+          out_opt_->count() ? out_ : std::string(), force_,
+          {{"solver", "soft"}, {"zeta", zeta_}, {"model", "one-sided"}});
+    }
+    const Stopwatch clock;
+    RunProgress progress("soft wall (thermal)", velocity_);
+    Row row;
+    row.zeta = zeta_;
+    row.one_sided = soft_wall_thermal(chain, free, zeta_, velocity_, thermal_.temperature,
+                                      thermal_.seed, &progress);
+    row.theory = perturbation_theory(chain, free, zeta_);
+    thermal_json_ = thermal_.json();
+    return report(chain, free.solver, row, false, clock.seconds());
+  }
+  nlohmann::json thermal_json_ = nullptr;
 
   Row solve(const Chain& chain, const Spectrum& free, double zeta, bool one_sided,
             bool well) const {
@@ -173,6 +213,7 @@ class SoftCommand : public Command {
       doc["model"] = model_;
       doc["zeta"] = row.zeta;
       doc["spectrum_solver"] = solver;
+      if (!thermal_json_.is_null()) doc.update(thermal_json_);
       doc["timing"] = {{"solve_s", seconds}};
       print_json(doc, jsonl_);
     } else {

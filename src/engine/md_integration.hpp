@@ -32,6 +32,11 @@ struct HarmonicBond {
   double energy(std::size_t i, double stretch) const { return 0.5 * k[i] * stretch * stretch; }
 };
 
+// A start other than the paper's (a thermal state, thermal.hpp): displacements and velocities.
+struct MdStart {
+  std::vector<double> u, v;
+};
+
 // The options with their automatic values filled in (md.hpp); InputError for bad ones.
 MdOptions resolved(const Chain& chain, const MdOptions& options);
 
@@ -56,6 +61,12 @@ class Integration {
     result_.dt = opt.dt;
     result_.duration = opt.duration;
     result_.impact_rule = opt.impact;
+  }
+
+  void start_from(const MdStart& start) {
+    u_ = start.u;
+    v_ = start.v;
+    energy0_ = energy();
   }
 
   MdResult run() {
@@ -506,22 +517,29 @@ class Integration {
 // bonds only; with Bond::linear false a run lasts `duration`.
 template <class Bond>
 MdResult run_md(const Chain& chain, const Bond& bond, const MdOptions& resolved_options,
-                Observer* observer) {
+                Observer* observer, const MdStart* start = nullptr) {
   Integration<Bond> integration(chain, bond, resolved_options, observer);
+  if (start) integration.start_from(*start);
   return integration.run();
 }
 
 extern template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
-                                              Observer*);
+                                              Observer*,
+                                                const MdStart*);
 extern template MdResult run_md<FpuAlphaBond>(const Chain&, const FpuAlphaBond&, const MdOptions&,
-                                              Observer*);
+                                              Observer*,
+                                                const MdStart*);
 extern template MdResult run_md<FpuBetaBond>(const Chain&, const FpuBetaBond&, const MdOptions&,
-                                             Observer*);
+                                             Observer*,
+                                                const MdStart*);
 extern template MdResult run_md<TodaBond>(const Chain&, const TodaBond&, const MdOptions&,
-                                          Observer*);
+                                          Observer*,
+                                                const MdStart*);
 extern template MdResult run_md<LennardJonesBond>(const Chain&, const LennardJonesBond&,
-                                                  const MdOptions&, Observer*);
+                                                  const MdOptions&, Observer*,
+                                                const MdStart*);
 extern template MdResult run_md<HertzBond>(const Chain&, const HertzBond&, const MdOptions&,
-                                           Observer*);
+                                           Observer*,
+                                                const MdStart*);
 
 }  // namespace restitution::engine

@@ -1,7 +1,8 @@
 #include "engine/two_chains.hpp"
 
+#include "engine/thermal_draw.hpp"
+
 #include <algorithm>
-#include <random>
 
 namespace restitution::engine {
 
@@ -128,17 +129,12 @@ double safe_step(double g0, double g1, double g2, double b3) {
 
 
 void ContactModes::thermalize(double temperature, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const double sigma = std::sqrt(temperature);
-  const auto normal = [&] {  // Box-Muller on two 53-bit uniforms in (0, 1]
-    const double u1 = (static_cast<double>(rng() >> 11) + 1.0) * 0x1p-53;
-    const double u2 = static_cast<double>(rng() >> 11) * 0x1p-53;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
-  };
+  const ThermalDraw d = draw_thermal(omega_.size(), temperature, seed);
   for (std::size_t j = 0; j < omega_.size(); ++j) {
-    re_[j] = sigma * normal();
-    im_[j] = sigma * normal();
+    re_[j] = d.re[j];
+    im_[j] = d.im[j];
   }
+  phase_ = d.phase;
 }
 
 double ContactModes::excursion_bound() const {

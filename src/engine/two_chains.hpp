@@ -30,11 +30,9 @@ class ContactModes {
   void kick(long double tau, long double dp);
   // sqrt(2 E_int C / m_c): how far the free chain's contact particle can be from Y + V tau.
   double reach() const;
-  // The thermal state (conventions.md): every internal C_j = omega_j alpha_j + i alpha_j' with
-  // alpha_j ~ N(0, T / omega_j^2), alpha_j' ~ N(0, T), i.e. Re C_j, Im C_j ~ N(0, T), from a
-  // generator seeded with `seed` (the same draws on every machine: std::mt19937_64 and a
-  // Box-Muller of our own, not std::normal_distribution, whose algorithm is the library's).
+  // The thermal state (thermal_draw.hpp): Re C_j, Im C_j ~ N(0, T), and the approach's phase.
   void thermalize(double temperature, std::uint64_t seed);
+  double phase() const { return phase_; }  // u in [0, 1) of the last thermalize()
   // sum_j |h_j| |C_j| / omega_j: the contact particle never strays further from Y + V tau.
   double excursion_bound() const;
   // Shifts the chain by dy (the c.m. and every particle).
@@ -54,7 +52,7 @@ class ContactModes {
   std::vector<double> omega_, h_;  // internal modes only
   std::vector<long double> re_, im_;
   long double y_ = 0, v_ = 0, mass_ = 0;
-  double m_c_ = 1, compliance_ = 0;
+  double m_c_ = 1, compliance_ = 0, phase_ = 0;
 };
 
 enum class ContactOutcome { contact, receded, horizon };
