@@ -164,6 +164,7 @@ add_library(restitution_cli STATIC
   src/cli/md_command.cpp
   src/cli/soft_command.cpp
   src/cli/collide_command.cpp
+  src/cli/beyond_command.cpp
   src/cli/thermal_options.cpp
   src/cli/scan.cpp
   src/cli/plotting.cpp
@@ -203,6 +204,7 @@ pybind11_add_module(restitution_python
   python/bind_hard_wall.cpp
   python/bind_soft_wall.cpp
   python/bind_md.cpp
+  python/bind_collide.cpp
   python/bind_sweep.cpp
 )
 # The package `restitution` in build/python/restitution: the extension `_core`, the pure-Python

@@ -252,6 +252,7 @@ void bind_spectrum(py::module_& m);
 void bind_hard_wall(py::module_& m);
 void bind_soft_wall(py::module_& m);
 void bind_md(py::module_& m);
+void bind_collide(py::module_& m);
 void bind_sweep(py::module_& m);
 
 }  // namespace restitution::python

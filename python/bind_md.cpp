@@ -20,7 +20,8 @@ void bind_md(py::module_& m) {
       [](const Chain& c, const std::string& integrator, double dt, const std::string& wall,
          double zeta, double velocity, const std::string& impact, double duration,
          const std::string& bond, double alpha, double beta, double toda_a, double toda_b,
-         double epsilon, double hertz_k) {
+         double epsilon, double hertz_k, const std::string& initial, double temperature,
+         std::uint64_t seed) {
         validate(c);
         MdOptions o;
         o.integrator = parse<Integrator>(integrator, "integrator");
@@ -37,6 +38,11 @@ void bind_md(py::module_& m) {
         o.toda_b = toda_b;
         o.epsilon = epsilon;
         o.hertz_k = hertz_k;
+        if (initial != "cold" && initial != "thermal")
+          throw InputError("initial", "must be cold or thermal, got '" + initial + "'");
+        o.thermal = initial == "thermal";
+        o.temperature = temperature;
+        o.seed = seed;
         PythonInterrupt interrupt;
         MdResult r;
         {
@@ -52,6 +58,7 @@ void bind_md(py::module_& m) {
       py::arg("impact") = "auto", py::arg("duration") = 0.0, py::arg("bond") = "harmonic",
       py::arg("alpha") = 0.0, py::arg("beta") = 0.0, py::arg("toda_a") = 0.0,
       py::arg("toda_b") = 0.0, py::arg("epsilon") = 0.0, py::arg("hertz_k") = 0.0,
+      py::arg("initial") = "cold", py::arg("temperature") = 0.0, py::arg("seed") = 1,
       docstring(
           "Molecular dynamics of the chain in particle coordinates (paper Sec. II).",
           OptionGroup::md,

@@ -110,5 +110,6 @@ ratio of translational kinetic energy after and before (units m = a = v_c = 1 by
   bind_hard_wall(m);
   bind_soft_wall(m);
   bind_md(m);
+  bind_collide(m);
   bind_sweep(m);
 }

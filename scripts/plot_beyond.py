@@ -111,7 +111,7 @@ def page(directory):
     ax.axhline(bonds["harmonic_eta"], color="k", ls="--", label="harmonic (exact)")
     ax.set_xlabel(r"approach speed $v_c$ ($a/t_0$)")
     ax.set_ylabel(r"$\eta$")
-    ax.set_title(f"eta against speed for each bond: {bonds['chain']} chain, hard wall")
+    ax.set_title(f"eta against speed for each bond\n{bonds['chain']} chain, hard wall")
     ax.legend(fontsize=7)
     save(fig, out / "bonds")
 

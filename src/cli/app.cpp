@@ -72,6 +72,7 @@ int run(int argc, const char* const* argv, bool check_only) {
   commands.push_back(make_hard_command(app));
   commands.push_back(make_md_command(app));
   commands.push_back(make_collide_command(app));
+  commands.push_back(make_beyond_command(app));
   commands.push_back(make_soft_command(app));
   commands.push_back(make_spectrum_command(app));
   commands.push_back(make_reproduce_command(app));

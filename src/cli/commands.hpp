@@ -20,6 +20,7 @@ class Command {
 std::unique_ptr<Command> make_hard_command(CLI::App& parent);
 std::unique_ptr<Command> make_md_command(CLI::App& parent);
 std::unique_ptr<Command> make_collide_command(CLI::App& parent);
+std::unique_ptr<Command> make_beyond_command(CLI::App& parent);
 std::unique_ptr<Command> make_soft_command(CLI::App& parent);
 std::unique_ptr<Command> make_spectrum_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);

@@ -24,6 +24,7 @@ struct Parsed {
     if (solver == "hard") command = make_hard_command(parent);
     if (solver == "soft") command = make_soft_command(parent);
     if (solver == "md") command = make_md_command(parent);
+    if (solver == "collide") command = make_collide_command(parent);
     if (!command) {
       std::string known;
       for (const std::string& s : sweep_solvers()) known += (known.empty() ? "" : ", ") + s;
@@ -57,14 +58,15 @@ nlohmann::json state_of(const std::string& solver, const CLI::App& app) {
 }  // namespace
 
 const std::vector<std::string>& sweep_solvers() {
-  static const std::vector<std::string> solvers{"hard", "soft", "md"};
+  static const std::vector<std::string> solvers{"hard", "soft", "md", "collide"};
   return solvers;
 }
 
 bool is_run_option(const std::string& key) {
   static const std::vector<std::string> run{
       "json",  "jsonl",     "help",       "threads",          "record", "out",      "force",
-      "modes", "record-dt", "checkpoint", "checkpoint-every", "resume", "zeta-scan"};
+      "modes", "record-dt", "checkpoint", "checkpoint-every", "resume", "zeta-scan",
+      "velocity-scan"};
   return std::find(run.begin(), run.end(), key) != run.end();
 }
 

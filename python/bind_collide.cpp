@@ -1,0 +1,110 @@
+// Two chains colliding (collide.hpp) and thermal samples (thermal.hpp).
+#include "bind.hpp"
+#include "restitution/collide.hpp"
+#include "restitution/soft_wall.hpp"
+#include "restitution/thermal.hpp"
+
+namespace restitution::python {
+
+void bind_collide(py::module_& m) {
+  py::class_<CollideResult> cls(m, "CollideResult", R"(Two chains colliding: the outcome.
+
+>>> r = restitution.collide(restitution.homogeneous(20), restitution.homogeneous(40))
+>>> r.collisions > 1, abs(r.restitution_coefficient - 0.5) < 0.05
+(True, True)
+)");
+  bind_fields<CollideResult>(cls, [](const CollideResult& r) -> const CollideResult& { return r; });
+  m.def(
+      "collide",
+      [](const Chain& a, const Chain& b, double velocity, double other_velocity,
+         std::size_t max_impacts, const std::string& solver, double temperature,
+         std::uint64_t seed) {
+        CollideOptions o;
+        o.velocity = velocity;
+        o.other_velocity = other_velocity;
+        o.max_impacts = max_impacts;
+        o.temperature = temperature;
+        o.seed = seed;
+        const SpectrumSolver s = parse<SpectrumSolver>(solver, "solver");
+        PythonInterrupt interrupt;
+        CollideResult r;
+        {
+          py::gil_scoped_release release;
+          r = collide(a, b, o, s, &interrupt);
+        }
+        interrupt.raise_if_interrupted();
+        warn_if_not_final(r.stop_reason, "collide");
+        return r;
+      },
+      py::arg("a"), py::arg("b"), py::arg("velocity") = 1.0, py::arg("other_velocity") = 0.0,
+      py::arg("max_impacts") = 0, py::arg("solver") = "auto", py::arg("temperature") = 0.0,
+      py::arg("seed") = 1,
+      R"(Chain a (left, moving right at velocity) hits chain b (right, moving left at
+other_velocity), solved exactly in both chains' normal modes (conventions.md, "Beyond the
+paper"). temperature > 0: both chains start thermal (seed: a's draws, b's from a second stream).
+
+>>> r = restitution.collide(restitution.homogeneous(9), restitution.homogeneous(9))
+>>> round(r.eta, 9) == round(restitution.hard_wall(restitution.homogeneous(9)).eta, 9)
+True
+)");
+  m.def(
+      "thermal_samples",
+      [](const Chain& chain, double temperature, std::size_t samples, std::uint64_t seed,
+         const std::string& wall, double zeta, double velocity, const std::string& solver) {
+        const WallKind w = parse<WallKind>(wall, "wall");
+        if (w == WallKind::well) throw InputError("wall", "thermal runs: hard or soft");
+        if (samples == 0) throw InputError("samples", "must be at least 1");
+        const Spectrum s = spectrum(chain, parse<SpectrumSolver>(solver, "solver"));
+        std::vector<double> eta, e;
+        std::vector<std::size_t> collisions;
+        std::size_t not_final = 0;
+        {
+          py::gil_scoped_release release;
+          for (std::size_t i = 0; i < samples; ++i) {
+            double x = 0, r = 0;
+            std::size_t f = 0;
+            StopReason stop;
+            if (w == WallKind::hard) {
+              const HardWallResult h = hard_wall_thermal(chain, s, velocity, temperature, seed + i);
+              x = h.eta, r = h.velocity_ratio, f = h.collisions, stop = h.stop_reason;
+            } else {
+              const SoftWallResult h =
+                  soft_wall_thermal(chain, s, zeta, velocity, temperature, seed + i);
+              x = h.eta, r = h.velocity_ratio, f = h.collisions, stop = h.stop_reason;
+            }
+            not_final += !is_final(stop);
+            eta.push_back(x);
+            e.push_back(r);
+            collisions.push_back(f);
+          }
+        }
+        const ThermalSummary sum =
+            summarize_thermal(eta, e, temperature, chain.total_mass(), velocity);
+        py::dict d;
+        d["samples"] = sum.samples;
+        d["eta_mean"] = sum.eta_mean;
+        d["eta_std"] = sum.eta_std;
+        d["eta_quantiles"] = std::vector<double>(sum.eta_quantiles.begin(), sum.eta_quantiles.end());
+        d["velocity_ratio_mean"] = sum.velocity_ratio_mean;
+        d["p_eta_above_1"] = sum.p_eta_above_1;
+        d["tasaki_ratio"] = sum.tasaki_ratio;
+        d["not_final"] = not_final;
+        d["eta"] = py::array_t<double>(static_cast<py::ssize_t>(eta.size()), eta.data());
+        d["e"] = py::array_t<double>(static_cast<py::ssize_t>(e.size()), e.data());
+        d["collisions"] = collisions;
+        return d;
+      },
+      py::arg("chain"), py::arg("temperature"), py::arg("samples") = 100, py::arg("seed") = 1,
+      py::arg("wall") = "hard", py::arg("zeta") = 0.0, py::arg("velocity") = 1.0,
+      py::arg("solver") = "auto",
+      R"(Thermal draws (seeds seed .. seed + samples - 1) of a chain hitting a hard or soft wall:
+a dict of the summary (eta_mean, eta_std, eta_quantiles at 5/25/50/75/95 %, velocity_ratio_mean,
+p_eta_above_1, tasaki_ratio) and the draws (eta, e, collisions).
+
+>>> d = restitution.thermal_samples(restitution.homogeneous(10), temperature=1.0, samples=50)
+>>> d["samples"], d["eta"].shape
+(50, (50,))
+)");
+}
+
+}  // namespace restitution::python
