@@ -84,7 +84,8 @@ True
         d["samples"] = sum.samples;
         d["eta_mean"] = sum.eta_mean;
         d["eta_std"] = sum.eta_std;
-        d["eta_quantiles"] = std::vector<double>(sum.eta_quantiles.begin(), sum.eta_quantiles.end());
+        d["eta_quantiles"] =
+            std::vector<double>(sum.eta_quantiles.begin(), sum.eta_quantiles.end());
         d["velocity_ratio_mean"] = sum.velocity_ratio_mean;
         d["p_eta_above_1"] = sum.p_eta_above_1;
         d["tasaki_ratio"] = sum.tasaki_ratio;

@@ -49,10 +49,10 @@ class PairView final : public State {
 };
 
 std::size_t default_cap(const Chain& a, const Chain& b) {
-  const double cap = 100.0 * (static_cast<double>(a.size() + b.size()) +
-                              a.total_mass() / a.masses.back() +
-                              b.total_mass() / b.masses.front()) +
-                     1000.0;
+  const double cap =
+      100.0 * (static_cast<double>(a.size() + b.size()) + a.total_mass() / a.masses.back() +
+               b.total_mass() / b.masses.front()) +
+      1000.0;
   return cap < 1e18 ? static_cast<std::size_t>(cap) : static_cast<std::size_t>(1e18);
 }
 
@@ -105,7 +105,7 @@ CollideResult collide(const Chain& a, const Chain& b, const CollideOptions& opti
   r.other_n = b.size();
   Wide time = 0, tau = 0, speed = closing;
   const PairView view(A, B, time);
-  const auto gap = [&](long double t, long double (&jet)[4]) {
+  const auto gap = [&](long double t, long double(&jet)[4]) {
     B.add_jet(t, 1.0, jet);
     A.add_jet(t, -1.0, jet);
   };
@@ -113,13 +113,13 @@ CollideResult collide(const Chain& a, const Chain& b, const CollideOptions& opti
     double bound[4] = {0, 0, 0, 0};
     A.add_bounds(bound);
     B.add_bounds(bound);
-    const engine::Contact next = engine::next_contact(
-        gap, bound,
-        std::abs(static_cast<double>(A.cm_position())) +
-            std::abs(static_cast<double>(B.cm_position())),
-        std::abs(static_cast<double>(A.cm_velocity())) +
-            std::abs(static_cast<double>(B.cm_velocity())),
-        tau_end);
+    const engine::Contact next =
+        engine::next_contact(gap, bound,
+                             std::abs(static_cast<double>(A.cm_position())) +
+                                 std::abs(static_cast<double>(B.cm_position())),
+                             std::abs(static_cast<double>(A.cm_velocity())) +
+                                 std::abs(static_cast<double>(B.cm_velocity())),
+                             tau_end);
     r.evaluations += next.evaluations;
     r.grazes += next.grazes;
     return next;
@@ -153,8 +153,7 @@ CollideResult collide(const Chain& a, const Chain& b, const CollideOptions& opti
     // s(tau) >= dy + dv tau - reach: with dv > 0, no contact after tau_end (none at all when
     // tau_end < 0). The reach carries a relative margin for the rounding of E_int.
     const double margin = reach * (1.0 + 1e-12) + 1e-15 * std::abs(dy);
-    const double tau_end =
-        dv > 0.0 ? (margin - dy) / dv : std::numeric_limits<double>::infinity();
+    const double tau_end = dv > 0.0 ? (margin - dy) / dv : std::numeric_limits<double>::infinity();
     const engine::Contact next = flight(tau_end);
     if (next.outcome != engine::ContactOutcome::contact) {
       r.stop_reason = next.outcome == engine::ContactOutcome::receded ? StopReason::receded

@@ -105,21 +105,17 @@ MdOptions resolved(const Chain& chain, const MdOptions& options) {
 }
 
 template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
-                                       Observer*,
-                                         const MdStart*);
+                                       Observer*, const MdStart*);
 template MdResult run_md<FpuAlphaBond>(const Chain&, const FpuAlphaBond&, const MdOptions&,
-                                       Observer*,
-                                         const MdStart*);
-template MdResult run_md<FpuBetaBond>(const Chain&, const FpuBetaBond&, const MdOptions&,
-                                      Observer*,
-                                         const MdStart*);
+                                       Observer*, const MdStart*);
+template MdResult run_md<FpuBetaBond>(const Chain&, const FpuBetaBond&, const MdOptions&, Observer*,
+                                      const MdStart*);
 template MdResult run_md<TodaBond>(const Chain&, const TodaBond&, const MdOptions&, Observer*,
-                                         const MdStart*);
+                                   const MdStart*);
 template MdResult run_md<LennardJonesBond>(const Chain&, const LennardJonesBond&, const MdOptions&,
-                                           Observer*,
-                                         const MdStart*);
+                                           Observer*, const MdStart*);
 template MdResult run_md<HertzBond>(const Chain&, const HertzBond&, const MdOptions&, Observer*,
-                                         const MdStart*);
+                                    const MdStart*);
 
 }  // namespace engine
 
@@ -149,8 +145,10 @@ NonlinearBonds nonlinear_bonds(const Chain& chain, const MdOptions& o) {
   require_only(o, b, o.toda_b, "toda_b", BondKind::toda);
   require_only(o, b, o.epsilon, "epsilon", BondKind::lennard_jones);
   require_only(o, b, o.hertz_k, "hertz_k", BondKind::hertz);
-  for (const auto& [value, field] : {std::pair{o.toda_a, "toda_a"}, {o.toda_b, "toda_b"},
-                                     {o.epsilon, "epsilon"}, {o.hertz_k, "hertz_k"}}) {
+  for (const auto& [value, field] : {std::pair{o.toda_a, "toda_a"},
+                                     {o.toda_b, "toda_b"},
+                                     {o.epsilon, "epsilon"},
+                                     {o.hertz_k, "hertz_k"}}) {
     if (value < 0.0) throw InputError(field, "must be positive");
   }
   NonlinearBonds out{chain, {}, {}};
@@ -288,8 +286,8 @@ MdResult md(const Chain& chain, const MdOptions& options, Observer* observer) {
         return from_first_contact(
             engine::run_md(c, engine::FpuBetaBond{k, options.beta}, opt, observer, s));
       case BondKind::toda:
-        return from_first_contact(engine::run_md(
-            c, engine::TodaBond{bonds.p.data(), bonds.q.data()}, opt, observer, s));
+        return from_first_contact(
+            engine::run_md(c, engine::TodaBond{bonds.p.data(), bonds.q.data()}, opt, observer, s));
       case BondKind::lennard_jones:
         return from_first_contact(engine::run_md(
             c, engine::LennardJonesBond{bonds.p.data(), chain.spacing}, opt, observer, s));

@@ -92,8 +92,7 @@ constexpr Field<D> md_fields[] = {
     {"stop_reason", "",
      "receded (proved over), duration (well), quiet (bonds that can break: no contact for the "
      "stated time) or horizon, unstable (not final)",
-     true,
-     &D::stop_reason},
+     true, &D::stop_reason},
     {"impact_times", "t0", "hard wall: t_p; soft walls: contact starts", false, &D::impact_times},
     {"impact_speeds", "a/t0", "hard wall: v_p; soft walls: entry speeds", false, &D::impact_speeds},
 };
@@ -123,8 +122,7 @@ constexpr Field<C> collide_fields[] = {
     {"impact_times", "t0", "t_p", false, &C::impact_times},
     {"impact_speeds", "a/t0", "w_p, closing speed of the two contact masses", false,
      &C::impact_speeds},
-    {"impact_impulses", "m a/t0", "J_p, the impulse on B (-J_p on A)", false,
-     &C::impact_impulses},
+    {"impact_impulses", "m a/t0", "J_p, the impulse on B (-J_p on A)", false, &C::impact_impulses},
 };
 
 using P = PerturbativeResult;
@@ -244,7 +242,8 @@ constexpr OptionDoc collide_docs[] = {
     {"other-chain", "", "chain B from a chain file (JSON), its particle 1 the contact one"},
     {"velocity", "a/t0", "v_A: chain A moves right"},
     {"other-velocity", "a/t0", "v_B: chain B moves left"},
-    {"max-impacts", "", "stop after this many contacts (default 100 (n_A + n_B + M_A/m_a + M_B/m_b) + 1000)"},
+    {"max-impacts", "",
+     "stop after this many contacts (default 100 (n_A + n_B + M_A/m_a + M_B/m_b) + 1000)"},
     {"record", "",
      "records to write into --out: impacts (impacts.csv: t_p, dt_p, w_p, J_p), modes "
      "(final_modes_a.csv, final_modes_b.csv: omega_j, E_j at the end)"},

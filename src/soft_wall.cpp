@@ -256,8 +256,8 @@ SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
       options.max_impacts ? options.max_impacts : default_max_impacts(chain);
   const std::size_t max_passes = options.max_passes ? options.max_passes : 1000000;
   const bool thermal = start != nullptr;
-  PiecewiseState state = thermal ? *start : PiecewiseState(chain, free, options.zeta,
-                                                           options.velocity);
+  PiecewiseState state =
+      thermal ? *start : PiecewiseState(chain, free, options.zeta, options.velocity);
   SoftWallResult r;
   r.n = chain.size();
   long double time = 0;
@@ -411,8 +411,8 @@ SoftWallResult soft_wall_thermal(const Chain& chain, const Spectrum& free, doubl
   const std::size_t n = chain.size();
   const ThermalDraw d = draw_thermal(n - 1, temperature, seed);
   const double period = 2.0 * std::numbers::pi / free.omega[1];
-  const double y = excursion_bound(free.g, free.omega, d, chain.masses[0]) +
-                   velocity * period * d.phase;
+  const double y =
+      excursion_bound(free.g, free.omega, d, chain.masses[0]) + velocity * period * d.phase;
   std::vector<double> a(n), b(n);
   const double root_m = std::sqrt(chain.total_mass());
   a[0] = root_m * y;

@@ -55,7 +55,7 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
   const std::size_t cap = default_max_impacts(chain);
   long double time = 0;
   const WallView view(c, time);
-  const auto jet = [&](long double t, long double (&j)[4]) { c.add_jet(t, 1.0, j); };
+  const auto jet = [&](long double t, long double(&j)[4]) { c.add_jet(t, 1.0, j); };
   const auto flight = [&](double tau_end) {
     double bound[4] = {0, 0, 0, 0};
     c.add_bounds(bound);

@@ -149,7 +149,8 @@ TEST(Collide, AgreesWithMolecularDynamics) {
   const CollideResult coarse = two_chain_md(a, b, 1.0, 2e-3);
   const CollideResult md = two_chain_md(a, b, 1.0, 5e-4);
   EXPECT_EQ(md.collisions, exact.collisions);
-  const double err_coarse = std::abs(coarse.restitution_coefficient - exact.restitution_coefficient);
+  const double err_coarse =
+      std::abs(coarse.restitution_coefficient - exact.restitution_coefficient);
   const double err = std::abs(md.restitution_coefficient - exact.restitution_coefficient);
   EXPECT_LT(err, 2e-3);
   EXPECT_LT(err, err_coarse);  // and converging to it

@@ -214,8 +214,8 @@ MdOptions bond_options(BondKind bond, double velocity) {
 TEST(Md, NonlinearBondsApproachTheHarmonicLimit) {
   const Chain c = homogeneous(20, 1.0);
   const double harmonic = exact_eta(c, WallKind::hard, 0.0, 1.0).eta;
-  for (BondKind bond : {BondKind::fpu_alpha, BondKind::fpu_beta, BondKind::toda,
-                        BondKind::lennard_jones}) {
+  for (BondKind bond :
+       {BondKind::fpu_alpha, BondKind::fpu_beta, BondKind::toda, BondKind::lennard_jones}) {
     std::vector<double> speeds, gaps;
     for (double v = 1e-3; v <= 1.01e-2; v *= std::sqrt(10.0)) {
       const MdResult r = md(c, bond_options(bond, v));

@@ -14,11 +14,10 @@ using namespace restitution;
 namespace {
 // (s: seconds of the wall clock, for options about the run itself.)
 // (The MD bonds' parameters have units of their own: alpha m/(t0^2 a), toda b 1/a, ...)
-const std::set<std::string> units = {"",           "t0",           "a",
-                                     "m",          "a/t0",         "1/t0",
-                                     "m/t0^2",     "m a/t0",       "m a^2/t0^2",
-                                     "s",          "m/(t0^2 a)",   "m/(t0^2 a^2)",
-                                     "m a/t0^2",   "1/a",          "m/(t0^2 a^(1/2))"};
+const std::set<std::string> units = {
+    "",           "t0",           "a",        "m",          "a/t0",
+    "1/t0",       "m/t0^2",       "m a/t0",   "m a^2/t0^2", "s",
+    "m/(t0^2 a)", "m/(t0^2 a^2)", "m a/t0^2", "1/a",        "m/(t0^2 a^(1/2))"};
 
 template <class R>
 void well_formed() {

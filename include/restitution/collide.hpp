@@ -38,17 +38,17 @@ struct CollideOptions {
 };
 
 struct CollideResult {
-  std::size_t n = 0, other_n = 0;       // particles of A and of B
-  double restitution_coefficient = 0;   // e = (V_B' - V_A') / (V_A - V_B)
-  double eta = 0;                       // e^2: relative c.m. kinetic energy after / before
-  std::size_t collisions = 0;           // contacts, the one at t = 0 included
-  double contact_time = 0;              // last contact - first (t0)
-  double energy_error = 0;              // |E_end - E_0| / E_0, E the total energy
-  double momentum_error = 0;            // |P_end - P_0| / (M_A v_A + M_B v_B)
+  std::size_t n = 0, other_n = 0;         // particles of A and of B
+  double restitution_coefficient = 0;     // e = (V_B' - V_A') / (V_A - V_B)
+  double eta = 0;                         // e^2: relative c.m. kinetic energy after / before
+  std::size_t collisions = 0;             // contacts, the one at t = 0 included
+  double contact_time = 0;                // last contact - first (t0)
+  double energy_error = 0;                // |E_end - E_0| / E_0, E the total energy
+  double momentum_error = 0;              // |P_end - P_0| / (M_A v_A + M_B v_B)
   double velocity_a = 0, velocity_b = 0;  // V_A', V_B' after the last contact (a/t0)
   double internal_energy_a = 0, internal_energy_b = 0;  // at the end (m a^2/t0^2)
-  std::size_t grazes = 0;       // touches within rounding with no impulse
-  std::size_t evaluations = 0;  // passes over both chains' modes
+  std::size_t grazes = 0;                               // touches within rounding with no impulse
+  std::size_t evaluations = 0;                          // passes over both chains' modes
   StopReason stop_reason = StopReason::receded;
   std::vector<double> impact_times;     // t_p (t0), t_1 = 0
   std::vector<double> impact_speeds;    // w_p, closing speed of the two contact masses (a/t0)

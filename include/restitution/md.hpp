@@ -93,8 +93,8 @@ struct MdResult {
   ImpactRule impact_rule = ImpactRule::automatic;  // the rule used (none for the well)
   // receded (proved over), duration (well), horizon (time limit: not final) or unstable
   StopReason stop_reason = StopReason::horizon;
-  std::vector<double> impact_times;                // hard wall: t_p; soft: contact starts (t0)
-  std::vector<double> impact_speeds;               // hard wall: v_p; soft: entry speeds (a/t0)
+  std::vector<double> impact_times;   // hard wall: t_p; soft: contact starts (t0)
+  std::vector<double> impact_speeds;  // hard wall: v_p; soft: entry speeds (a/t0)
 };
 
 // C = sum_{j>=2} g_j^2 / omega_j^2 for the free chain, in O(n) (first_particle_response,

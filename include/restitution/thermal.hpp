@@ -30,11 +30,11 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
 // What N draws (seeds S .. S + N - 1) give.
 struct ThermalSummary {
   std::size_t samples = 0;
-  double eta_mean = 0, eta_std = 0;   // std: the sample standard deviation (N - 1)
+  double eta_mean = 0, eta_std = 0;       // std: the sample standard deviation (N - 1)
   std::array<double, 5> eta_quantiles{};  // 5, 25, 50, 75, 95 %
-  double velocity_ratio_mean = 0;     // <e>
-  double p_eta_above_1 = 0;           // fraction of draws with eta > 1
-  double tasaki_ratio = 0;            // max (e - 1) / sqrt(T / (M v_c^2)), M the (reduced) mass
+  double velocity_ratio_mean = 0;         // <e>
+  double p_eta_above_1 = 0;               // fraction of draws with eta > 1
+  double tasaki_ratio = 0;                // max (e - 1) / sqrt(T / (M v_c^2)), M the (reduced) mass
 };
 // eta and e of each draw; `mass` M (a chain on a wall: its mass; two chains: M_A M_B / (M_A +
 // M_B)), `velocity` v_c (two chains: v_A + v_B).

@@ -62,7 +62,7 @@ class BeyondCommand : public Command {
     ProgressLine line("beyond");
     std::string page = "# Beyond the paper\n\n" + provenance_comment() + "\n";
     page += "Made by `build/restitution beyond" + std::string(quick_ ? " --quick" : "") +
-          " --out " + out_ + "`; definitions in conventions.md (\"Beyond the paper\").\n\n";
+            " --out " + out_ + "`; definitions in conventions.md (\"Beyond the paper\").\n\n";
 
     // Two chains.
     line.update(0.0, "two chains");
@@ -70,7 +70,9 @@ class BeyondCommand : public Command {
         quick_ ? std::vector<std::size_t>{20, 40} : std::vector<std::size_t>{20, 40, 80, 160};
     nlohmann::json two = {{"by_n1", nlohmann::json::object()}};
     page += "## Two homogeneous chains (exact): e against n_A / n_B\n\n";
-    page += "| n_A | n_B | n_A / n_B | e | collisions | contact time (t0) |\n|---|---|---|---|---|---|\n";
+    page +=
+        "| n_A | n_B | n_A / n_B | e | collisions | contact time (t0) "
+        "|\n|---|---|---|---|---|---|\n";
     for (const std::size_t n1 : sizes) {
       nlohmann::json rows = nlohmann::json::array();
       for (const std::size_t ratio : {1, 2, 3, 4, 5}) {
@@ -83,7 +85,7 @@ class BeyondCommand : public Command {
                         {"collisions", r.collisions},
                         {"contact_time", r.contact_time}});
         page += fmt::format("| {} | {} | 1/{} | {:.6f} | {} | {:.3f} |\n", n1, ratio * n1, ratio,
-                          r.restitution_coefficient, r.collisions, r.contact_time);
+                            r.restitution_coefficient, r.collisions, r.contact_time);
       }
       two["by_n1"][std::to_string(n1)] = rows;
     }
@@ -94,8 +96,8 @@ class BeyondCommand : public Command {
     const Chain chain = homogeneous(20);
     const Spectrum s = spectrum(chain);
     const HardWallResult cold = hard_wall(chain, s);
-    nlohmann::json thermal = {{"chain", chain.name}, {"cold_eta", cold.eta},
-                              {"temperatures", nlohmann::json::array()}};
+    nlohmann::json thermal = {
+        {"chain", chain.name}, {"cold_eta", cold.eta}, {"temperatures", nlohmann::json::array()}};
     page += fmt::format(
         "\n## Thermal {} on a hard wall ({} draws each; cold eta = {:.9f})\n\n"
         "| T (m v_c^2) | eta mean | eta std | 5 % | 50 % | 95 % | P(eta > 1) | Tasaki ratio |\n"
@@ -118,9 +120,9 @@ class BeyondCommand : public Command {
                                          {"eta_std", sum.eta_std},
                                          {"p_eta_above_1", sum.p_eta_above_1},
                                          {"tasaki_ratio", sum.tasaki_ratio}});
-      page += fmt::format("| {} | {:.6f} | {:.6f} | {:.6f} | {:.6f} | {:.6f} | {:.4f} | {:.3f} |\n", t,
-                        sum.eta_mean, sum.eta_std, sum.eta_quantiles[0], sum.eta_quantiles[2],
-                        sum.eta_quantiles[4], sum.p_eta_above_1, sum.tasaki_ratio);
+      page += fmt::format("| {} | {:.6f} | {:.6f} | {:.6f} | {:.6f} | {:.6f} | {:.4f} | {:.3f} |\n",
+                          t, sum.eta_mean, sum.eta_std, sum.eta_quantiles[0], sum.eta_quantiles[2],
+                          sum.eta_quantiles[4], sum.p_eta_above_1, sum.tasaki_ratio);
     }
     write_json(dir / "data" / "thermal.json", thermal);
 
@@ -130,8 +132,8 @@ class BeyondCommand : public Command {
     for (int q = 0; q <= 8; q += quick_ ? 4 : 1) grid.push_back(0.01 * std::pow(10.0, q / 4.0));
     grid.push_back(std::sqrt(2.0));
     grid.push_back(2.0);
-    nlohmann::json bonds = {{"chain", chain.name}, {"harmonic_eta", cold.eta},
-                            {"bonds", nlohmann::json::array()}};
+    nlohmann::json bonds = {
+        {"chain", chain.name}, {"harmonic_eta", cold.eta}, {"bonds", nlohmann::json::array()}};
     page += fmt::format(
         "\n## eta(v) for each bond: {} (MD, yoshida4, default step), hard wall\n\n"
         "| bond | v = 0.01 | v = 0.1 | v = 1 | v = 2 | stop reasons |\n|---|---|---|---|---|---|\n",
@@ -176,7 +178,7 @@ class BeyondCommand : public Command {
       for (const std::string& r : stops)
         if (reasons.find(r) == std::string::npos) reasons += (reasons.empty() ? "" : ", ") + r;
       page += fmt::format("| {} | {} | {} | {} | {} | {} |\n", b.label, at(0.01), at(0.1), at(1.0),
-                        at(2.0), reasons);
+                          at(2.0), reasons);
       bonds["bonds"].push_back({{"bond", to_string(b.kind)},
                                 {"label", b.label},
                                 {"velocity", v},

@@ -9,13 +9,13 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "progress.hpp"
-#include "thermal_options.hpp"
 #include "provenance.hpp"
 #include "restitution/chain_file.hpp"
 #include "restitution/collide.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/io.hpp"
 #include "restitution/schema.hpp"
+#include "thermal_options.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -27,7 +27,8 @@ class CollideCommand : public Command {
         "collide",
         "Two chains colliding head-on, solved exactly (conventions.md, \"Beyond the paper\"):\n"
         "chain A (the chain options) moving right at --velocity, chain B (--other-*, default:\n"
-        "equal to A) moving left at --other-velocity, each evolving in its own normal modes; every\n"
+        "equal to A) moving left at --other-velocity, each evolving in its own normal modes; "
+        "every\n"
         "contact is an elastic collision of A's last and B's first mass. Reports the coefficient\n"
         "of restitution e of the c.m. velocities and eta = e^2.");
     app_->footer(
@@ -45,8 +46,8 @@ class CollideCommand : public Command {
                    ->check(unsigned_integer())
                    ->check(CLI::Range(std::size_t{2}, std::size_t{100'000'000}))
                    ->group(group);
-    other_k_ = app_->add_option("--other-k", k_, help("other-k"))->check(positive_finite())
-                   ->group(group);
+    other_k_ =
+        app_->add_option("--other-k", k_, help("other-k"))->check(positive_finite())->group(group);
     other_ratio_ = app_->add_option("--other-ratio", ratio_, help("other-ratio"))
                        ->check(number_in(0.0, 1.0, false, true))
                        ->group(group);
@@ -62,8 +63,7 @@ class CollideCommand : public Command {
         ->check(number_in(0.0, std::numeric_limits<double>::infinity(), true, false));
     app_->add_option("--other-velocity", other_velocity_, help("other-velocity") + " (default 0)")
         ->check(number_in(0.0, std::numeric_limits<double>::infinity(), true, false));
-    app_->add_option("--max-impacts", max_impacts_, help("max-impacts"))
-        ->check(unsigned_integer());
+    app_->add_option("--max-impacts", max_impacts_, help("max-impacts"))->check(unsigned_integer());
     app_->add_flag("--json", json_, "Print one JSON object on stdout instead of the summary");
     app_->add_flag("--jsonl", jsonl_, "Print the JSON object on one line (JSON Lines)");
     app_->add_option("--record", record_, help("record"))

@@ -14,8 +14,6 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "progress.hpp"
-#include "thermal_options.hpp"
-#include "restitution/thermal.hpp"
 #include "provenance.hpp"
 #include "restitution/checkpoint.hpp"
 #include "restitution/errors.hpp"
@@ -23,8 +21,10 @@
 #include "restitution/io.hpp"
 #include "restitution/recorders.hpp"
 #include "restitution/schema.hpp"
+#include "restitution/thermal.hpp"
 #include "restitution/threads.hpp"
 #include "restitution/version.hpp"
+#include "thermal_options.hpp"
 
 namespace restitution::cli {
 
@@ -126,9 +126,9 @@ class HardCommand : public Command {
     thermal_.check();
     if (thermal_.thermal()) {
       // The thermal runs are on the event-driven kernel (thermal.hpp): impacts only.
-      for (const char* name : {"--precision", "--reference", "--check-digits", "--engine",
-                               "--checkpoint", "--checkpoint-every", "--resume", "--modes",
-                               "--record-dt"}) {
+      for (const char* name :
+           {"--precision", "--reference", "--check-digits", "--engine", "--checkpoint",
+            "--checkpoint-every", "--resume", "--modes", "--record-dt"}) {
         if (app_->get_option(name)->count() > 0)
           throw InputError(name, "is not available with --initial thermal");
       }
@@ -370,8 +370,8 @@ class HardCommand : public Command {
       doc["timing"] = {{"spectrum_s", spectrum_s}, {"dynamics_s", clock.seconds() - spectrum_s}};
       print_json(doc, jsonl_);
     } else {
-      fmt::print("hard wall, thermal (T = {}, seed {}): {}\n", thermal_.temperature,
-                 thermal_.seed, chain.name);
+      fmt::print("hard wall, thermal (T = {}, seed {}): {}\n", thermal_.temperature, thermal_.seed,
+                 chain.name);
       print_summary(result);
       fmt::print("  time: {:.3f} s\n", clock.seconds());
     }

@@ -3,26 +3,26 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <tuple>
 
 #include "chain_options.hpp"
 #include "commands.hpp"
 #include "output.hpp"
-#include "progress.hpp"
 #include "plotting.hpp"
+#include "progress.hpp"
 #include "provenance.hpp"
-#include "scan.hpp"
-#include "thermal_options.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/exact.hpp"
 #include "restitution/io.hpp"
 #include "restitution/md.hpp"
 #include "restitution/recorders.hpp"
 #include "restitution/schema.hpp"
+#include "scan.hpp"
+#include "thermal_options.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -65,12 +65,14 @@ class MdCommand : public Command {
         ->default_str("harmonic");
     for (const auto& [flag, name, target] :
          {std::tuple{"--alpha", "alpha", &alpha_}, {"--beta", "beta", &beta_}}) {
-      app_->add_option(flag, *target, help(name))->check(number_in(-std::numeric_limits<double>::infinity(),
-                                                     std::numeric_limits<double>::infinity(), false, false));
+      app_->add_option(flag, *target, help(name))
+          ->check(number_in(-std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::infinity(), false, false));
     }
-    for (const auto& [flag, name, target] :
-         {std::tuple{"--toda-a", "toda-a", &toda_a_}, {"--toda-b", "toda-b", &toda_b_},
-          {"--epsilon", "epsilon", &epsilon_}, {"--hertz-k", "hertz-k", &hertz_k_}}) {
+    for (const auto& [flag, name, target] : {std::tuple{"--toda-a", "toda-a", &toda_a_},
+                                             {"--toda-b", "toda-b", &toda_b_},
+                                             {"--epsilon", "epsilon", &epsilon_},
+                                             {"--hertz-k", "hertz-k", &hertz_k_}}) {
       app_->add_option(flag, *target, help(name))->check(positive_finite());
     }
     scan_opt_ = app_->add_option("--velocity-scan", scan_, help("velocity-scan"));
@@ -110,8 +112,9 @@ class MdCommand : public Command {
     from_string<BondKind>(bond_, "--bond");
     thermal_.check();
     if (thermal_.sampling() && (scanning || !record_.empty() || compare_))
-      throw InputError("--samples", "runs draws of one setting (no --velocity-scan, --record or "
-                                    "--compare)");
+      throw InputError("--samples",
+                       "runs draws of one setting (no --velocity-scan, --record or "
+                       "--compare)");
     if (record_dt_opt_->count() > 0 && !wants("trajectory"))
       throw InputError("--record-dt", "needs --record trajectory");
     from_string<Integrator>(integrator_, "--integrator");
@@ -164,7 +167,8 @@ class MdCommand : public Command {
           out_opt_->count() ? out_ : std::string(), force_,
           {{"solver", "md"}, {"bond", bond_json(options)}});
     }
-    if (scan_opt_->count() > 0) return run_scan(chain, options, parse_scan(scan_, "--velocity-scan"));
+    if (scan_opt_->count() > 0)
+      return run_scan(chain, options, parse_scan(scan_, "--velocity-scan"));
 
     std::optional<TrajectoryRecorder> trajectory;
     if (want_traj) {
@@ -256,9 +260,12 @@ class MdCommand : public Command {
   // The bond and the parameters given (0: from the chain's k, md.hpp).
   static nlohmann::json bond_json(const MdOptions& o) {
     nlohmann::json b = {{"kind", to_string(o.bond)}};
-    for (const auto& [key, value] : {std::pair{"alpha", o.alpha}, {"beta", o.beta},
-                                     {"toda_a", o.toda_a}, {"toda_b", o.toda_b},
-                                     {"epsilon", o.epsilon}, {"hertz_k", o.hertz_k}}) {
+    for (const auto& [key, value] : {std::pair{"alpha", o.alpha},
+                                     {"beta", o.beta},
+                                     {"toda_a", o.toda_a},
+                                     {"toda_b", o.toda_b},
+                                     {"epsilon", o.epsilon},
+                                     {"hertz_k", o.hertz_k}}) {
       if (value != 0.0) b[key] = value;
     }
     return b;
@@ -281,7 +288,8 @@ class MdCommand : public Command {
       }
     }
     out << provenance_comment();
-    out << "velocity[a/t0],eta,velocity_ratio,collisions,contact_time[t0],energy_drift,steps,dt[t0],"
+    out << "velocity[a/"
+           "t0],eta,velocity_ratio,collisions,contact_time[t0],energy_drift,steps,dt[t0],"
            "stop_reason\n";
     out.precision(17);
     nlohmann::json rows = nlohmann::json::array();
@@ -308,10 +316,9 @@ class MdCommand : public Command {
                   "v " + std::to_string(i + 1) + " of " + std::to_string(scan.count));
     }
     out.close();
-    const bool drawn = run_script("plot_beyond.py", {"velocity-scan", path.string(),
-                                                     (dir / "velocity_scan").string(), chain.name,
-                                                     to_string(options.bond),
-                                                     to_string(options.integrator)});
+    const bool drawn = run_script(
+        "plot_beyond.py", {"velocity-scan", path.string(), (dir / "velocity_scan").string(),
+                           chain.name, to_string(options.bond), to_string(options.integrator)});
     if (json_ || jsonl_) {
       nlohmann::json doc = metadata(chain, scan.from, *app_);
       doc["bond"] = bond_json(options);

@@ -30,9 +30,10 @@ std::string script_path(const std::string& name) {
 
 bool run_script(const std::string& name, const std::vector<std::string>& args) {
   const char* env = std::getenv("RESTITUTION_PYTHON");
-  std::string command = shell_quote(env ? env : python_executable) + " " +
-                        shell_quote(script_path(name));
-  for (const std::string& a : args) command += " " + shell_quote(a);
+  std::string command = shell_quote(env ? env : python_executable);
+  // (append, not operator+: GCC 12 warns falsely, -Wrestrict, on " " + std::string)
+  command.append(1, ' ').append(shell_quote(script_path(name)));
+  for (const std::string& a : args) command.append(1, ' ').append(shell_quote(a));
   const int status = std::system(command.c_str());
   if (status == 0) return true;
   std::fprintf(stderr, "error: figures: `%s` failed (exit %d)\n", command.c_str(),

@@ -64,9 +64,9 @@ const std::vector<std::string>& sweep_solvers() {
 
 bool is_run_option(const std::string& key) {
   static const std::vector<std::string> run{
-      "json",  "jsonl",     "help",       "threads",          "record", "out",      "force",
-      "modes", "record-dt", "checkpoint", "checkpoint-every", "resume", "zeta-scan",
-      "velocity-scan"};
+      "json",      "jsonl",        "help",      "threads",    "record",           "out",
+      "force",     "modes",        "record-dt", "checkpoint", "checkpoint-every", "resume",
+      "zeta-scan", "velocity-scan"};
   return std::find(run.begin(), run.end(), key) != run.end();
 }
 

@@ -11,8 +11,6 @@
 #include "chain_options.hpp"
 #include "commands.hpp"
 #include "output.hpp"
-#include "scan.hpp"
-#include "thermal_options.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "restitution/checkpoint.hpp"
@@ -21,6 +19,8 @@
 #include "restitution/perturbation.hpp"
 #include "restitution/schema.hpp"
 #include "restitution/soft_wall.hpp"
+#include "scan.hpp"
+#include "thermal_options.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -134,7 +134,8 @@ class SoftCommand : public Command {
       return spectrum(chain, chain_.spectrum_solver(), line.callback());
     }();
     if (thermal_.thermal()) return run_thermal(chain, free);
-    return scanning ? run_scan(chain, free, parse_scan(scan_, "--zeta-scan")) : run_one(chain, free);
+    return scanning ? run_scan(chain, free, parse_scan(scan_, "--zeta-scan"))
+                    : run_one(chain, free);
   }
 
  private:

@@ -59,8 +59,8 @@ nlohmann::json ThermalCli::json() const {
 }
 
 int ThermalCli::run_samples(const std::function<ThermalSample(std::uint64_t)>& one,
-                            const Chain& chain, double mass, double velocity, bool json,
-                            bool jsonl, const CLI::App& app, const std::string& out, bool force,
+                            const Chain& chain, double mass, double velocity, bool json, bool jsonl,
+                            const CLI::App& app, const std::string& out, bool force,
                             const nlohmann::json& extra) const {
   std::ofstream csv;
   std::filesystem::path dir;
@@ -96,10 +96,9 @@ int ThermalCli::run_samples(const std::function<ThermalSample(std::uint64_t)>& o
   bool drawn = true;
   if (csv.is_open()) {
     csv.close();
-    drawn = run_script("plot_beyond.py",
-                       {"histogram", (dir / "thermal_samples.csv").string(),
-                        (dir / "thermal_histogram").string(), chain.name,
-                        format_number(temperature)});
+    drawn = run_script("plot_beyond.py", {"histogram", (dir / "thermal_samples.csv").string(),
+                                          (dir / "thermal_histogram").string(), chain.name,
+                                          format_number(temperature)});
   }
   if (json || jsonl) {
     nlohmann::json doc = metadata(chain, velocity, app);
@@ -108,8 +107,10 @@ int ThermalCli::run_samples(const std::function<ThermalSample(std::uint64_t)>& o
     doc["samples"] = sum.samples;
     doc["eta_mean"] = sum.eta_mean;
     doc["eta_std"] = sum.eta_std;
-    doc["eta_quantiles"] = {{"q05", sum.eta_quantiles[0]}, {"q25", sum.eta_quantiles[1]},
-                            {"q50", sum.eta_quantiles[2]}, {"q75", sum.eta_quantiles[3]},
+    doc["eta_quantiles"] = {{"q05", sum.eta_quantiles[0]},
+                            {"q25", sum.eta_quantiles[1]},
+                            {"q50", sum.eta_quantiles[2]},
+                            {"q75", sum.eta_quantiles[3]},
                             {"q95", sum.eta_quantiles[4]}};
     doc["velocity_ratio_mean"] = sum.velocity_ratio_mean;
     doc["p_eta_above_1"] = sum.p_eta_above_1;

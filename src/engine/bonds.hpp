@@ -51,9 +51,7 @@ struct FpuAlphaBond {
   const double* k;
   double alpha;
   double tension(std::size_t i, double r) const { return k[i] * r + alpha * r * r; }
-  double energy(std::size_t i, double r) const {
-    return r * r * (0.5 * k[i] + alpha * r / 3.0);
-  }
+  double energy(std::size_t i, double r) const { return r * r * (0.5 * k[i] + alpha * r / 3.0); }
   double stiffness_floor(std::size_t i, double e) const {
     return stiffness_floor_of(*this, i, e, k[i]);
   }
@@ -80,8 +78,8 @@ struct TodaBond {  // V = (a/b) (e^{-b r} - 1 + b r), k = a b
   double energy(std::size_t i, double r) const {
     const double x = b[i] * r;
     // e^-x - 1 + x loses its digits to cancellation for small x: its series there.
-    const double f = std::abs(x) < 1e-3 ? x * x * (0.5 - x / 6.0 + x * x / 24.0)
-                                        : std::expm1(-x) + x;
+    const double f =
+        std::abs(x) < 1e-3 ? x * x * (0.5 - x / 6.0 + x * x / 24.0) : std::expm1(-x) + x;
     return a[i] / b[i] * f;
   }
   double stiffness_floor(std::size_t i, double e) const {

@@ -467,7 +467,8 @@ class Integration {
   bool quiet() const {
     if (result_.impact_times.empty() || u_[0] <= 0.0 || in_contact_) return false;
     const double first = result_.impact_times.front();
-    const double last = opt_.wall == WallKind::hard ? result_.impact_times.back() : last_contact_end_;
+    const double last =
+        opt_.wall == WallKind::hard ? result_.impact_times.back() : last_contact_end_;
     return cm_velocity() > 0.0 && time_ - last >= std::max(quiet_span_, last - first);
   }
 
@@ -524,22 +525,16 @@ MdResult run_md(const Chain& chain, const Bond& bond, const MdOptions& resolved_
 }
 
 extern template MdResult run_md<HarmonicBond>(const Chain&, const HarmonicBond&, const MdOptions&,
-                                              Observer*,
-                                                const MdStart*);
+                                              Observer*, const MdStart*);
 extern template MdResult run_md<FpuAlphaBond>(const Chain&, const FpuAlphaBond&, const MdOptions&,
-                                              Observer*,
-                                                const MdStart*);
+                                              Observer*, const MdStart*);
 extern template MdResult run_md<FpuBetaBond>(const Chain&, const FpuBetaBond&, const MdOptions&,
-                                             Observer*,
-                                                const MdStart*);
+                                             Observer*, const MdStart*);
 extern template MdResult run_md<TodaBond>(const Chain&, const TodaBond&, const MdOptions&,
-                                          Observer*,
-                                                const MdStart*);
+                                          Observer*, const MdStart*);
 extern template MdResult run_md<LennardJonesBond>(const Chain&, const LennardJonesBond&,
-                                                  const MdOptions&, Observer*,
-                                                const MdStart*);
+                                                  const MdOptions&, Observer*, const MdStart*);
 extern template MdResult run_md<HertzBond>(const Chain&, const HertzBond&, const MdOptions&,
-                                           Observer*,
-                                                const MdStart*);
+                                           Observer*, const MdStart*);
 
 }  // namespace restitution::engine

@@ -1,8 +1,8 @@
 #include "engine/two_chains.hpp"
 
-#include "engine/thermal_draw.hpp"
-
 #include <algorithm>
+
+#include "engine/thermal_draw.hpp"
 
 namespace restitution::engine {
 
@@ -126,7 +126,6 @@ double safe_step(double g0, double g1, double g2, double b3) {
   }
   return lo;
 }
-
 
 void ContactModes::thermalize(double temperature, std::uint64_t seed) {
   const ThermalDraw d = draw_thermal(omega_.size(), temperature, seed);

@@ -287,7 +287,7 @@ def test_readme_command_runs(command, tmp_path, readme_stores):
     assert r.returncode == 0, (command, r.stderr)
 
 
-@pytest.mark.parametrize("result", ["hard", "soft", "well", "md", "perturbative"])
+@pytest.mark.parametrize("result", ["hard", "soft", "well", "md", "perturbative", "collide"])
 def test_readme_key_tables_are_the_schema(result):
     # README.md's key tables are `restitution schema <result>` verbatim (one list feeds both).
     text = (ROOT / "README.md").read_text()

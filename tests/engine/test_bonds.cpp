@@ -16,7 +16,7 @@ namespace {
 
 const double k[] = {1.3};
 const double toda_a[] = {0.65}, toda_b[] = {2.0};  // a b = k
-const double eps[] = {1.3 / 72.0};                  // 72 eps / l^2 = k at l = 1
+const double eps[] = {1.3 / 72.0};                 // 72 eps / l^2 = k at l = 1
 
 struct Named {
   std::string name;
