@@ -103,3 +103,19 @@ def test_beyond_page(tmp_path):
     two = json.loads((out / "data" / "two_chains.json").read_text())
     e_half = [r["restitution_coefficient"] for r in two["by_n1"]["40"] if r["n2"] == 80][0]
     assert abs(e_half - 0.5) < 0.01
+
+
+def test_collide_in_a_sweep(tmp_path):
+    spec = tmp_path / "two.toml"
+    spec.write_text('solver = "collide"\n[options]\nn = 10\nother-n = [10, 20, 30]\n')
+    store = tmp_path / "two.sqlite"
+    r = run("sweep", str(spec), "--store", str(store), "--workers", "1")
+    assert r.returncode == 0, r.stderr
+    r = run("sweep", "export", str(store))
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.strip().splitlines()
+    assert len(lines) == 4 and all(",done," in line for line in lines[1:]), r.stdout
+    # Two equal chains: the hard wall's eta.
+    equal = [line for line in lines[1:] if ",done,10," in line][0]
+    wall = json_of("hard", "--n", "10")
+    assert abs(float(equal.split(",")[3]) - wall["eta"]) < 1e-12
