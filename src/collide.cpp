@@ -155,21 +155,12 @@ CollideResult collide(const Chain& a, const Chain& b, const CollideOptions& opti
     const double margin = reach * (1.0 + 1e-12) + 1e-15 * std::abs(dy);
     const double tau_end = dv > 0.0 ? (margin - dy) / dv : std::numeric_limits<double>::infinity();
     const engine::Contact next = flight(tau_end);
-    if (next.outcome != engine::ContactOutcome::contact) {
-      r.stop_reason = next.outcome == engine::ContactOutcome::receded ? StopReason::receded
-                                                                      : StopReason::horizon;
+    if (const auto stop = engine::stop_after(next, observer, view, r.impact_times.size(), cap)) {
+      r.stop_reason = *stop;
       break;
     }
     tau = next.tau;
     speed = next.speed;
-    if (observer && !observer->keep_going(view)) {
-      r.stop_reason = StopReason::interrupted;
-      break;
-    }
-    if (r.impact_times.size() >= cap) {
-      r.stop_reason = StopReason::max_impacts;
-      break;
-    }
   }
   r.collisions = r.impact_times.size();
   r.contact_time = r.impact_times.back() - r.impact_times.front();

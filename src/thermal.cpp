@@ -87,17 +87,8 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
     const double y = static_cast<double>(c.cm_position()), v = static_cast<double>(c.cm_velocity());
     const double reach = c.reach() * (1.0 + 1e-12) + 1e-15 * std::abs(y);
     next = flight(v > 0.0 ? (reach - y) / v : std::numeric_limits<double>::infinity());
-    if (next.outcome != engine::ContactOutcome::contact) {
-      r.stop_reason = next.outcome == engine::ContactOutcome::receded ? StopReason::receded
-                                                                      : StopReason::horizon;
-      break;
-    }
-    if (observer && !observer->keep_going(view)) {
-      r.stop_reason = StopReason::interrupted;
-      break;
-    }
-    if (r.impact_times.size() >= cap) {
-      r.stop_reason = StopReason::max_impacts;
+    if (const auto stop = engine::stop_after(next, observer, view, r.impact_times.size(), cap)) {
+      r.stop_reason = *stop;
       break;
     }
   }
