@@ -20,6 +20,7 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke lapack)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
@@ -78,6 +79,12 @@ add_library(restitution_core
   src/engine/scaling.cpp
   src/engine/checkpoint_io.cpp
   src/engine/two_chains.cpp
+  src/engine/fft.cpp
+  src/engine/nufft.cpp
+  src/engine/sinc_kernel.cpp
+  src/engine/response_samples.cpp
+  src/engine/relaxed_convolution.cpp
+  src/engine/convolution_engine.cpp
 )
 add_library(restitution::core ALIAS restitution_core)
 set_target_properties(restitution_core PROPERTIES EXPORT_NAME core OUTPUT_NAME restitution
@@ -91,7 +98,7 @@ target_compile_options(restitution_core PRIVATE ${RESTITUTION_WARNINGS})
 # The mode loops carry `omp simd` reductions and run their blocks on OpenMP threads for large n.
 target_link_libraries(restitution_core PUBLIC OpenMP::OpenMP_CXX)
 # nlohmann_json is PUBLIC: io.hpp, an installed header, returns its type.
-target_link_libraries(restitution_core PRIVATE PkgConfig::LAPACKE
+target_link_libraries(restitution_core PRIVATE PkgConfig::LAPACKE PkgConfig::FFTW3
                       PUBLIC nlohmann_json::nlohmann_json m mvec)
 
 # The fast sums over modes are vectorised with glibc's libmvec sin/cos (declared `omp declare

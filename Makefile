@@ -20,7 +20,7 @@ DEPS := cmake ninja-build g++ liblapack-dev liblapacke-dev libcli11-dev libfmt-d
         nlohmann-json3-dev libgtest-dev libgmock-dev python3 python3-pytest \
         python3-dev pybind11-dev python3-numpy python3-matplotlib clang-format \
         python3-pip python3-setuptools python3-wheel mypy python3-nbconvert python3-ipykernel \
-        pkg-config libtomlplusplus-dev libsqlite3-dev libssl-dev libopenmpi-dev openmpi-bin \
+        pkg-config libfftw3-dev libtomlplusplus-dev libsqlite3-dev libssl-dev libopenmpi-dev openmpi-bin \
         slurmctld slurmd slurm-client munge
 # The fuzzers: clang with libFuzzer and its sanitizer runtimes, and clang's OpenMP.
 FUZZ_DEPS := clang-14 libclang-rt-14-dev libomp-14-dev

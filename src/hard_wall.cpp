@@ -16,7 +16,12 @@ HardWallOptions resolved(const HardWallOptions& options, const Chain& chain) {
   HardWallOptions out = options;
   if (out.max_impacts == 0) out.max_impacts = default_max_impacts(chain);
   if (out.max_passes == 0) out.max_passes = 1000000;
-  if (out.engine == HardWallEngine::automatic) out.engine = HardWallEngine::modes;
+  if (out.engine == HardWallEngine::automatic) {
+    out.engine = chain.size() >= convolution_crossover && out.precision == Precision::standard &&
+                         !out.reference
+                     ? HardWallEngine::convolution
+                     : HardWallEngine::modes;
+  }
   return out;
 }
 
@@ -60,6 +65,8 @@ HardWallResult run(const engine::CheckpointHeader& h, Observer* observer,
   const HardWallOptions& opt = h.hard;
   const auto dispatch = [&](const Chain& c, const Spectrum& s, const HardWallOptions& o,
                             Observer* obs) {
+    if (o.engine == HardWallEngine::convolution)
+      return engine::convolution_engine(c, s, o, obs, h, resume);
     return o.precision == Precision::extended
                ? engine::modes_engine<long double>(c, s, o, obs, h, resume)
                : engine::modes_engine<double>(c, s, o, obs, h, resume);

@@ -26,6 +26,10 @@ namespace restitution {
 
 inline constexpr std::size_t automatic_extended_modes = static_cast<std::size_t>(-1);
 
+// HardWallEngine::automatic picks the convolution engine from this n on (standard precision,
+// fast search): the measured crossover of the two engines' times (docs/performance.md).
+inline constexpr std::size_t convolution_crossover = 3000;
+
 struct HardWallOptions {
   double velocity = 1.0;        // v_c > 0: initial speed of every particle towards the wall (a/t0)
   std::size_t max_impacts = 0;  // stop after this many impacts; 0: default_max_impacts(chain)

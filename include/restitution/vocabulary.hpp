@@ -74,8 +74,9 @@ enum class Precision {
   extended,  // the whole mapping in long double: a check of the double result's digits
 };
 enum class HardWallEngine {
-  automatic,  // the best engine for the chain (today: modes)
-  modes,      // event-driven normal modes, O(n) per impact (paper Eqs. 8-13)
+  automatic,    // the faster engine for the chain (hard_wall.hpp: convolution from the crossover)
+  modes,        // event-driven normal modes, O(n) per impact (paper Eqs. 8-13)
+  convolution,  // particle 1's causal convolution on FFTs, O(n log^2 n) per run
 };
 enum class SoftModel {
   one_sided,  // the physical wall: force -zeta x_1 while x_1 < 0
@@ -141,8 +142,10 @@ struct EnumNames<Precision> {
 };
 template <>
 struct EnumNames<HardWallEngine> {
-  static constexpr std::array<std::pair<HardWallEngine, const char*>, 2> table{
-      {{HardWallEngine::automatic, "auto"}, {HardWallEngine::modes, "modes"}}};
+  static constexpr std::array<std::pair<HardWallEngine, const char*>, 3> table{
+      {{HardWallEngine::automatic, "auto"},
+       {HardWallEngine::modes, "modes"},
+       {HardWallEngine::convolution, "convolution"}}};
 };
 template <>
 struct EnumNames<SoftModel> {

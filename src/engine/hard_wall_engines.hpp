@@ -30,4 +30,9 @@ extern template HardWallResult modes_engine<long double>(const Chain&, const Spe
                                                          const CheckpointHeader&,
                                                          CheckpointReader*);
 
+// Particle 1's causal convolution (convolution_engine.cpp): O(n log^2 n) per run, O(n) memory.
+HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
+                                  const HardWallOptions& options, Observer* observer,
+                                  const CheckpointHeader& header, CheckpointReader* resume);
+
 }  // namespace restitution::engine

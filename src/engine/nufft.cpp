@@ -1,0 +1,133 @@
+#include "engine/nufft.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/fft.hpp"
+
+namespace restitution::engine {
+namespace {
+
+constexpr int half_width = 8;
+
+// The kernel on |x| <= w: I0 by its power series in z = 1 - (x/w)^2 (all terms positive).
+class Kernel {
+ public:
+  Kernel() {
+    const double w = half_width;
+    beta_ = std::numbers::pi * w * std::sqrt(2.25 - 0.8 / (w * w));
+    const double q = beta_ * beta_ / 4;
+    double term = 1, sum = 0;
+    for (int k = 0; k < 400; ++k) {
+      if (k > 0) term *= q / (static_cast<double>(k) * static_cast<double>(k));
+      series_.push_back(term);
+      sum += term;
+      if (k * k > q && term < 1e-19 * sum) break;
+    }
+  }
+  double operator()(double x) const noexcept {
+    const double u = x / half_width, z = 1 - u * u;
+    if (z <= 0) return z == 0 ? 1.0 : 0.0;
+    double s = 0;
+    for (std::size_t k = series_.size(); k-- > 0;) s = s * z + series_[k];
+    return s;
+  }
+  // phi^(nu) = integral phi(x) e^{-2 pi i x nu} dx.
+  double transform(double nu) const noexcept {
+    const double w = half_width, k = 2 * std::numbers::pi * w * nu;
+    const double d = beta_ * beta_ - k * k;
+    if (d > 0) {
+      const double r = std::sqrt(d);
+      return 2 * w * std::sinh(r) / r;
+    }
+    if (d == 0) return 2 * w;
+    const double r = std::sqrt(-d);
+    return 2 * w * std::sin(r) / r;
+  }
+
+ private:
+  double beta_ = 0;
+  std::vector<double> series_;
+};
+
+const Kernel& kernel() {
+  static const Kernel k;
+  return k;
+}
+
+std::size_t wrap(long long l, std::size_t size) {
+  const long long m = static_cast<long long>(size);
+  long long r = l % m;
+  return static_cast<std::size_t>(r < 0 ? r + m : r);
+}
+
+}  // namespace
+
+std::complex<double> unit_phase(double xi, long long k) {
+  // xi k = p + e exactly (fma), and only the fraction of a turn matters: the angle keeps the
+  // precision of xi however large k is.
+  const double kd = static_cast<double>(k);
+  const double p = xi * kd, e = std::fma(xi, kd, -p);
+  const double turns = (p - std::floor(p)) + e;
+  return std::polar(1.0, 2 * std::numbers::pi * turns);
+}
+
+void nufft_type1(std::span<const double> xi, std::span<const std::complex<double>> c,
+                 std::span<std::complex<double>> out) {
+  if (xi.size() != c.size()) throw std::invalid_argument("nufft_type1: sizes");
+  const std::size_t D = out.size();
+  if (D == 0) return;
+  if (D % 2 != 0) throw std::invalid_argument("nufft_type1: odd output size");
+  const std::size_t L = fast_fft_size(std::max<std::size_t>(2 * D, 4 * half_width));
+  const Kernel& phi = kernel();
+  FftwBuffer<std::complex<double>> grid = fftw_complexes(L);
+  const double Ld = static_cast<double>(L);
+  for (std::size_t j = 0; j < xi.size(); ++j) {
+    const double x = xi[j] * Ld;
+    const long long first = static_cast<long long>(std::ceil(x - half_width));
+    for (long long l = first; l <= first + 2 * half_width; ++l) {
+      const double weight = phi(x - static_cast<double>(l));
+      if (weight != 0) grid[wrap(l, L)] += weight * c[j];
+    }
+  }
+  Fft(Fft::Kind::complex_backward, L).backward(grid.get());
+  const long long half = static_cast<long long>(D / 2);
+  for (std::size_t d = 0; d < D; ++d) {
+    const long long dp = static_cast<long long>(d) - half;
+    out[d] = grid[wrap(dp, L)] / phi.transform(static_cast<double>(dp) / Ld);
+  }
+}
+
+void nufft_type2(std::span<const double> a, std::span<const double> xi,
+                 std::span<std::complex<double>> out) {
+  if (xi.size() != out.size()) throw std::invalid_argument("nufft_type2: sizes");
+  const std::size_t K = a.size();
+  if (K == 0) {
+    for (auto& o : out) o = 0;
+    return;
+  }
+  const std::size_t L = fast_fft_size(std::max<std::size_t>(2 * K + 2, 4 * half_width));
+  const Kernel& phi = kernel();
+  const double Ld = static_cast<double>(L);
+  // k = k' + K/2 with k' in [-K/2, K/2): the factor exp(2 pi i xi K/2) comes out of the sum.
+  const long long shift = static_cast<long long>(K / 2);
+  FftwBuffer<std::complex<double>> grid = fftw_complexes(L);
+  for (std::size_t k = 0; k < K; ++k) {
+    const long long kp = static_cast<long long>(k) - shift;
+    grid[wrap(kp, L)] = a[k] / phi.transform(static_cast<double>(kp) / Ld);
+  }
+  Fft(Fft::Kind::complex_backward, L).backward(grid.get());
+  for (std::size_t j = 0; j < xi.size(); ++j) {
+    const double x = xi[j] * Ld;
+    const long long first = static_cast<long long>(std::ceil(x - half_width));
+    std::complex<double> sum = 0;
+    for (long long l = first; l <= first + 2 * half_width; ++l) {
+      sum += phi(x - static_cast<double>(l)) * grid[wrap(l, L)];
+    }
+    out[j] = sum * unit_phase(xi[j], shift);
+  }
+}
+
+}  // namespace restitution::engine
