@@ -18,6 +18,7 @@ CheckpointInfo read_checkpoint(const std::filesystem::path& file) {
   info.spectrum_solver = loaded.spectrum.solver;
   info.precision = loaded.header.hard.precision;
   info.reference = loaded.header.hard.reference;
+  info.engine = loaded.header.hard.engine;
   return info;
 }
 

@@ -101,6 +101,12 @@ HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
                                      " particles");
   }
   require_positive(options.velocity, "velocity");
+  if (options.engine == HardWallEngine::convolution) {
+    if (options.precision == Precision::extended)
+      throw InputError("engine", "convolution runs in double precision");
+    if (options.reference) throw InputError("engine", "convolution has no reference search");
+    if (chain.size() < 2) throw InputError("n", "the convolution engine needs n >= 2");
+  }
   if (!options.checkpoint.empty()) require_positive(options.checkpoint_every, "checkpoint_every");
   engine::CheckpointHeader header;
   header.solver = "hard";
@@ -109,6 +115,10 @@ HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
   header.hard = engine::resolved(options, chain);
   header.scaling = engine::scaling_for(chain, header.hard.velocity);
   return run(header, observer, nullptr);
+}
+
+HardWallEngine chosen_engine(const Chain& chain, const HardWallOptions& options) {
+  return engine::resolved(options, chain).engine;
 }
 
 HardWallResult resume_hard_wall(const std::filesystem::path& file,

@@ -174,7 +174,9 @@ constexpr OptionDoc hard_docs[] = {
     {"reference", "",
      "the reference search (about 5 passes over the modes per impact) instead of the fast path "
      "(anchored phases and Taylor models, about 1); the same eta to ~1e-13"},
-    {"engine", "", "hard-wall engine: auto or modes (event-driven normal modes)"},
+    {"engine", "",
+     "hard-wall engine: auto (convolution from n = 3000), modes (event-driven normal modes, "
+     "O(n^2)) or convolution (particle 1's causal convolution on FFTs, O(n log^2 n))"},
     {"record", "",
      "records to write into --out: impacts (impacts.csv: t_p, dt_p, v_p), modes "
      "(mode_energies.csv: E_j after each impact for --modes; final_modes.csv: E_j^(f), omega_j, "

@@ -36,6 +36,10 @@ add_executable(restitution_tests
   engine/test_modal_state.cpp
   engine/test_wall_modes.cpp
   engine/test_scaling.cpp
+  engine/test_sinc_kernel.cpp
+  engine/test_nufft.cpp
+  engine/test_relaxed_convolution.cpp
+  engine/test_convolution_engine.cpp
   reproduce/test_rules.cpp
   reproduce/test_rod_model.cpp
   sweep/test_canonical.cpp

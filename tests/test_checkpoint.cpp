@@ -48,15 +48,22 @@ TEST(Checkpoint, HardWallResumesBitForBit) {
     Chain chain;
     bool reference;
     Precision precision;
+    HardWallEngine engine = HardWallEngine::modes;
   };
-  for (const Case& c : {Case{homogeneous(3000), false, Precision::standard},
-                        Case{cushioned(801, 0.05), false, Precision::standard},
-                        Case{random_chain(400, 3, 0.5, 0.3), true, Precision::standard},
-                        Case{homogeneous(400), true, Precision::extended}}) {
+  for (const Case& c :
+       {Case{homogeneous(3000), false, Precision::standard},
+        Case{cushioned(801, 0.05), false, Precision::standard},
+        Case{random_chain(400, 3, 0.5, 0.3), true, Precision::standard},
+        Case{homogeneous(400), true, Precision::extended},
+        // The convolution engine: its grids, open cells and relaxed outputs (the kernel and its
+        // spectra are recomputed on resume, in the same batches).
+        Case{homogeneous(6000), false, Precision::standard, HardWallEngine::convolution},
+        Case{cushioned(601, 0.3), false, Precision::standard, HardWallEngine::convolution}}) {
     const Spectrum s = spectrum(c.chain);
     HardWallOptions o;
     o.reference = c.reference;
     o.precision = c.precision;
+    o.engine = c.engine;
     const HardWallResult whole = hard_wall(c.chain, s, o);
     const auto file = scratch("hard");
     o.checkpoint = file;

@@ -21,8 +21,9 @@ struct CheckpointInfo {
   double velocity = 1.0;        // v_c (a/t0)
   double zeta = 0.0;            // the soft wall's stiffness (m/t0^2); 0 for the hard wall
   std::string spectrum_solver;  // which solver gave the spectrum the run uses
-  Precision precision = Precision::standard;  // hard wall
-  bool reference = false;                     // hard wall: the reference search
+  Precision precision = Precision::standard;      // hard wall
+  bool reference = false;                         // hard wall: the reference search
+  HardWallEngine engine = HardWallEngine::modes;  // hard wall: the engine (resolved)
 };
 // Throws InputError("--resume") for a file that is not a whole checkpoint.
 CheckpointInfo read_checkpoint(const std::filesystem::path& file);

@@ -92,4 +92,7 @@ std::size_t default_max_impacts(const Chain& chain);
 HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
                          const HardWallOptions& options = {}, Observer* observer = nullptr);
 
+// The engine hard_wall() runs for these options (HardWallEngine::automatic resolved).
+HardWallEngine chosen_engine(const Chain& chain, const HardWallOptions& options);
+
 }  // namespace restitution

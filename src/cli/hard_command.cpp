@@ -145,7 +145,18 @@ class HardCommand : public Command {
     if (modes_opt_->count() > 0 && !want_modes) throw InputError("--modes", "needs --record modes");
     if (dt_opt_->count() > 0 && !want_traj)
       throw InputError("--record-dt", "needs --record trajectory");
-    from_string<HardWallEngine>(engine_, "--engine");
+    if (from_string<HardWallEngine>(engine_, "--engine") == HardWallEngine::convolution) {
+      if (from_string<Precision>(precision_, "--precision") == Precision::extended)
+        throw InputError("--engine", "convolution runs in double precision (drop --precision)");
+      if (reference_)
+        throw InputError("--engine", "convolution has no reference search (drop --reference)");
+      if (want_traj)
+        throw InputError("--record", "trajectory needs the modes engine (--engine modes)");
+      if (modes_opt_->count() > 0)
+        throw InputError("--modes",
+                         "per-impact mode energies need the modes engine; convolution records "
+                         "the final modes only");
+    }
     if (from_string<Precision>(precision_, "--precision") == Precision::extended &&
         (want_modes || want_traj)) {
       throw InputError("--precision",
@@ -191,7 +202,8 @@ class HardCommand : public Command {
 
     const Chain chain = chain_.chain();
     if (thermal_.thermal()) return run_thermal(chain);
-    announce_large_run(chain.size(), options.precision == Precision::extended);
+    announce_large_run(chain.size(), options.precision == Precision::extended,
+                       chosen_engine(chain, options) == HardWallEngine::convolution);
     if (chain_.spectrum_solver() == SpectrumSolver::closed_form && !chain.homogeneous()) {
       throw InputError("--solver",
                        "closed-form needs a homogeneous chain (equal masses and springs)");
@@ -211,7 +223,9 @@ class HardCommand : public Command {
     std::optional<FinalModeRecorder> final_modes;
     std::optional<TrajectoryRecorder> trajectory;
     if (want_modes) {
-      mode_energies.emplace(parse_modes(modes_, chain.size()));
+      // The convolution engine has the modes at the end only: final_modes.csv, no per-impact file.
+      if (chosen_engine(chain, options) != HardWallEngine::convolution)
+        mode_energies.emplace(parse_modes(modes_, chain.size()));
       final_modes.emplace();
     }
     if (want_traj) {
@@ -227,8 +241,14 @@ class HardCommand : public Command {
         as_flag_error([&] { return hard_wall(chain, spectrum, options, &observers); });
     const double dynamics_s = clock.seconds() - spectrum_s;
 
-    Report report{chain,      velocity_, spectrum.solver, precision_, options.reference,
-                  spectrum_s, dynamics_s};
+    Report report{chain,
+                  velocity_,
+                  spectrum.solver,
+                  precision_,
+                  options.reference,
+                  spectrum_s,
+                  dynamics_s,
+                  chosen_engine(chain, options)};
     if (check_digits_) report.digits = digits_check(chain, spectrum, options, result);
     write_records(result, chain, velocity_, mode_energies ? &*mode_energies : nullptr,
                   final_modes ? &*final_modes : nullptr, &spectrum,
@@ -266,6 +286,7 @@ class HardCommand : public Command {
     std::string spectrum_solver, precision;
     bool reference;
     double spectrum_s, dynamics_s;
+    HardWallEngine engine;            // the engine that ran (auto resolved)
     nlohmann::json digits = nullptr;  // --check-digits
   };
 
@@ -275,6 +296,7 @@ class HardCommand : public Command {
                                      HardWallOptions options, const HardWallResult& standard) {
     options.precision = Precision::extended;
     options.reference = true;
+    options.engine = HardWallEngine::modes;
     options.checkpoint.clear();
     RunProgress progress("hard wall, extended precision check", options.velocity);
     const HardWallResult extended =
@@ -298,10 +320,10 @@ class HardCommand : public Command {
       write_impacts_csv(dir / "impacts.csv", result.impact_times, result.impact_speeds, chain,
                         velocity, provenance_comment());
     }
-    if (mode_energies) {
+    if (mode_energies)
       write_mode_energies_csv(dir / "mode_energies.csv", *mode_energies, provenance_comment());
+    if (final_modes)
       write_final_modes_csv(dir / "final_modes.csv", *final_modes, *spectrum, provenance_comment());
-    }
     if (trajectory) write_trajectory_csv(dir / "trajectory.csv", *trajectory, provenance_comment());
   }
 
@@ -315,7 +337,7 @@ class HardCommand : public Command {
       doc["spectrum_solver"] = r.spectrum_solver;
       doc["precision"] = r.precision;
       doc["search"] = r.reference ? "reference" : "fast";
-      doc["engine"] = "modes";
+      doc["engine"] = to_string(r.engine);
       doc["threads"] = max_threads();
       doc["threads_used"] = threads_used();
       if (!r.digits.is_null()) doc["check_digits"] = r.digits;
@@ -396,7 +418,7 @@ class HardCommand : public Command {
         resume_, checkpoint_, every_opt_->count() > 0 ? checkpoint_every_ : 0.0, &progress);
     write_records(result, info.chain, info.velocity, nullptr, nullptr, nullptr, nullptr);
     print(result, Report{info.chain, info.velocity, info.spectrum_solver, to_string(info.precision),
-                         info.reference, 0.0, clock.seconds()});
+                         info.reference, 0.0, clock.seconds(), info.engine});
     return exit_code(result.stop_reason);
   }
 };

@@ -97,14 +97,28 @@ std::string duration_text(double seconds) {
 
 }  // namespace
 
-void announce_large_run(std::size_t n, bool extended) {
+void announce_large_run(std::size_t n, bool extended, bool convolution) {
   const double dn = static_cast<double>(n);
-  const double bytes = (extended ? 240.0 : 120.0) * dn;
+  // Peak memory per particle as measured (docs/performance.md): the modes engine's arrays, or
+  // the convolution engine's grids, kernel spectra and outputs (1.1 GB at n = 10^6).
+  const double bytes = convolution ? 1200.0 * dn : (extended ? 240.0 : 120.0) * dn;
   // (Below 64 MB no machine runs short; a sweep of small points skips reading /proc.)
   const double available = bytes > 64e6 ? available_memory() : 0.0;
   if (available > 0 && bytes > available) {
     throw InputError("--n", fmt::format("n = {} needs ~{:.1f} GB of memory, {:.1f} GB available", n,
                                         bytes * 1e-9, available * 1e-9));
+  }
+  if (convolution) {
+    // ~0.87 n impacts at 40-150 us each (O(W^2) per impact, O(log^2 n) per grid cell).
+    const double fastest = 40e-6 * 0.87 * dn, slowest = 150e-6 * 0.87 * dn;
+    if (fastest > 60 && !quiet()) {
+      std::fprintf(stderr,
+                   "note: n = %zu: ~%.2g impacts, about %s to %s, ~%.1f GB of memory "
+                   "(convolution engine: O(n log^2 n) time, O(n) memory)\n",
+                   n, 0.87 * dn, duration_text(fastest).c_str(), duration_text(slowest).c_str(),
+                   bytes * 1e-9);
+    }
+    return;
   }
   const double steps = 0.87 * dn * dn * (extended ? 40.0 : 1.0);
   const double fastest = 2e-9 * steps, slowest = 10e-9 * steps;

@@ -58,7 +58,7 @@ int exit_code(StopReason reason, const char* what = "the run");
 // will take when that is more than a minute: the normal-mode engine takes ~0.87 n^2 impact-mode
 // steps of 2-10 ns each (docs/performance.md), ~120 bytes per mode (twice that in extended
 // precision).
-void announce_large_run(std::size_t n, bool extended);
+void announce_large_run(std::size_t n, bool extended, bool convolution = false);
 
 // Seconds since construction.
 class Stopwatch {

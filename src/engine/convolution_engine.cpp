@@ -21,6 +21,8 @@
 // internal energy E = M (v_c^2 - V^2) / 2 is exact from the energy's conservation, so
 // |y'''| <= omega_max sqrt(2 E k_1) / m_1 and the end bound R = sqrt(2 E sum g_j^2 /
 // (m_1 omega_j^2)) need no modes. Cost per impact O(W^2); per grid cell O(log^2 N).
+#include "engine/convolution_engine.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,7 +31,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "engine/convolution_engine.hpp"
 #include "engine/first_return.hpp"
 #include "engine/hard_wall_engines.hpp"
 #include "engine/nufft.hpp"
@@ -113,11 +114,10 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
   }
   const double wmax = grid.omega_max;
   const std::size_t lookahead = static_cast<std::size_t>(2 * W + 8);
-  RelaxedConvolution conv(
-      lookahead, 64, [&](std::size_t first, std::span<double> value, std::span<double> slope) {
-        response_samples(modes, first, value);
-        response_derivative_samples(modes, first, slope);
-      });
+  RelaxedConvolution conv(lookahead, 64,
+                          [&](std::size_t first, std::span<double> value, std::span<double> slope) {
+                            response_pair_samples(modes, first, value, slope);
+                          });
   // The kernels at short lags (the open cells' direct sums): G odd, G' even.
   constexpr std::size_t short_lags = 4096;
   std::vector<double> near[2];
@@ -132,12 +132,12 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
 
   // The state. Grid time sigma = s / h with s = t + origin: the first impulse's cells start at 2.
   const long long origin_cells = W + 1;
-  std::vector<double> open;       // cells K, K+1, ... not yet final (K = conv.pushed())
+  std::vector<double> open;  // cells K, K+1, ... not yet final (K = conv.pushed())
   long long ref_cell = origin_cells;
-  double ref_frac = 0;            // sigma at t_ref = ref_cell + ref_frac
+  double ref_frac = 0;  // sigma at t_ref = ref_cell + ref_frac
   long double time = 0, Y = 0, V = -static_cast<long double>(vc);
-  double sum_j = 0;               // S_J
-  double internal = 0;            // E, from energy conservation
+  double sum_j = 0;     // S_J
+  double internal = 0;  // E, from energy conservation
   double tau = 0, speed = vc, impulse = 0;
   double energy_start = 0.5 * M * vc * vc;
   std::size_t evaluations = 0;
@@ -241,8 +241,8 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     jet.y += static_cast<double>(lin);
     jet.dy += static_cast<double>(V);
     const double fft0 = sum_j * psi_spread * b_max[0], fft1 = sum_j * psi_spread * b_max[1];
-    jet.scale0 = s0 + std::abs(static_cast<double>(Y)) + std::abs(static_cast<double>(V) * t) +
-                 fft0 * l0;
+    jet.scale0 =
+        s0 + std::abs(static_cast<double>(Y)) + std::abs(static_cast<double>(V) * t) + fft0 * l0;
     jet.scale1 = s1 + std::abs(static_cast<double>(V)) + fft1 * l0;
     jet.scale2 = s2 + fft1 * l1;
     const double nufft = kernel_bound * psi_spread;
@@ -342,14 +342,14 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     flight.start = jet_at(0.0);
     // |y'''| of the motion, and of the approximation's error by Bernstein's inequality (band-
     // limited: omega_max^3 times its bound).
-    const double e0 = flight.start.err0 + rounding_band * std::numeric_limits<double>::epsilon() *
-                                              flight.start.scale0;
-    flight.bounds.third = wmax * std::sqrt(2 * internal * k1) / m1 * (1 + 1e-12) +
-                          wmax * wmax * wmax * e0;
+    const double e0 = flight.start.err0 +
+                      rounding_band * std::numeric_limits<double>::epsilon() * flight.start.scale0;
+    flight.bounds.third =
+        wmax * std::sqrt(2 * internal * k1) / m1 * (1 + 1e-12) + wmax * wmax * wmax * e0;
     if (V > 0) {
       const double reach = std::sqrt(2 * internal * reach_sum) + flight.start.err0;
-      flight.bounds.tau_end = receding_time<double, double>(reach, static_cast<double>(Y),
-                                                            static_cast<double>(V));
+      flight.bounds.tau_end =
+          receding_time<double, double>(reach, static_cast<double>(Y), static_cast<double>(V));
     }
     const Return<double> next = first_return<double>(
         [&](double t, bool) {
@@ -363,9 +363,9 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     result.grazes += next.grazes;
     const bool hit = next.outcome == ReturnOutcome::impact;
     if (observer) {
-      observer->on_flight(view, event.time,
-                          hit ? static_cast<double>(time + next.tau)
-                              : std::numeric_limits<double>::infinity());
+      observer->on_flight(
+          view, event.time,
+          hit ? static_cast<double>(time + next.tau) : std::numeric_limits<double>::infinity());
     }
     if (!hit) {
       result.stop_reason =
@@ -376,14 +376,15 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     // far as the error bounds allow, which may be wider than y_1's own rounding.
     tau = next.tau;
     speed = next.speed;
-    for (int it = 0; it < 4; ++it) {
+    // Two evaluations: a Halley step (cubic convergence from the quadratic's root, whose error is
+    // at most the bounds' e0), then a Newton step whose slope is the impact speed.
+    for (int it = 0; it < 2; ++it) {
       const Jet<double> j = jet_at(tau);
       if (!(j.dy < 0)) break;
-      const double step = -j.y / j.dy;
+      const double newton = -j.y / j.dy;
+      const double step = it == 0 ? newton - 0.5 * j.d2y * newton * newton / j.dy : newton;
       tau += step;
       speed = -(j.dy + j.d2y * step);
-      if (std::abs(step) <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, tau))
-        break;
     }
     if (observer && !observer->keep_going(view)) {
       result.stop_reason = StopReason::interrupted;

@@ -24,7 +24,9 @@ void* allocate(std::size_t bytes) {
 
 }  // namespace
 
-void FftwFree::operator()(void* p) const noexcept { fftw_free(p); }
+void FftwFree::operator()(void* p) const noexcept {
+  fftw_free(p);
+}
 
 FftwBuffer<double> fftw_doubles(std::size_t count) {
   return FftwBuffer<double>(static_cast<double*>(allocate(count * sizeof(double))));

@@ -14,7 +14,7 @@ struct FftwFree {
 };
 template <class T>
 using FftwBuffer = std::unique_ptr<T[], FftwFree>;
-FftwBuffer<double> fftw_doubles(std::size_t count);             // zeroed
+FftwBuffer<double> fftw_doubles(std::size_t count);                  // zeroed
 FftwBuffer<std::complex<double>> fftw_complexes(std::size_t count);  // zeroed
 
 // The smallest size >= n whose factors are 2, 3, 5 and 7 (FFTW's fast sizes).

@@ -10,7 +10,7 @@
 namespace restitution::engine {
 namespace {
 
-constexpr int half_width = 8;
+constexpr int half_width = 10;
 
 // The kernel on |x| <= w: I0 by its power series in z = 1 - (x/w)^2 (all terms positive).
 class Kernel {
@@ -25,6 +25,24 @@ class Kernel {
       series_.push_back(term);
       sum += term;
       if (k * k > q && term < 1e-19 * sum) break;
+    }
+  }
+  // phi(x - l) for l = first .. first + 2w (the 2w + 1 points a spreading touches), vectorised.
+  void spread_weights(double x, long long first, double* out) const noexcept {
+    constexpr int count = 2 * half_width + 1;
+    double z[count];
+    for (int i = 0; i < count; ++i) {
+      const double u = (x - static_cast<double>(first + i)) / half_width;
+      z[i] = 1 - u * u;
+      out[i] = 0;
+    }
+    for (std::size_t k = series_.size(); k-- > 0;) {
+      const double c = series_[k];
+#pragma omp simd
+      for (int i = 0; i < count; ++i) out[i] = out[i] * z[i] + c;
+    }
+    for (int i = 0; i < count; ++i) {
+      if (z[i] < 0) out[i] = 0;
     }
   }
   double operator()(double x) const noexcept {
@@ -76,27 +94,46 @@ std::complex<double> unit_phase(double xi, long long k) {
 
 void nufft_type1(std::span<const double> xi, std::span<const std::complex<double>> c,
                  std::span<std::complex<double>> out) {
-  if (xi.size() != c.size()) throw std::invalid_argument("nufft_type1: sizes");
-  const std::size_t D = out.size();
+  const std::span<const std::complex<double>> cs[1] = {c};
+  const std::span<std::complex<double>> outs[1] = {out};
+  nufft_type1(xi, cs, outs);
+}
+
+void nufft_type1(std::span<const double> xi,
+                 std::span<const std::span<const std::complex<double>>> c,
+                 std::span<const std::span<std::complex<double>>> out) {
+  const std::size_t sets = c.size();
+  if (out.size() != sets || sets == 0) throw std::invalid_argument("nufft_type1: sets");
+  const std::size_t D = out[0].size();
+  for (std::size_t s = 0; s < sets; ++s) {
+    if (c[s].size() != xi.size() || out[s].size() != D)
+      throw std::invalid_argument("nufft_type1: sizes");
+  }
   if (D == 0) return;
   if (D % 2 != 0) throw std::invalid_argument("nufft_type1: odd output size");
   const std::size_t L = fast_fft_size(std::max<std::size_t>(2 * D, 4 * half_width));
   const Kernel& phi = kernel();
-  FftwBuffer<std::complex<double>> grid = fftw_complexes(L);
+  std::vector<FftwBuffer<std::complex<double>>> grids;
+  for (std::size_t s = 0; s < sets; ++s) grids.push_back(fftw_complexes(L));
   const double Ld = static_cast<double>(L);
+  double weights[2 * half_width + 1];
   for (std::size_t j = 0; j < xi.size(); ++j) {
     const double x = xi[j] * Ld;
     const long long first = static_cast<long long>(std::ceil(x - half_width));
-    for (long long l = first; l <= first + 2 * half_width; ++l) {
-      const double weight = phi(x - static_cast<double>(l));
-      if (weight != 0) grid[wrap(l, L)] += weight * c[j];
+    phi.spread_weights(x, first, weights);
+    for (int i = 0; i <= 2 * half_width; ++i) {
+      const std::size_t at = wrap(first + i, L);
+      for (std::size_t s = 0; s < sets; ++s) grids[s][at] += weights[i] * c[s][j];
     }
   }
-  Fft(Fft::Kind::complex_backward, L).backward(grid.get());
+  const Fft fft(Fft::Kind::complex_backward, L);
   const long long half = static_cast<long long>(D / 2);
-  for (std::size_t d = 0; d < D; ++d) {
-    const long long dp = static_cast<long long>(d) - half;
-    out[d] = grid[wrap(dp, L)] / phi.transform(static_cast<double>(dp) / Ld);
+  for (std::size_t s = 0; s < sets; ++s) {
+    fft.backward(grids[s].get());
+    for (std::size_t d = 0; d < D; ++d) {
+      const long long dp = static_cast<long long>(d) - half;
+      out[s][d] = grids[s][wrap(dp, L)] / phi.transform(static_cast<double>(dp) / Ld);
+    }
   }
 }
 

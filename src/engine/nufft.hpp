@@ -6,8 +6,9 @@
 // phi(x) = I0(beta sqrt(1 - (x/w)^2)), |x| <= w grid points, and divide by its Fourier transform
 // phi^(nu) = 2 w sinh(sqrt(beta^2 - (2 pi w nu)^2)) / sqrt(beta^2 - (2 pi w nu)^2), known in
 // closed form. The aliases of the oversampled grid sit where phi^ is ~e^(-beta) below its value
-// in the band: with beta = pi w sqrt(2.25 - 0.8 / w^2) (Beatty et al. for sigma = 2) and w = 8
-// the sums come out within ~1e-15 of sum |c_j| (tests/engine/test_nufft.cpp, against direct
+// in the band: with beta = pi w sqrt(2.25 - 0.8 / w^2) (Beatty et al. for sigma = 2) and w = 10
+// the sums come out within ~5e-14 of sum |c_j| (at the band's edge the division by phi^, ~15x
+// below its peak, scales the transform's rounding; tests/engine/test_nufft.cpp, against direct
 // sums). O(n w + L log L), L = 2 x (outputs or inputs).
 #include <complex>
 #include <cstddef>
@@ -21,6 +22,10 @@ std::complex<double> unit_phase(double xi, long long k);
 // out[d] = sum_j c_j exp(2 pi i xi_j (d - D/2)), d = 0 .. D-1, for xi_j in [-1/2, 1/2); D even.
 void nufft_type1(std::span<const double> xi, std::span<const std::complex<double>> c,
                  std::span<std::complex<double>> out);
+// The same for several strength sets c[s] -> out[s] at once (one spreading's weights for all).
+void nufft_type1(std::span<const double> xi,
+                 std::span<const std::span<const std::complex<double>>> c,
+                 std::span<const std::span<std::complex<double>>> out);
 
 // out[j] = sum_k a_k exp(2 pi i xi_j k), k = 0 .. K-1, for xi_j in [-1/2, 1/2).
 void nufft_type2(std::span<const double> a, std::span<const double> xi,

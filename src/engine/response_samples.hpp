@@ -24,8 +24,10 @@ struct ResponseModes {
 // out[i] = b_{first + i}.
 void response_samples(const ResponseModes& modes, std::size_t first, std::span<double> out);
 // The same by direct sums, O(n) per sample (reference and small ranges).
-void response_samples_direct(const ResponseModes& modes, std::size_t first,
-                             std::span<double> out);
+void response_samples_direct(const ResponseModes& modes, std::size_t first, std::span<double> out);
+// Both at once (one transform's spreading for the two): value = G, slope = G'.
+void response_pair_samples(const ResponseModes& modes, std::size_t first, std::span<double> value,
+                           std::span<double> slope);
 // The velocity response G'(d h) = sum_j (g_j^2 / m_1) cos(omega_j d h) by the same transform.
 void response_derivative_samples(const ResponseModes& modes, std::size_t first,
                                  std::span<double> out);

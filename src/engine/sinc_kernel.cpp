@@ -7,9 +7,12 @@
 namespace restitution::engine {
 
 SincKernel::SincKernel(double h, int half_width, double sigma)
-    : h_(h), sigma_(sigma), beta_(std::numbers::pi * half_width * (1.0 - 1.0 / sigma)),
+    : h_(h),
+      sigma_(sigma),
+      beta_(std::numbers::pi * half_width * (1.0 - 1.0 / sigma)),
       w_(half_width) {
-  if (!(h > 0) || half_width < 2 || half_width > 64 || !(sigma > 1)) throw std::invalid_argument("SincKernel");
+  if (!(h > 0) || half_width < 2 || half_width > 64 || !(sigma > 1))
+    throw std::invalid_argument("SincKernel");
   // c_k = (beta^2 / 4)^k / (k!)^2; stop when a term no longer changes the sum in double.
   const double q = beta_ * beta_ / 4;
   double term = 1, sum = 0;
@@ -35,13 +38,24 @@ void SincKernel::weights(double u, double* w0, double* w1, double* w2) const noe
     q2[i] = 0;
   }
   // Horner for Q, Q' and Q'' at once, across the points (vectorised).
-  for (std::size_t k = series_.size(); k-- > 0;) {
-    const double c = series_[k];
+  if (w2) {
+    for (std::size_t k = series_.size(); k-- > 0;) {
+      const double c = series_[k];
 #pragma omp simd
-    for (int i = 0; i < count; ++i) {
-      q2[i] = q2[i] * z[i] + 2 * q1[i];
-      q1[i] = q1[i] * z[i] + q[i];
-      q[i] = q[i] * z[i] + c;
+      for (int i = 0; i < count; ++i) {
+        q2[i] = q2[i] * z[i] + 2 * q1[i];
+        q1[i] = q1[i] * z[i] + q[i];
+        q[i] = q[i] * z[i] + c;
+      }
+    }
+  } else {
+    for (std::size_t k = series_.size(); k-- > 0;) {
+      const double c = series_[k];
+#pragma omp simd
+      for (int i = 0; i < count; ++i) {
+        q1[i] = q1[i] * z[i] + q[i];
+        q[i] = q[i] * z[i] + c;
+      }
     }
   }
   const double pi = std::numbers::pi;

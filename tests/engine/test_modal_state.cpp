@@ -21,6 +21,7 @@ using restitution::testing::near_absolute;
 namespace {
 HardWallResult run(const Chain& c, bool fast) {
   HardWallOptions o;
+  o.engine = HardWallEngine::modes;  // the modes engine's fast path, also above the crossover
   o.reference = !fast;
   return hard_wall(c, spectrum(c), o);
 }
@@ -72,6 +73,7 @@ TEST(FastPath, MatchesTheLongDoubleEtaAtTenThousand) {
   const Spectrum s = spectrum(c);
   for (const double v : {1.0, 0.7, 1.5}) {
     HardWallOptions o;
+    o.engine = HardWallEngine::modes;
     o.velocity = v;
     const double eta = hard_wall(c, s, o).eta;
     EXPECT_TRUE(near_absolute(eta, held_back, 2.5e-13)) << "velocity " << v << ": " << eta;
