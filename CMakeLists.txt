@@ -266,7 +266,8 @@ include(CMakePackageConfigHelpers)
 install(TARGETS restitution_core EXPORT restitutionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS restitution RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES scripts/plot_figures.py scripts/plot_beyond.py DESTINATION ${CMAKE_INSTALL_DATADIR}/restitution)
+install(FILES scripts/plot_figures.py scripts/plot_beyond.py docs/data/eq16_asymptote.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/restitution)
 # The public face only: src/engine/ is the engine room and stays out of the installed tree.
 install(DIRECTORY include/restitution DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/restitution/version.hpp

@@ -219,6 +219,22 @@ def crossover(d, out):
     save(fig, out, "soft_wall_crossover")
 
 
+def eq16_asymptote(d, out):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    n, a = np.array(d["n"]), np.array(d["A"])
+    ax.semilogx(n, a, "o-", ms=4, lw=0.8, label=r"$(1-\eta)\,n^{2/3}$ (exact hard wall)")
+    ax.axhline(d["A_closed"], color="k", lw=0.8, label=f"Eq. 16: A = {d['A_closed']:.4f}")
+    lo, hi = d["A_inf"] - 2 * d["A_inf_error"], d["A_inf"] + 2 * d["A_inf_error"]
+    ax.axhspan(lo, hi, color="C1", alpha=0.25,
+               label=f"fit $A_\\infty + c n^{{-\\gamma}}$: $A_\\infty$ = {d['A_inf']:.3f} "
+                     f"$\\pm$ 2 x {d['A_inf_error']:.3f}, $\\gamma$ = {d['gamma']:.2f}")
+    ax.set_xlabel("n (particles)")
+    ax.set_ylabel(r"$(1-\eta)\,n^{2/3}$")
+    ax.set_title("homogeneous chain, hard wall: the approach to Eq. 16's constant")
+    ax.legend(fontsize=8)
+    save(fig, out, "eq16_asymptote")
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -236,6 +252,7 @@ def main():
     mode_energies(load(data, "fig10"), out, "fig10", rest=False)
     trapped(load(data, "fig11"), out, "fig11", threshold=load(data, "fig11")["threshold"])
     crossover(load(data, "soft_wall_crossover"), out)
+    eq16_asymptote(load(data, "eq16_asymptote"), out)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,12 @@
 // The claims of paper Sec. III: the homogeneous chain (Figs. 1-5, Eqs. 14-16).
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include "cli/paths.hpp"
 #include "reproduce/claims.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/hard_wall.hpp"
@@ -231,6 +234,73 @@ void section3_homogeneous(Context& ctx) {
        .note =
            fmt::format("A(n) = {}; at n = {}: {}; the closed form is {}. Larger n: issue 21", trend,
                        n_big, g6(big.inelasticity * std::pow(nn, 2.0 / 3.0)), g6(A_closed))});
+  // eq16_asymptote: the same A(n) out to n = 10^7 with the convolution engine. Sizes above those
+  // computed here come from docs/data/eq16_asymptote.json, the stored results of long runs
+  // (bench/convolution.py asymptote; 10^7 takes ~15 min). The verdict: is A_inf, fitted as
+  // A_inf + c n^-gamma over every size, within two of its errors of the closed form? Its error
+  // is the largest change of A_inf when the fit leaves out the first size, the last size, or
+  // every size below 10^4 (the range the fit leans on).
+  {
+    std::vector<double> sn = a_n, sa = a_val;
+    std::string source = "computed here only (no stored results found)";
+    for (const std::filesystem::path& dir : {std::filesystem::path(cli::data_source_dir),
+                                             std::filesystem::path(cli::scripts_installed_dir)}) {
+      std::ifstream in(dir / "eq16_asymptote.json");
+      if (!in) continue;
+      const nlohmann::json stored = nlohmann::json::parse(in);
+      for (const auto& p : stored.at("points")) {
+        const double n = p.at("n").get<double>();
+        if (n <= sn.back() || p.at("stop_reason") != "receded") continue;
+        sn.push_back(n);
+        sa.push_back(p.at("A").get<double>());
+      }
+      source = (dir / "eq16_asymptote.json").string();
+      break;
+    }
+    const std::size_t k = sn.size();
+    const Extrapolation all = extrapolate(sn, sa);
+    double spread = 0;
+    const auto refit = [&](auto keep) {
+      std::vector<double> xn, xa;
+      for (std::size_t i = 0; i < k; ++i)
+        if (keep(i)) xn.push_back(sn[i]), xa.push_back(sa[i]);
+      if (xn.size() >= 4)
+        spread = std::max(spread, std::abs(extrapolate(xn, xa).A_inf - all.A_inf));
+    };
+    refit([&](std::size_t i) { return i != 0; });
+    refit([&](std::size_t i) { return i + 1 != k; });
+    refit([&](std::size_t i) { return sn[i] >= 1e4; });
+    std::string points;
+    for (std::size_t i = 0; i < k; ++i)
+      if (sn[i] >= 1e5 || i == 0)
+        points += fmt::format("{}{} (n = {:.0f})", points.empty() ? "" : ", ", g6(sa[i]), sn[i]);
+    ctx.claims.add(
+        {.id = "eq16_asymptote",
+         .section = "III, Eq. 16",
+         .claim = "(1 - eta) n^(2/3) -> A = 0.6522 (Eq. 16's limit), tested to n = 10^7",
+         .paper = A_closed,
+         .measured = {{"A_inf", all.A_inf},
+                      {"A_inf_error", spread},
+                      {"gamma", all.gamma},
+                      {"A_largest", sa.back()},
+                      {"n_largest", sn.back()}},
+         .check = check::within_errors(A_closed, 2, "A_inf", "A_inf_error"),
+         .how = "A(n) on log-spaced n (homogeneous, hard wall): 10^3..10^4.4 computed here, "
+                "quarter decades above from the stored runs; A_inf + c n^-gamma fitted over all "
+                "sizes, its error the largest change when the first size, the "
+                "last size or all below 10^4 are left out",
+         .command = "build/restitution hard --n N --engine convolution --json  (N = 10^3..10^7; "
+                    "bench/convolution.py asymptote stores them)",
+         .note = fmt::format("A(n) = {}; sizes above {:.0f} read from {}", points, a_n.back(),
+                             source)});
+    ctx.out.figures["eq16_asymptote"] = {{"n", sn},
+                                         {"A", sa},
+                                         {"A_closed", A_closed},
+                                         {"A_inf", all.A_inf},
+                                         {"A_inf_error", spread},
+                                         {"gamma", all.gamma},
+                                         {"source", source}};
+  }
   auto plateau = [&](const char* id, const char* claim, double paper, double value,
                      const char* what) {
     ctx.claims.add({.id = id,

@@ -23,7 +23,8 @@ def run_json(args):
 
 
 @pytest.mark.parametrize("command", [
-    ["hard", "--n", "20000"],
+    ["hard", "--n", "20000", "--engine", "modes"],
+    ["hard", "--n", "50000", "--engine", "convolution"],
     ["hard", "--preset", "cushioned", "--n", "6001", "--ratio", "0.05", "--reference"],
     ["soft", "--n", "1200", "--zeta", "1000"],
 ])

@@ -365,3 +365,23 @@ def test_csv_starts_with_provenance_and_out_is_not_overwritten(tmp_path):
     assert again.stderr.count("\n") == 1
     assert run("hard", "--n", "9", "--record", "impacts", "--out", str(out),
                "--force").returncode == 0
+
+
+def test_convolution_engine_gives_the_modes_engines_answer_and_says_which_ran(tmp_path):
+    # Same keys, the same collisions and eta to 1e-10; auto picks convolution from n = 3000.
+    modes = json.loads(run("hard", "--n", "500", "--engine", "modes", "--json").stdout)
+    conv = json.loads(run("hard", "--n", "500", "--engine", "convolution", "--json").stdout)
+    assert set(conv) == set(modes)
+    assert conv["engine"] == "convolution" and modes["engine"] == "modes"
+    assert conv["collisions"] == modes["collisions"]
+    assert abs(conv["eta"] - modes["eta"]) < 1e-10
+    assert json.loads(run("hard", "--n", "2999", "--json").stdout)["engine"] == "modes"
+    assert json.loads(run("hard", "--n", "3000", "--json").stdout)["engine"] == "convolution"
+    # --record modes: the final modes (the engine has no per-impact modes), and impacts.
+    out = tmp_path / "conv"
+    r = run("hard", "--n", "300", "--engine", "convolution", "--record", "impacts,modes",
+            "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["final_modes.csv", "impacts.csv"]
+    rows = [l for l in (out / "final_modes.csv").read_text().splitlines() if not l.startswith("#")]
+    assert len(rows) == 1 + 300

@@ -11,7 +11,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 EXE = os.environ.get("RESTITUTION_EXE", str(ROOT / "build" / "restitution"))
-FIGURES = [f"fig{i:02d}" for i in range(1, 12)] + ["soft_wall_crossover"]
+FIGURES = [f"fig{i:02d}" for i in range(1, 12)] + ["soft_wall_crossover", "eq16_asymptote"]
 STATUSES = {"agrees", "disagrees", "not checkable"}
 
 
@@ -67,7 +67,7 @@ def test_claims_rows_are_complete(quick):
                    "fig3_plateau", "fig3_rise", "front_speed", "eq14", "fig9_kw_plateau",
                    "fig9_overcompressed", "fig10_exchange", "fig10_growth", "fig11_all_sizes",
                    "fig9_main_contact", "fig9_T_rods", "eq17", "omega1_all_chains",
-                   "soft_growth_all"):
+                   "soft_growth_all", "eq16_asymptote"):
         assert needed in ids, needed
     md = (out / "claims.md").read_text()
     assert md.count("\n| ") >= len(rows)  # header + one line per row

@@ -64,7 +64,8 @@ TEST(ConvolutionEngine, HeldBackLongDoubleEtaAtTenThousand) {
 }
 
 TEST(ConvolutionEngine, FinalModesAreTheModesEnginesAndHoldTheLostEnergy) {
-  for (const Chain& chain : {homogeneous(200), cushioned(301, 0.3), random_chain(120, 2, 0.4, 0.2)}) {
+  for (const Chain& chain :
+       {homogeneous(200), cushioned(301, 0.3), random_chain(120, 2, 0.4, 0.2)}) {
     const Spectrum s = spectrum(chain);
     FinalModeRecorder a, b;
     const HardWallResult modes = run(chain, s, HardWallEngine::modes, &a);
@@ -98,7 +99,8 @@ TEST(ConvolutionEngine, SpeedScalesOutAndResultsAreDeterministic) {
 }
 
 TEST(ConvolutionEngine, AutomaticChoosesItFromTheCrossover) {
-  const Chain small = homogeneous(convolution_crossover - 1), large = homogeneous(convolution_crossover);
+  const Chain small = homogeneous(convolution_crossover - 1),
+              large = homogeneous(convolution_crossover);
   const HardWallResult a = run(small, spectrum(small), HardWallEngine::automatic);
   const HardWallResult b = run(large, spectrum(large), HardWallEngine::automatic);
   // The modes engine counts passes over all modes; the convolution engine only evaluations.

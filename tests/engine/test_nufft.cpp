@@ -1,7 +1,5 @@
 // Non-uniform FFTs (nufft.hpp) against direct sums, and the response samples
 // (response_samples.hpp) against direct sums and the homogeneous chain's closed form.
-#include "engine/nufft.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <vector>
 
 #include "engine/convolution_engine.hpp"
+#include "engine/nufft.hpp"
 #include "engine/response_samples.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/spectrum.hpp"
@@ -71,12 +70,14 @@ TEST(Nufft, UnitPhaseKeepsThePrecisionOfXiAtLargeIndices) {
   // exp(2 pi i xi k) with xi k's fraction from long double arithmetic (exact here: 64 bits).
   const long double turns = static_cast<long double>(xi) * static_cast<long double>(k);
   const long double frac = turns - std::floor(turns);
-  const std::complex<double> want = std::polar(1.0, static_cast<double>(2 * std::numbers::pi_v<long double> * frac));
+  const std::complex<double> want =
+      std::polar(1.0, static_cast<double>(2 * std::numbers::pi_v<long double> * frac));
   EXPECT_LT(std::abs(unit_phase(xi, k) - want), 1e-15);
 }
 
 TEST(ResponseSamples, TransformMatchesDirectSums) {
-  for (const Chain& chain : {homogeneous(300), cushioned(301, 0.2), random_chain(500, 4, 0.5, 0.3)}) {
+  for (const Chain& chain :
+       {homogeneous(300), cushioned(301, 0.2), random_chain(500, 4, 0.5, 0.3)}) {
     const Spectrum s = spectrum(chain);
     const ConvolutionGrid grid = convolution_grid(s);
     const ResponseModes modes(chain, s, grid.h);
@@ -87,7 +88,8 @@ TEST(ResponseSamples, TransformMatchesDirectSums) {
       response_samples(modes, first, fast);
       response_samples_direct(modes, first, direct);
       double worst = 0;
-      for (std::size_t i = 0; i < fast.size(); ++i) worst = std::max(worst, std::abs(fast[i] - direct[i]));
+      for (std::size_t i = 0; i < fast.size(); ++i)
+        worst = std::max(worst, std::abs(fast[i] - direct[i]));
       EXPECT_LT(worst, 1e-14 * C0) << chain.name << " from lag " << first;
     }
   }

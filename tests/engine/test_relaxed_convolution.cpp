@@ -1,13 +1,13 @@
 // The relaxed convolution (relaxed_convolution.hpp) against the direct causal sum, at every
 // push and over the whole window it promises.
-#include "engine/relaxed_convolution.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <vector>
+
+#include "engine/relaxed_convolution.hpp"
 
 namespace restitution::engine {
 namespace {
@@ -19,12 +19,13 @@ double kernel_value(int c, std::size_t d) {
 
 TEST(RelaxedConvolution, EqualsTheDirectSumInItsWindow) {
   const std::size_t lookahead = 48, count = 5000;
-  RelaxedConvolution conv(lookahead, 8, [](std::size_t first, std::span<double> a, std::span<double> b) {
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      a[i] = kernel_value(0, first + i);
-      b[i] = kernel_value(1, first + i);
-    }
-  });
+  RelaxedConvolution conv(lookahead, 8,
+                          [](std::size_t first, std::span<double> a, std::span<double> b) {
+                            for (std::size_t i = 0; i < a.size(); ++i) {
+                              a[i] = kernel_value(0, first + i);
+                              b[i] = kernel_value(1, first + i);
+                            }
+                          });
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> unit(-1, 1);
   std::vector<double> a;

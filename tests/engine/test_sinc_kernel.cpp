@@ -1,12 +1,12 @@
 // The windowed sinc of the convolution engine (sinc_kernel.hpp): interpolating, accurate on
 // tones of the band, its derivatives those of the interpolant.
-#include "engine/sinc_kernel.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 #include <vector>
+
+#include "engine/sinc_kernel.hpp"
 
 namespace restitution::engine {
 namespace {
@@ -46,7 +46,9 @@ TEST(SincKernel, DerivativeWeightsDifferentiateABandLimitedSignal) {
     double s = 0;
     for (int i = 0; i < 3; ++i) {
       const double w = omega[i];
-      s += amp[i] * (r == 0 ? std::sin(w * t) : r == 1 ? w * std::cos(w * t) : -w * w * std::sin(w * t));
+      s += amp[i] * (r == 0   ? std::sin(w * t)
+                     : r == 1 ? w * std::cos(w * t)
+                              : -w * w * std::sin(w * t));
     }
     return s;
   };
