@@ -41,14 +41,16 @@ TEST(Threads, MaxThreadsIsWhatWasAsked) {
 TEST(Threads, BitIdenticalForAnyThreadCount) {
   const Chain c = homogeneous(16000);
   const Spectrum s = spectrum(c);
+  HardWallOptions modes;  // the modes engine's threaded passes (convolution: tests/engine/)
+  modes.engine = HardWallEngine::modes;
   HardWallResult one, two;
   {
     const Pinned pin(1);
-    one = hard_wall(c, s);
+    one = hard_wall(c, s, modes);
   }
   {
     const Pinned pin(2);
-    two = hard_wall(c, s);
+    two = hard_wall(c, s, modes);
   }
   EXPECT_GE(threads_used(), 2);
   EXPECT_EQ(one.eta, two.eta);
@@ -74,10 +76,12 @@ TEST(Threads, BitIdenticalForAnyThreadCount) {
 TEST(Threads, ForkedChildDoesNotHang) {
   const Chain c = homogeneous(13000);
   const Spectrum s = spectrum(c);
+  HardWallOptions modes;  // the engine with OpenMP threads
+  modes.engine = HardWallEngine::modes;
   double parent_eta = 0;
   {
     const Pinned pin(2);
-    parent_eta = hard_wall(c, s).eta;
+    parent_eta = hard_wall(c, s, modes).eta;
   }
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
@@ -85,7 +89,7 @@ TEST(Threads, ForkedChildDoesNotHang) {
     alarm(300);  // a hang ends as SIGALRM
     set_max_threads(2);
     set_adaptive_threads(false);
-    const double eta = hard_wall(c, s).eta;
+    const double eta = hard_wall(c, s, modes).eta;
     _exit(eta == parent_eta && threads_used() >= 1 ? 0 : 1);
   }
   int status = 0;

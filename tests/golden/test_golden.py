@@ -5,7 +5,9 @@ to the value recorded before the move (values.json, hex floats; record.py made i
 
 One deliberate change since: the five MD rows were recorded again when MD went from positions to
 displacements (issue 18, src/engine/md_integration.hpp), which moved their eta by 1e-14 .. 3e-10
-(the old rounding of x_{i+1} - x_i - a); every other row is the 44d156f value.
+(the old rounding of x_{i+1} - x_i - a); every other row is the 44d156f value. The hard-wall rows
+are the modes engine's: since issue 21 `auto` picks the convolution engine from n = 3000, so
+they run with --engine modes (the convolution engine is compared with them in its own tests).
 
 The bits depend on the instruction set the build targets (-march=native: FMA decides the
 anchor's phases, the vector width the fast passes' sin/cos); recorded_on.txt names the one of
@@ -34,6 +36,8 @@ SAME_ISA = build_isa() == RECORDED_ISA
 
 
 def observed(args):
+    if args[0] == "hard" and "--engine" not in args:
+        args = [*args, "--engine", "modes"]
     r = subprocess.run([EXE, *args, "--json"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, (args, r.stderr)
     return json.loads(r.stdout)
