@@ -95,10 +95,14 @@ bench: build
 	$(PYTHON) bench/csv_writer.py --exe $(BUILD_DIR)/restitution
 	$(PYTHON) bench/sweep.py --exe $(BUILD_DIR)/restitution
 	PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) bench/python_views.py
+	$(PYTHON) bench/convolution.py --exe $(BUILD_DIR)/restitution accuracy timing
 
 bench-large: build
 	$(PYTHON) bench/bench.py --exe $(BUILD_DIR)/restitution --sizes 1000000 --repeat 1 \
 	  --peers-n 0 --spectrum-n 0 --md-sizes "" --load-sizes ""
+	$(PYTHON) bench/convolution.py --exe $(BUILD_DIR)/restitution timing \
+	  --sizes 10000,100000,1000000,10000000 --modes-max 100000
+	$(PYTHON) bench/convolution.py --exe $(BUILD_DIR)/restitution asymptote --max-n 10000000
 
 format: deps
 	scripts/format.sh
