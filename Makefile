@@ -8,7 +8,7 @@
 #               under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
 #   make fuzz   the libFuzzer harnesses (clang-14) for FUZZ_SECONDS each; fuzz-smoke: 30 s each
 #   make bench  benchmarks (speed, memory, peers); never part of `make test`
-#   make bench-large  the opt-in large case: n = 10^6 hard wall
+#   make bench-large  the opt-in large cases: n = 10^6 (modes), convolution to n = 10^7 (~20 min)
 #   make build  configure and build only
 #   make format / make format-check   clang-format the C++ files / check them (CI runs the check)
 PYTHON ?= /usr/bin/python3

@@ -83,6 +83,8 @@ HardWallRun run(const Chain& chain, double velocity, const std::vector<std::stri
   if (record_dt && !want_traj) throw InputError("record_dt", "needs record=['trajectory']");
   if (options.precision == Precision::extended && (want_modes || want_traj))
     throw InputError("precision", "records need double precision");
+  if (want_traj && chosen_engine(chain, options) == HardWallEngine::convolution)
+    throw InputError("record", "trajectory needs engine=\"modes\"");
   if (want_traj && chain.size() > max_normal_modes_size)
     throw InputError("record", "trajectory needs n <= " + std::to_string(max_normal_modes_size));
 
@@ -91,10 +93,17 @@ HardWallRun run(const Chain& chain, double velocity, const std::vector<std::stri
   std::optional<FinalModeRecorder> final_modes;
   std::optional<TrajectoryRecorder> trajectory;
   if (want_modes) {
-    out.modes = chosen_modes(modes, chain.size());
-    std::vector<std::size_t> zero_based;
-    for (std::size_t j : out.modes) zero_based.push_back(j - 1);
-    energies.emplace(zero_based);
+    // The convolution engine has the modes at the end only: final_energies, and mode_energies
+    // with no rows (the per-impact energies need engine="modes").
+    if (chosen_engine(chain, options) == HardWallEngine::convolution) {
+      if (!modes.is_none())
+        throw InputError("modes", "per-impact mode energies need engine=\"modes\"");
+    } else {
+      out.modes = chosen_modes(modes, chain.size());
+      std::vector<std::size_t> zero_based;
+      for (std::size_t j : out.modes) zero_based.push_back(j - 1);
+      energies.emplace(zero_based);
+    }
     final_modes.emplace();
   }
   PythonInterrupt interrupt(progress);

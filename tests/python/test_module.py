@@ -297,3 +297,18 @@ def test_progress_is_called_and_can_stop_a_run():
 def test_wrong_types_are_type_errors():
     with pytest.raises(TypeError, match="modes"):
         rs.hard_wall(rs.homogeneous(5), record=["modes"], modes=5)
+
+
+def test_convolution_engine_from_python():
+    # The same answer as the modes engine; final modes only; the refusals name their keyword.
+    c = rs.homogeneous(400)
+    a = rs.hard_wall(c, engine="convolution", record=["modes"])
+    b = rs.hard_wall(c, engine="modes")
+    assert a.collisions == b.collisions and abs(a.eta - b.eta) < 1e-10
+    assert a.mode_energies.shape == (0, 0) and a.final_energies.shape == (400,)
+    assert abs(a.final_energies.sum() - 200.0) < 1e-9  # E_0 = M v_c^2 / 2, the c.m. mode included
+    for kwargs, name in ((dict(record=["trajectory"]), "record"),
+                         (dict(record=["modes"], modes=[1, 2]), "modes"),
+                         (dict(precision="extended"), "engine")):
+        with pytest.raises(ValueError, match=name):
+            rs.hard_wall(c, engine="convolution", **kwargs)
