@@ -89,7 +89,9 @@ void section2_md(Context& ctx) {
                              : std::vector<std::size_t>{1000, 2000, 4000, 8000}) {
     const Chain h = homogeneous(n);
     sizes_nm.push_back(static_cast<double>(n));
-    t_nm_large.push_back(seconds([&] { hard(h); }, 3));
+    HardWallOptions modes;  // the paper's normal-mode method (the convolution engine is not)
+    modes.engine = HardWallEngine::modes;
+    t_nm_large.push_back(seconds([&] { hard(h, {}, modes); }, 3));
   }
   const double at100 = ratio_by_n["n=100"].get<double>();
   const double p_md = -fit_power_law(sizes, t_md).beta;
@@ -124,7 +126,7 @@ void section2_md(Context& ctx) {
                           "modes over n = 1000..{} (below, fixed costs hide it)",
                           sizes.back(), sizes_nm.back()),
        .command = "build/restitution md --n N --integrator euler-cromer; build/restitution hard "
-                  "--n N"});
+                  "--n N --engine modes"});
 }
 
 }  // namespace restitution::reproduction
