@@ -231,9 +231,9 @@ void section3_homogeneous(Context& ctx) {
               "A_inf: A_inf + c n^-gamma fitted, its error the change when the first or last "
               "size is left out",
        .command = "build/restitution hard --n N --json  (N = 10^3..10^4.4, inelasticity)",
-       .note =
-           fmt::format("A(n) = {}; at n = {}: {}; the closed form is {}. Larger n: eq16_asymptote", trend,
-                       n_big, g6(big.inelasticity * std::pow(nn, 2.0 / 3.0)), g6(A_closed))});
+       .note = fmt::format(
+           "A(n) = {}; at n = {}: {}; the closed form is {}. Larger n: eq16_asymptote", trend,
+           n_big, g6(big.inelasticity * std::pow(nn, 2.0 / 3.0)), g6(A_closed))});
   // eq16_asymptote: the same A(n) out to n = 10^7 with the convolution engine. Sizes above those
   // computed here come from docs/data/eq16_asymptote.json, the stored results of long runs
   // (bench/convolution.py asymptote; 10^7 takes ~15 min). The verdict: is A_inf, fitted as
