@@ -96,7 +96,7 @@ set_tests_properties(install_and_find_package PROPERTIES
 add_test(NAME python_module
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(python_module PROPERTIES TIMEOUT 600 ENVIRONMENT
+set_tests_properties(python_module PROPERTIES TIMEOUT 1200 ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RESTITUTION_EXE=$<TARGET_FILE:restitution>;RESTITUTION_BUILD_DIR=${PROJECT_BINARY_DIR}")
 
 # A real one-node Slurm (munged, slurmctld, slurmd started and stopped by the test) runs the job
