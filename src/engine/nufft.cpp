@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/bessel_series.hpp"
 #include "engine/fft.hpp"
 
 namespace restitution::engine {
@@ -18,14 +19,7 @@ class Kernel {
   Kernel() {
     const double w = half_width;
     beta_ = std::numbers::pi * w * std::sqrt(2.25 - 0.8 / (w * w));
-    const double q = beta_ * beta_ / 4;
-    double term = 1, sum = 0;
-    for (int k = 0; k < 400; ++k) {
-      if (k > 0) term *= q / (static_cast<double>(k) * static_cast<double>(k));
-      series_.push_back(term);
-      sum += term;
-      if (k * k > q && term < 1e-19 * sum) break;
-    }
+    series_ = bessel_i0_series(beta_);
   }
   // phi(x - l) for l = first .. first + 2w (the 2w + 1 points a spreading touches), vectorised.
   void spread_weights(double x, long long first, double* out) const noexcept {

@@ -4,6 +4,8 @@
 #include <complex>
 #include <stdexcept>
 
+#include "engine/bessel_series.hpp"
+
 namespace restitution::engine {
 
 SincKernel::SincKernel(double h, int half_width, double sigma)
@@ -13,15 +15,9 @@ SincKernel::SincKernel(double h, int half_width, double sigma)
       w_(half_width) {
   if (!(h > 0) || half_width < 2 || half_width > 64 || !(sigma > 1))
     throw std::invalid_argument("SincKernel");
-  // c_k = (beta^2 / 4)^k / (k!)^2; stop when a term no longer changes the sum in double.
-  const double q = beta_ * beta_ / 4;
-  double term = 1, sum = 0;
-  for (int k = 0; k < 400; ++k) {
-    if (k > 0) term *= q / (static_cast<double>(k) * static_cast<double>(k));
-    series_.push_back(term);
-    sum += term;
-    if (k * k > q && term < 1e-19 * sum) break;
-  }
+  series_ = bessel_i0_series(beta_);
+  double sum = 0;  // I0(beta), the same order of terms as the series' own sum
+  for (const double c : series_) sum += c;
   for (double& c : series_) c /= sum;
 }
 
