@@ -22,13 +22,17 @@ def interrupted_run(args, signum, after):
     return p.returncode, out, err, time.monotonic() - sent
 
 
+# Runs far longer than the 1.5 s before the signal on any machine: the modes engine at 4 10^4
+# (~10 s; the whole run makes 34790 impacts) and the convolution engine at 10^6 (~30 s, 869739).
+@pytest.mark.parametrize("engine,n,whole", [("modes", 40000, 34790), ("convolution", 1000000, 869739)])
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
-def test_signal_prints_the_partial_result(signum):
-    code, out, err, took = interrupted_run(["hard", "--n", "40000", "--json"], signum, 1.5)
+def test_signal_prints_the_partial_result(signum, engine, n, whole):
+    code, out, err, took = interrupted_run(
+        ["hard", "--n", str(n), "--engine", engine, "--json"], signum, 1.5)
     assert code == 130, (code, err)
     doc = json.loads(out)
     assert doc["stop_reason"] == "interrupted"
-    assert 0 < doc["collisions"] < 34000  # stopped part-way (the whole run makes 34790)
+    assert 0 < doc["collisions"] < 0.98 * whole  # stopped part-way
     assert "not final" in err
     assert took < 5, took
 

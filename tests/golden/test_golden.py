@@ -12,7 +12,9 @@ they run with --engine modes (the convolution engine is compared with them in it
 The bits depend on the instruction set the build targets (-march=native: FMA decides the
 anchor's phases, the vector width the fast passes' sin/cos); recorded_on.txt names the one of
 the recording. On another instruction set the same runs are compared to 1e-11 relative with
-equal collisions instead, and the test says so."""
+equal collisions instead (energy errors, rounding noise, within 1e-13 absolute; the inelasticity
+within 1e-11 absolute, eta's digits), random chains from n = 100 on, which are chaotic, only for
+their energy error, and the test says so."""
 import json
 import os
 import subprocess
@@ -43,9 +45,20 @@ def observed(args):
     return json.loads(r.stdout)
 
 
+def chaotic(args):
+    """Random chains from n = 100 on: two roundings of one run part ways exponentially (docs/
+    accuracy.md, Chaos; the modes engine's double and long double differ there by up to 4e-5)."""
+    return "random" in args and int(args[args.index("--n") + 1]) >= 100
+
+
 @pytest.mark.parametrize("row", ROWS, ids=[" ".join(r["args"]) for r in ROWS])
 def test_bit_identical_to_the_recorded_values(row):
     doc = observed(row["args"])
+    if not SAME_ISA and chaotic(row["args"]):
+        # Another rounding of a chaotic run is another valid run: only what holds for every
+        # valid run is checked.
+        assert doc["energy_error"] <= 1e-12, doc["energy_error"]
+        return
     if "collisions" in row:  # (the well counts none)
         assert doc["collisions"] == row["collisions"], (doc["collisions"], row["collisions"])
     # Keys as recorded -> keys now: the well's contact time was printed as its half period.
@@ -58,7 +71,11 @@ def test_bit_identical_to_the_recorded_values(row):
         if SAME_ISA:
             assert got == want, f"{key}: {got!r} ({got.hex()}) != recorded {want!r} ({row[key]})"
         else:
-            assert abs(got - want) <= 1e-11 * abs(want) + 1e-300, (key, got, want)
+            # Energy errors are rounding noise (~1e-16 .. 1e-13, often exactly 0 on one ISA):
+            # relative to themselves they carry no digits, so they get an absolute floor too.
+            # The inelasticity 1 - eta is small: its digits are eta's, so the same absolute 1e-11.
+            floor = {"energy_error": 1e-13, "energy_drift": 1e-13, "inelasticity": 1e-11}.get(key, 1e-300)
+            assert abs(got - want) <= 1e-11 * abs(want) + floor, (key, got, want)
 
 
 def test_instruction_set_is_the_recording_one():
