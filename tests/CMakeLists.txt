@@ -38,6 +38,7 @@ add_executable(restitution_tests
   engine/test_scaling.cpp
   engine/test_sinc_kernel.cpp
   engine/test_nufft.cpp
+  engine/test_chunked_series.cpp
   engine/test_relaxed_convolution.cpp
   engine/test_convolution_engine.cpp
   reproduce/test_rules.cpp
@@ -81,7 +82,8 @@ add_test(NAME example_eta_vs_n COMMAND eta_vs_n)
 set_tests_properties(example_eta_vs_n PROPERTIES PASS_REGULAR_EXPRESSION "p = 8  E_1")
 
 # Install into a scratch prefix and build examples/downstream against it with find_package: it
-# must give the CLI's eta bits (the run loop lives in the library, not in the headers).
+# must give the CLI's eta (the run loop lives in the library, not in the headers): to 15 digits,
+# since the last bits follow the instruction set the build targets (-march=native).
 add_test(NAME install_and_find_package
          COMMAND ${CMAKE_COMMAND}
                  -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -89,7 +91,7 @@ add_test(NAME install_and_find_package
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
 set_tests_properties(install_and_find_package PROPERTIES
-                     PASS_REGULAR_EXPRESSION "eta = 0.90876393274017(8|83), f = 8, installed headers: no engine"
+                     PASS_REGULAR_EXPRESSION "eta = 0.908763932740178[0-9]*, f = 8, installed headers: no engine"
                      TIMEOUT 300)
 
 # The Python module, from the build tree (and once installed into a scratch prefix).
