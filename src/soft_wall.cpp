@@ -272,11 +272,11 @@ SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
     io.transfer(r.grazes);
   };
   const auto save = [&] {
-    CheckpointWriter w;
+    CheckpointWriter w(options.checkpoint);
     write_header(w, header);
     state.save(w);
     transfer_run(w);
-    w.commit(options.checkpoint);
+    w.commit();
   };
   if (resume != nullptr) {
     state.load(*resume);

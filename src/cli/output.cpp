@@ -100,8 +100,10 @@ std::string duration_text(double seconds) {
 void announce_large_run(std::size_t n, bool extended, bool convolution) {
   const double dn = static_cast<double>(n);
   // Peak memory per particle as measured (docs/performance.md): the modes engine's arrays, or
-  // the convolution engine's grids, kernel spectra and outputs (1.1 GB at n = 10^6).
-  const double bytes = convolution ? 1200.0 * dn : (extended ? 240.0 : 120.0) * dn;
+  // the convolution engine's (0.54 GB at n = 10^6, 3.3 GB at 10^7, 200 B per particle and less
+  // from 10^8: the per-segment work space stops growing at 2^24 points).
+  const double conv_bytes = dn <= 1e6 ? 560.0 : dn <= 1e7 ? 340.0 : 200.0;
+  const double bytes = (convolution ? conv_bytes : extended ? 240.0 : 120.0) * dn;
   // (Below 64 MB no machine runs short; a sweep of small points skips reading /proc.)
   const double available = bytes > 64e6 ? available_memory() : 0.0;
   if (available > 0 && bytes > available) {

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <stdexcept>
@@ -32,8 +33,10 @@ void transfer_spectrum(Io& io, S& s) {
   io.transfer(s.twisted_weights);
 }
 
-std::uint64_t fnv1a(const unsigned char* p, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+constexpr std::uint64_t fnv_basis = 0xcbf29ce484222325ULL;
+constexpr std::size_t io_block = std::size_t{1} << 22;
+
+std::uint64_t fnv1a(std::uint64_t h, const unsigned char* p, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     h ^= p[i];
     h *= 0x100000001b3ULL;
@@ -52,17 +55,56 @@ void write_all(int fd, const unsigned char* p, std::size_t n, const std::string&
   }
 }
 
-}  // namespace
-
-void CheckpointWriter::append(const void* data, std::size_t size) {
-  const std::size_t at = bytes_.size();
-  bytes_.resize(at + size);
-  if (size > 0) std::memcpy(bytes_.data() + at, data, size);
+// Reads up to n bytes (fewer only at the end of the file).
+std::size_t read_some(int fd, unsigned char* p, std::size_t n) {
+  std::size_t got = 0;
+  while (got < n) {
+    const ssize_t r = ::read(fd, p + got, n - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+  return got;
 }
 
-CheckpointWriter::CheckpointWriter() {
+}  // namespace
+
+CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
+    : target_(path.string()),
+      // One name: a kill -9 in the middle of a write leaves it behind, and the next write
+      // replaces it (two processes checkpointing to one file is a mistake in any case).
+      temporary_(target_ + ".tmp"),
+      sum_(fnv_basis) {
+  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw InputError("--checkpoint", "cannot write " + temporary_ + ": " + std::strerror(errno));
+  buffer_.reserve(io_block);
   append(checkpoint_magic, sizeof checkpoint_magic);
   put(checkpoint_format);
+}
+
+CheckpointWriter::~CheckpointWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(temporary_.c_str());
+  }
+}
+
+void CheckpointWriter::flush() {
+  sum_ = fnv1a(sum_, buffer_.data(), buffer_.size());
+  write_all(fd_, buffer_.data(), buffer_.size(), temporary_);
+  buffer_.clear();
+}
+
+void CheckpointWriter::append(const void* data, std::size_t size) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  while (size > 0) {
+    const std::size_t take = std::min(size, io_block - buffer_.size());
+    buffer_.insert(buffer_.end(), p, p + take);
+    p += take;
+    size -= take;
+    if (buffer_.size() == io_block) flush();
+  }
 }
 
 void CheckpointWriter::put(const std::string& text) {
@@ -78,30 +120,19 @@ void CheckpointWriter::put(const Spectrum& s) {
   transfer_spectrum(*this, s);
 }
 
-void CheckpointWriter::commit(const std::filesystem::path& path) {
-  const std::uint64_t sum = fnv1a(bytes_.data(), bytes_.size());
-  const std::string target = path.string();
-  // One name: a kill -9 in the middle of a write leaves it behind, and the next write replaces
-  // it (two processes checkpointing to one file is a mistake in any case).
-  const std::string temporary = target + ".tmp";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw InputError("--checkpoint", "cannot write " + temporary + ": " + std::strerror(errno));
-  try {
-    write_all(fd, bytes_.data(), bytes_.size(), temporary);
-    write_all(fd, reinterpret_cast<const unsigned char*>(&sum), sizeof sum, temporary);
-    if (::fsync(fd) != 0) throw std::runtime_error("checkpoint: fsync failed on " + temporary);
-  } catch (...) {
-    ::close(fd);
-    ::unlink(temporary.c_str());
-    throw;
-  }
-  ::close(fd);
-  if (::rename(temporary.c_str(), target.c_str()) != 0) {
-    ::unlink(temporary.c_str());
-    throw InputError("--checkpoint", "cannot replace " + target + ": " + std::strerror(errno));
+void CheckpointWriter::commit() {
+  flush();
+  const std::uint64_t sum = sum_;
+  write_all(fd_, reinterpret_cast<const unsigned char*>(&sum), sizeof sum, temporary_);
+  if (::fsync(fd_) != 0) throw std::runtime_error("checkpoint: fsync failed on " + temporary_);
+  ::close(fd_);
+  fd_ = -1;
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    ::unlink(temporary_.c_str());
+    throw InputError("--checkpoint", "cannot replace " + target_ + ": " + std::strerror(errno));
   }
   // The rename itself is durable only once the directory is.
+  const std::filesystem::path path(target_);
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
@@ -111,40 +142,79 @@ void CheckpointWriter::commit(const std::filesystem::path& path) {
 }
 
 CheckpointReader::CheckpointReader(const std::filesystem::path& path) : source_(path.string()) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw InputError("--resume", "cannot read " + source_ + ": " + std::strerror(errno));
+  fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0) throw InputError("--resume", "cannot read " + source_ + ": " + std::strerror(errno));
   struct stat info {};
-  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
-    ::close(fd);
+  if (::fstat(fd_, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
     throw InputError("--resume", source_ + " is not a regular file");
   }
-  bytes_.resize(static_cast<std::size_t>(info.st_size));
-  std::size_t got = 0;
-  while (got < bytes_.size()) {
-    const ssize_t r = ::read(fd, bytes_.data() + got, bytes_.size() - got);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) break;
-    got += static_cast<std::size_t>(r);
+  const auto size = static_cast<std::size_t>(info.st_size);
+  buffer_.resize(io_block);
+  // First pass: the magic and the checksum over everything before the last 8 bytes.
+  char magic[sizeof checkpoint_magic] = {};
+  std::uint64_t sum = fnv_basis, stored = 0;
+  bool whole = size >= sizeof checkpoint_magic + 12;
+  if (whole) {
+    const std::size_t payload = size - sizeof stored;
+    for (std::size_t done = 0; done < payload;) {
+      const std::size_t want = std::min(io_block, payload - done);
+      if (read_some(fd_, buffer_.data(), want) != want) {
+        whole = false;
+        break;
+      }
+      if (done == 0) std::memcpy(magic, buffer_.data(), sizeof magic);
+      sum = fnv1a(sum, buffer_.data(), want);
+      done += want;
+    }
+    whole = whole && read_some(fd_, reinterpret_cast<unsigned char*>(&stored), sizeof stored) ==
+                         sizeof stored;
   }
-  ::close(fd);
-  if (got != bytes_.size() || bytes_.size() < sizeof checkpoint_magic + 12 ||
-      std::memcmp(bytes_.data(), checkpoint_magic, sizeof checkpoint_magic) != 0) {
+  if (!whole || std::memcmp(magic, checkpoint_magic, sizeof checkpoint_magic) != 0) {
+    ::close(fd_);
+    fd_ = -1;
     throw InputError("--resume", source_ + " is not a restitution checkpoint");
   }
-  std::uint64_t sum = 0;
-  std::memcpy(&sum, bytes_.data() + bytes_.size() - sizeof sum, sizeof sum);
-  bytes_.resize(bytes_.size() - sizeof sum);
-  if (fnv1a(bytes_.data(), bytes_.size()) != sum) corrupt();
-  at_ = sizeof checkpoint_magic;
+  if (sum != stored) {
+    ::close(fd_);
+    fd_ = -1;
+    corrupt();
+  }
+  // Second pass: the payload after the magic.
+  if (::lseek(fd_, static_cast<off_t>(sizeof checkpoint_magic), SEEK_SET) < 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError("--resume", "cannot read " + source_ + ": " + std::strerror(errno));
+  }
+  left_ = size - sizeof stored - sizeof checkpoint_magic;
   if (get<std::uint32_t>() != checkpoint_format) {
+    ::close(fd_);
+    fd_ = -1;
     throw InputError("--resume", source_ + " was written by another version of the format");
   }
 }
 
+CheckpointReader::~CheckpointReader() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 void CheckpointReader::take(void* out, std::size_t size) {
-  if (size > bytes_.size() - at_) corrupt();
-  if (size > 0) std::memcpy(out, bytes_.data() + at_, size);  // an empty array's data() may be null
-  at_ += size;
+  if (size > left_) corrupt();
+  auto* p = static_cast<unsigned char*>(out);
+  while (size > 0) {
+    if (at_ == buffered_) {
+      buffered_ = read_some(fd_, buffer_.data(), std::min(io_block, left_));
+      at_ = 0;
+      if (buffered_ == 0) corrupt();  // the file shrank since the checksum's pass
+    }
+    const std::size_t n = std::min(size, buffered_ - at_);
+    std::memcpy(p, buffer_.data() + at_, n);
+    p += n;
+    at_ += n;
+    size -= n;
+    left_ -= n;
+  }
 }
 
 void CheckpointReader::corrupt() const {
@@ -154,9 +224,9 @@ void CheckpointReader::corrupt() const {
 void CheckpointReader::get(std::string& text) {
   std::uint64_t size = 0;
   get(size);
-  if (size > bytes_.size() - at_) corrupt();
-  text.assign(reinterpret_cast<const char*>(bytes_.data() + at_), static_cast<std::size_t>(size));
-  at_ += static_cast<std::size_t>(size);
+  if (size > left_) corrupt();
+  text.resize(static_cast<std::size_t>(size));
+  take(text.data(), text.size());
 }
 
 void CheckpointReader::get(Chain& chain) {

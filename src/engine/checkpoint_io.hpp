@@ -23,9 +23,14 @@ namespace restitution::engine {
 inline constexpr char checkpoint_magic[8] = {'R', 'S', 'T', 'C', 'K', 'P', 'T', '\n'};
 inline constexpr std::uint32_t checkpoint_format = 1;
 
+// Streams to `path`.tmp as it goes (a checkpoint of 10^8 particles is ~10 GB: never held in
+// memory twice), with the checksum kept running; commit() makes it the file at `path`.
 class CheckpointWriter {
  public:
-  CheckpointWriter();  // the magic and the format first
+  explicit CheckpointWriter(const std::filesystem::path& path);  // the magic and the format first
+  ~CheckpointWriter();  // without commit(): the temporary file is removed
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -37,6 +42,13 @@ class CheckpointWriter {
     put(static_cast<std::uint64_t>(values.size()));
     append(values.data(), values.size() * sizeof(T));
   }
+  // Raw values, no count: a long array written in pieces after its count (put(uint64_t)); read
+  // back as one vector.
+  template <class T>
+  void put_values(const T* values, std::size_t count) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    append(values, count * sizeof(T));
+  }
   void put(const std::string& text);
   void put(const Chain& chain);
   void put(const Spectrum& spectrum);
@@ -46,18 +58,26 @@ class CheckpointWriter {
   void transfer(const T& value) {
     put(value);
   }
-  // Appends the checksum and replaces `path` atomically (temp file, fsync, rename, fsync).
-  void commit(const std::filesystem::path& path);
+  // Appends the checksum and replaces the target atomically (fsync, rename, fsync).
+  void commit();
 
  private:
-  std::vector<unsigned char> bytes_;
+  std::string target_, temporary_;
+  int fd_ = -1;
+  std::uint64_t sum_;
+  std::vector<unsigned char> buffer_;
   void append(const void* data, std::size_t size);
+  void flush();
 };
 
 class CheckpointReader {
  public:
-  // Reads the whole file and checks magic, format and checksum (InputError naming --resume).
+  // Checks magic, format and checksum in one pass over the file, then reads it in a second
+  // (InputError naming --resume); the file is never held in memory whole.
   explicit CheckpointReader(const std::filesystem::path& path);
+  ~CheckpointReader();
+  CheckpointReader(const CheckpointReader&) = delete;
+  CheckpointReader& operator=(const CheckpointReader&) = delete;
   template <class T>
   void get(T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -67,7 +87,7 @@ class CheckpointReader {
   void get(std::vector<T, A>& values) {
     std::uint64_t size = 0;
     get(size);
-    if (size > (bytes_.size() - at_) / sizeof(T)) corrupt();
+    if (size > left_ / sizeof(T)) corrupt();
     values.resize(static_cast<std::size_t>(size));
     take(values.data(), values.size() * sizeof(T));
   }
@@ -84,11 +104,13 @@ class CheckpointReader {
     get(value);
     return value;
   }
-  bool done() const noexcept { return at_ == bytes_.size(); }
+  bool done() const noexcept { return left_ == 0; }
 
  private:
-  std::vector<unsigned char> bytes_;  // the payload, checksum removed
-  std::size_t at_ = 0;
+  int fd_ = -1;
+  std::size_t left_ = 0;  // payload bytes not yet taken (checksum excluded)
+  std::vector<unsigned char> buffer_;
+  std::size_t buffered_ = 0, at_ = 0;  // buffer_[at_, buffered_) read but not taken
   std::string source_;
   void take(void* out, std::size_t size);
   [[noreturn]] void corrupt() const;

@@ -31,6 +31,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/chunked_series.hpp"
 #include "engine/first_return.hpp"
 #include "engine/hard_wall_engines.hpp"
 #include "engine/nufft.hpp"
@@ -41,6 +42,10 @@
 
 namespace restitution::engine {
 namespace {
+
+// Marks the convolution engine's state in a checkpoint (0xC0DE: the layout before the outputs
+// were kept from the current cell only).
+constexpr std::uint32_t state_marker = 0xC0DFu;
 
 class ConvolutionView final : public State {
  public:
@@ -272,26 +277,35 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     io.transfer(result.grazes);
   };
   const auto save = [&] {
-    CheckpointWriter w;
+    CheckpointWriter w(opt.checkpoint);
     write_header(w, header);
-    w.put(static_cast<std::uint32_t>(0xC0DEu));  // the convolution engine's state follows
-    w.put(conv.inputs());
-    w.put(conv.raw_outputs(0));
-    w.put(conv.raw_outputs(1));
-    w.put(std::vector<double>(open.begin(), open.end()));
+    w.put(state_marker);  // the convolution engine's state follows
+    // Inputs and the outputs from the current cell on, written piece by piece.
+    const auto put_series = [&](const ChunkedSeries& series, std::size_t first) {
+      w.put(static_cast<std::uint64_t>(series.end() - first));
+      series.for_pieces(first, series.end() - first, [&](std::span<const double> p, std::size_t) {
+        w.put_values(p.data(), p.size());
+      });
+    };
+    put_series(conv.inputs(), 0);
+    for (int c = 0; c < 2; ++c) put_series(conv.outputs(c), conv.pushed());
+    w.put(open);
     transfer_run(w);
-    w.commit(opt.checkpoint);
+    w.commit();
   };
   if (resume != nullptr) {
-    if (resume->get<std::uint32_t>() != 0xC0DEu)
+    const auto marker = resume->get<std::uint32_t>();
+    if (marker == 0xC0DEu)
+      throw InputError("--resume", "the checkpoint is of an older convolution engine's layout");
+    if (marker != state_marker)
       throw InputError("--resume", "the checkpoint is not of the convolution engine");
     std::vector<double> inputs, outputs0, outputs1, cells;
     resume->get(inputs);
     resume->get(outputs0);
     resume->get(outputs1);
     resume->get(cells);
-    conv.restore(std::move(inputs), std::move(outputs0), std::move(outputs1));
-    open.assign(cells.begin(), cells.end());
+    conv.restore(inputs, outputs0, outputs1);
+    open = std::move(cells);
     transfer_run(*resume);
     if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
   } else if (observer) {
@@ -402,19 +416,23 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
 
   // The modes at the end: C_j = i (g_j / sqrt(m_1)) sum_k a_k e^{i omega_j (s_k - s_ref)},
   // the impulse train's grid in place of its impulses (the same spreading identity).
-  std::vector<double> cells(conv.inputs());
-  cells.insert(cells.end(), open.begin(), open.end());
-  std::vector<double> xi(modes.xi.begin(), modes.xi.end());
-  std::vector<std::complex<double>> sums(xi.size());
-  nufft_type2(cells, xi, sums);
+  // The far field's kernel, outputs and work space are done with: free them before the
+  // transform's grid is taken (the peak at 10^8 particles).
+  conv.release_work();
+  const ChunkedSeries& final_cells = conv.inputs();
+  const std::size_t final_count = final_cells.end();
   std::vector<std::complex<double>> amplitudes(n);
+  nufft_type2(
+      final_count + open.size(),
+      [&](std::size_t k) { return k < final_count ? final_cells[k] : open[k - final_count]; },
+      modes.xi, std::span<std::complex<double>>(amplitudes.data() + 1, n - 1));
   double modal_energy = 0;
   const double inv_root_m1 = 1 / std::sqrt(m1);
   for (std::size_t j = 1; j < n; ++j) {
     // e^{-i omega_j s_ref}: s_ref = (ref_cell + ref_frac) h, the integer part exactly.
     const std::complex<double> back = std::conj(unit_phase(modes.xi[j - 1], ref_cell)) *
                                       std::polar(1.0, -spectrum.omega[j] * ref_frac * h);
-    amplitudes[j] = std::complex<double>(0, spectrum.g[j] * inv_root_m1) * sums[j - 1] * back;
+    amplitudes[j] *= std::complex<double>(0, spectrum.g[j] * inv_root_m1) * back;
     modal_energy += 0.5 * std::norm(amplitudes[j]);
   }
   view.set_modes(spectrum.omega, std::move(amplitudes), M);

@@ -15,9 +15,14 @@ std::mutex& planner_lock() {
   return lock;
 }
 
-void* allocate(std::size_t bytes) {
+void* untouched(std::size_t bytes) {
   void* p = fftw_malloc(bytes == 0 ? 1 : bytes);
   if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+
+void* allocate(std::size_t bytes) {
+  void* p = untouched(bytes);
   std::memset(p, 0, bytes);
   return p;
 }
@@ -47,26 +52,29 @@ std::size_t fast_fft_size(std::size_t n) {
   }
 }
 
-Fft::Fft(Kind kind, std::size_t size) : kind_(kind), size_(size) {
+Fft::Fft(Kind kind, std::size_t size, bool in_place) : kind_(kind), size_(size) {
   if (size == 0 || (kind != Kind::complex_backward && size % 2 != 0))
     throw std::invalid_argument("Fft size");
   const int n = static_cast<int>(size);
   if (static_cast<std::size_t>(n) != size) throw std::invalid_argument("Fft size above 2^31");
-  // Planning needs buffers of the right alignment; FFTW_ESTIMATE does not touch them.
+  // Planning needs buffers of the right alignment; FFTW_ESTIMATE does not touch them, so they
+  // stay unwritten (pages never touched cost no memory: a plan of 2^28 points costs none).
   const std::size_t complexes = kind == Kind::complex_backward ? size : size / 2 + 1;
-  FftwBuffer<std::complex<double>> c = fftw_complexes(complexes);
-  FftwBuffer<double> r = fftw_doubles(kind == Kind::complex_backward ? 1 : size);
-  auto* cc = reinterpret_cast<fftw_complex*>(c.get());
+  const bool real_buffer = kind != Kind::complex_backward && !in_place;
+  const std::unique_ptr<void, FftwFree> c(untouched(complexes * sizeof(fftw_complex)));
+  const std::unique_ptr<void, FftwFree> r(untouched(real_buffer ? size * sizeof(double) : 1));
+  auto* cc = static_cast<fftw_complex*>(c.get());
+  double* rr = in_place ? reinterpret_cast<double*>(cc) : static_cast<double*>(r.get());
   std::lock_guard guard(planner_lock());
   switch (kind) {
     case Kind::complex_backward:
       plan_ = fftw_plan_dft_1d(n, cc, cc, FFTW_BACKWARD, FFTW_ESTIMATE);
       break;
     case Kind::real_to_complex:
-      plan_ = fftw_plan_dft_r2c_1d(n, r.get(), cc, FFTW_ESTIMATE);
+      plan_ = fftw_plan_dft_r2c_1d(n, rr, cc, FFTW_ESTIMATE);
       break;
     case Kind::complex_to_real:
-      plan_ = fftw_plan_dft_c2r_1d(n, cc, r.get(), FFTW_ESTIMATE);
+      plan_ = fftw_plan_dft_c2r_1d(n, cc, rr, FFTW_ESTIMATE);
       break;
   }
   if (plan_ == nullptr) throw std::runtime_error("FFTW could not plan a transform");

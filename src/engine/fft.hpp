@@ -21,11 +21,13 @@ FftwBuffer<std::complex<double>> fftw_complexes(std::size_t count);  // zeroed
 std::size_t fast_fft_size(std::size_t n);
 
 // A planned transform of fixed size on caller buffers from fftw_doubles/fftw_complexes (FFTW's
-// new-array execute functions need the planned alignment; real transforms out of place).
+// new-array execute functions need the planned alignment). Real transforms are out of place, or
+// in place (in_place: one buffer of 2 (size/2 + 1) doubles, called with in == out), which halves
+// the work space of the largest transforms.
 class Fft {
  public:
   enum class Kind { complex_backward, real_to_complex, complex_to_real };
-  Fft(Kind kind, std::size_t size);
+  Fft(Kind kind, std::size_t size, bool in_place = false);
   ~Fft();
   Fft(const Fft&) = delete;
   Fft& operator=(const Fft&) = delete;

@@ -69,12 +69,12 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
     io.transfer(result.evaluations);
   };
   const auto save = [&] {
-    CheckpointWriter w;
+    CheckpointWriter w(opt.checkpoint);
     write_header(w, header);
     w.put(static_cast<std::uint32_t>(sizeof(Real)));
     state.save(w);
     transfer_run(w);
-    w.commit(opt.checkpoint);
+    w.commit();
   };
   if (resume != nullptr) {
     if (resume->get<std::uint32_t>() != sizeof(Real))

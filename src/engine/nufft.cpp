@@ -1,5 +1,6 @@
 #include "engine/nufft.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -98,64 +99,100 @@ void nufft_type1(std::span<const double> xi,
                  std::span<const std::span<std::complex<double>>> out) {
   const std::size_t sets = c.size();
   if (out.size() != sets || sets == 0) throw std::invalid_argument("nufft_type1: sets");
-  const std::size_t D = out[0].size();
+  Type1Sums sums(out[0].size(), sets);
+  sums.spread(xi, c);
+  sums.finish(out);
+}
+
+Type1Sums::Type1Sums(std::size_t outputs, std::size_t sets) : outputs_(outputs) {
+  if (outputs % 2 != 0) throw std::invalid_argument("nufft_type1: odd output size");
+  if (sets == 0) throw std::invalid_argument("nufft_type1: sets");
+  size_ = fast_fft_size(std::max<std::size_t>(2 * outputs, 4 * half_width));
+  for (std::size_t s = 0; s < sets; ++s) grids_.push_back(fftw_complexes(size_));
+}
+
+Type1Sums::~Type1Sums() = default;
+
+void Type1Sums::spread(std::span<const double> xi,
+                       std::span<const std::span<const std::complex<double>>> c) {
+  const std::size_t sets = grids_.size();
+  if (c.size() != sets) throw std::invalid_argument("nufft_type1: sets");
   for (std::size_t s = 0; s < sets; ++s) {
-    if (c[s].size() != xi.size() || out[s].size() != D)
-      throw std::invalid_argument("nufft_type1: sizes");
+    if (c[s].size() != xi.size()) throw std::invalid_argument("nufft_type1: sizes");
   }
-  if (D == 0) return;
-  if (D % 2 != 0) throw std::invalid_argument("nufft_type1: odd output size");
-  const std::size_t L = fast_fft_size(std::max<std::size_t>(2 * D, 4 * half_width));
+  if (outputs_ == 0) return;
   const Kernel& phi = kernel();
-  std::vector<FftwBuffer<std::complex<double>>> grids;
-  for (std::size_t s = 0; s < sets; ++s) grids.push_back(fftw_complexes(L));
-  const double Ld = static_cast<double>(L);
+  const double Ld = static_cast<double>(size_);
   double weights[2 * half_width + 1];
   for (std::size_t j = 0; j < xi.size(); ++j) {
     const double x = xi[j] * Ld;
     const long long first = static_cast<long long>(std::ceil(x - half_width));
     phi.spread_weights(x, first, weights);
     for (int i = 0; i <= 2 * half_width; ++i) {
-      const std::size_t at = wrap(first + i, L);
-      for (std::size_t s = 0; s < sets; ++s) grids[s][at] += weights[i] * c[s][j];
+      const std::size_t at = wrap(first + i, size_);
+      for (std::size_t s = 0; s < sets; ++s) grids_[s][at] += weights[i] * c[s][j];
     }
   }
-  const Fft fft(Fft::Kind::complex_backward, L);
-  const long long half = static_cast<long long>(D / 2);
+}
+
+void Type1Sums::finish(std::span<const std::span<std::complex<double>>> out) {
+  const std::size_t sets = grids_.size();
+  if (out.size() != sets) throw std::invalid_argument("nufft_type1: sets");
   for (std::size_t s = 0; s < sets; ++s) {
-    fft.backward(grids[s].get());
-    for (std::size_t d = 0; d < D; ++d) {
+    if (out[s].size() != outputs_) throw std::invalid_argument("nufft_type1: sizes");
+  }
+  if (outputs_ == 0) return;
+  const Kernel& phi = kernel();
+  const double Ld = static_cast<double>(size_);
+  const Fft fft(Fft::Kind::complex_backward, size_);
+  const long long half = static_cast<long long>(outputs_ / 2);
+  for (std::size_t s = 0; s < sets; ++s) {
+    fft.backward(grids_[s].get());
+    for (std::size_t d = 0; d < outputs_; ++d) {
       const long long dp = static_cast<long long>(d) - half;
-      out[s][d] = grids[s][wrap(dp, L)] / phi.transform(static_cast<double>(dp) / Ld);
+      out[s][d] = grids_[s][wrap(dp, size_)] / phi.transform(static_cast<double>(dp) / Ld);
     }
+    grids_[s].reset();
   }
 }
 
 void nufft_type2(std::span<const double> a, std::span<const double> xi,
                  std::span<std::complex<double>> out) {
+  nufft_type2(
+      a.size(), [&](std::size_t k) { return a[k]; }, xi, out);
+}
+
+void nufft_type2(std::size_t K, const std::function<double(std::size_t)>& a,
+                 std::span<const double> xi, std::span<std::complex<double>> out) {
   if (xi.size() != out.size()) throw std::invalid_argument("nufft_type2: sizes");
-  const std::size_t K = a.size();
   if (K == 0) {
     for (auto& o : out) o = 0;
     return;
   }
-  const std::size_t L = fast_fft_size(std::max<std::size_t>(2 * K + 2, 4 * half_width));
+  // The deconvolved grid is real (so are the a_k): its transform is Hermitian, and one in-place
+  // real transform of L points (8 L bytes) gives it all.
+  const std::size_t L = 2 * fast_fft_size(std::max<std::size_t>(K + 1, 2 * half_width));
   const Kernel& phi = kernel();
   const double Ld = static_cast<double>(L);
   // k = k' + K/2 with k' in [-K/2, K/2): the factor exp(2 pi i xi K/2) comes out of the sum.
   const long long shift = static_cast<long long>(K / 2);
-  FftwBuffer<std::complex<double>> grid = fftw_complexes(L);
+  FftwBuffer<double> grid = fftw_doubles(L + 2);
   for (std::size_t k = 0; k < K; ++k) {
     const long long kp = static_cast<long long>(k) - shift;
-    grid[wrap(kp, L)] = a[k] / phi.transform(static_cast<double>(kp) / Ld);
+    grid[wrap(kp, L)] = a(k) / phi.transform(static_cast<double>(kp) / Ld);
   }
-  Fft(Fft::Kind::complex_backward, L).backward(grid.get());
+  auto* spectrum = reinterpret_cast<std::complex<double>*>(grid.get());
+  Fft(Fft::Kind::real_to_complex, L, true).forward_real(grid.get(), spectrum);
+  // sum_m g_m e^{+2 pi i m l / L} = conj(R_l) for l <= L/2, R_{L-l} above (R the forward one).
+  const auto at = [&](std::size_t l) {
+    return l <= L / 2 ? std::conj(spectrum[l]) : spectrum[L - l];
+  };
   for (std::size_t j = 0; j < xi.size(); ++j) {
     const double x = xi[j] * Ld;
     const long long first = static_cast<long long>(std::ceil(x - half_width));
     std::complex<double> sum = 0;
     for (long long l = first; l <= first + 2 * half_width; ++l) {
-      sum += phi(x - static_cast<double>(l)) * grid[wrap(l, L)];
+      sum += phi(x - static_cast<double>(l)) * at(wrap(l, L));
     }
     out[j] = sum * unit_phase(xi[j], shift);
   }

@@ -14,11 +14,19 @@
 
 namespace restitution::engine {
 
+// The modes as the samples need them; the weights come from the spectrum as they are used (at
+// 10^8 particles two more arrays would be 1.6 GB). The spectrum must outlive this.
 struct ResponseModes {
   ResponseModes(const Chain& chain, const Spectrum& spectrum, double h);
   std::vector<double> xi;  // omega_j h / (2 pi), j >= 1 (in [0, 1/4] on the engine's grid)
-  std::vector<double> c;   // g_j^2 / (m_1 omega_j)
-  std::vector<double> g2;  // g_j^2 / m_1
+  double g2(std::size_t i) const noexcept {  // g_j^2 / m_1, j = i + 1
+    return spectrum_->g[i + 1] * spectrum_->g[i + 1] / m1_;
+  }
+  double c(std::size_t i) const noexcept { return g2(i) / spectrum_->omega[i + 1]; }
+
+ private:
+  const Spectrum* spectrum_;
+  double m1_;
 };
 
 // out[i] = b_{first + i}.

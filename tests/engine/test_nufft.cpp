@@ -82,7 +82,7 @@ TEST(ResponseSamples, TransformMatchesDirectSums) {
     const ConvolutionGrid grid = convolution_grid(s);
     const ResponseModes modes(chain, s, grid.h);
     double C0 = 0;
-    for (double c : modes.c) C0 += c;
+    for (std::size_t i = 0; i < modes.xi.size(); ++i) C0 += modes.c(i);
     for (const std::size_t first : {0u, 4096u}) {
       std::vector<double> fast(4096), direct(4096);
       response_samples(modes, first, fast);
@@ -93,6 +93,38 @@ TEST(ResponseSamples, TransformMatchesDirectSums) {
       EXPECT_LT(worst, 1e-14 * C0) << chain.name << " from lag " << first;
     }
   }
+}
+
+TEST(ResponseSamples, LongRangesComeInPiecesThatJoinSeamlessly) {
+  // Past 2^23 lags the pair transform works piece by piece (bounded work space): samples on both
+  // sides of the seam, and at the far end, against direct sums.
+  const Chain chain = random_chain(120, 5, 0.4, 0.2);
+  const Spectrum s = spectrum(chain);
+  const ConvolutionGrid grid = convolution_grid(s);
+  const ResponseModes modes(chain, s, grid.h);
+  double C0 = 0, C1 = 0;
+  for (std::size_t i = 0; i < modes.xi.size(); ++i) {
+    C0 += modes.c(i);
+    C1 += modes.g2(i);
+  }
+  const std::size_t first = 12345, size = (std::size_t{1} << 23) + 1001;
+  std::vector<double> value(size), slope(size);
+  response_pair_samples(modes, first, value, slope);
+  double worst0 = 0, worst1 = 0;
+  for (const std::size_t at : {std::size_t{0}, (std::size_t{1} << 23) - 40, size - 40}) {
+    std::vector<double> v(80), d(80);
+    const std::size_t count = std::min<std::size_t>(80, size - at);
+    v.resize(count);
+    d.resize(count);
+    response_samples_direct(modes, first + at, v);
+    response_derivative_samples(modes, first + at, d);  // direct: 120 modes x 80 lags
+    for (std::size_t i = 0; i < count; ++i) {
+      worst0 = std::max(worst0, std::abs(value[at + i] - v[i]));
+      worst1 = std::max(worst1, std::abs(slope[at + i] - d[i]));
+    }
+  }
+  EXPECT_LT(worst0, 1e-13 * C0);
+  EXPECT_LT(worst1, 1e-13 * C1);
 }
 
 TEST(ResponseSamples, HomogeneousChainFollowsTheBesselClosedForm) {

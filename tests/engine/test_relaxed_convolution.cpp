@@ -17,15 +17,22 @@ double kernel_value(int c, std::size_t d) {
   return c == 0 ? std::sin(0.3 * t) / (1 + 0.01 * t) : std::cos(0.7 * t) * std::exp(-1e-3 * t);
 }
 
-TEST(RelaxedConvolution, EqualsTheDirectSumInItsWindow) {
+// Limits: the defaults (every segment here keeps its spectrum), and small ones under which the
+// larger segments keep samples (from B = 64) and are applied in parts (from B = 256), so that all
+// three paths are checked against the direct sum.
+class RelaxedConvolutionPaths : public ::testing::TestWithParam<RelaxedLimits> {};
+
+TEST_P(RelaxedConvolutionPaths, EqualsTheDirectSumInItsWindow) {
   const std::size_t lookahead = 48, count = 5000;
-  RelaxedConvolution conv(lookahead, 8,
-                          [](std::size_t first, std::span<double> a, std::span<double> b) {
-                            for (std::size_t i = 0; i < a.size(); ++i) {
-                              a[i] = kernel_value(0, first + i);
-                              b[i] = kernel_value(1, first + i);
-                            }
-                          });
+  RelaxedConvolution conv(
+      lookahead, 8,
+      [](std::size_t first, std::span<double> a, std::span<double> b) {
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          a[i] = kernel_value(0, first + i);
+          b[i] = kernel_value(1, first + i);
+        }
+      },
+      128, GetParam());
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> unit(-1, 1);
   std::vector<double> a;
@@ -50,6 +57,9 @@ TEST(RelaxedConvolution, EqualsTheDirectSumInItsWindow) {
   EXPECT_THROW((void)conv.output(0, count + lookahead), std::logic_error);
 }
 
+INSTANTIATE_TEST_SUITE_P(Limits, RelaxedConvolutionPaths,
+                         ::testing::Values(RelaxedLimits{}, RelaxedLimits{32, 128}));
+
 TEST(RelaxedConvolution, RestoredStateContinuesBitForBit) {
   const auto source = [](std::size_t first, std::span<double> a, std::span<double> b) {
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -64,7 +74,13 @@ TEST(RelaxedConvolution, RestoredStateContinuesBitForBit) {
     if (k < 300) part.push(x);
     if (k == 299) {
       RelaxedConvolution fresh(20, 4, source);
-      fresh.restore(part.inputs(), part.raw_outputs(0), part.raw_outputs(1));
+      const auto held = [](const ChunkedSeries& series, std::size_t first) {
+        std::vector<double> out;
+        for (std::size_t i = first; i < series.end(); ++i) out.push_back(series[i]);
+        return out;
+      };
+      fresh.restore(held(part.inputs(), 0), held(part.outputs(0), part.pushed()),
+                    held(part.outputs(1), part.pushed()));
       for (std::size_t j = 300; j < 700; ++j) fresh.push(std::sin(static_cast<double>(j)));
       for (std::size_t m = 700; m < 720; ++m) {
         EXPECT_EQ(fresh.output(0, m), 0.0 + fresh.output(0, m));
