@@ -261,6 +261,11 @@ add_executable(eta_vs_n examples/eta_vs_n.cpp)
 target_link_libraries(eta_vs_n PRIVATE restitution::core)
 set_target_properties(eta_vs_n PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
 
+# ---- benchmarks' helpers (make bench-large), never installed ----
+add_executable(far_field_probe EXCLUDE_FROM_ALL bench/far_field_probe.cpp)
+target_link_libraries(far_field_probe PRIVATE restitution::core)
+target_include_directories(far_field_probe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
 # ---- install + export: find_package(restitution) gives restitution::core ----
 include(CMakePackageConfigHelpers)
 install(TARGETS restitution_core EXPORT restitutionTargets

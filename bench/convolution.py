@@ -13,7 +13,7 @@
 
 Each run is build/restitution as a child process with --json; every figure printed is measured
 by this script. Usage: bench/convolution.py --exe build/restitution [accuracy] [timing]
-[asymptote --max-n N]
+[asymptote --max-n N [--rerun] [--add RUN.json]]
 """
 import argparse
 import json
@@ -94,24 +94,42 @@ def timing(exe, sizes, modes_max, load):
     return cross
 
 
-def asymptote(exe, max_n, rerun):
+def point(d):
+    n = d["n"]
+    return {"n": n, "eta": d["eta"], "inelasticity": d["inelasticity"],
+            "A": d["inelasticity"] * n ** (2 / 3), "collisions": d["collisions"],
+            "energy_error": d["energy_error"], "stop_reason": d["stop_reason"],
+            "engine": d["engine"], "dynamics_s": d["timing"]["dynamics_s"],
+            "peak_memory_mb": d["peak_memory_mb"], "version": d["version"],
+            "git_hash": d.get("provenance", {}).get("git_hash", ""),
+            "isa": d.get("provenance", {}).get("isa", "")}
+
+
+def save(store, have):
+    store["points"] = [have[k] for k in sorted(have)]
+    store["command"] = ("bench/convolution.py --exe build/restitution asymptote --max-n N "
+                        "[--add RUN.json: a run made by hand, e.g. n = 10^8 with --checkpoint]")
+    STORE.write_text(json.dumps(store, indent=1) + "\n")
+
+
+def asymptote(exe, max_n, rerun, add):
     store = json.loads(STORE.read_text()) if STORE.exists() else {"points": []}
     have = {p["n"]: p for p in store["points"]}
-    sizes = sorted({int(round(10 ** (3 + k / 4))) for k in range(0, 17)})
+    for path in add:  # runs made outside this script (hours long, checkpointed): their JSON
+        d = json.loads(Path(path).read_text())
+        if d.get("engine") != "convolution" or d.get("stop_reason") != "receded":
+            sys.exit(f"convolution bench: {path} is not a finished convolution run")
+        have[d["n"]] = point(d)
+        print(f"n = {d['n']}: A = {have[d['n']]['A']:.6f} (from {path})")
+        save(store, have)
+    sizes = sorted({int(round(10 ** (3 + k / 4))) for k in range(0, 21)})
     for n in sizes:
         if n > max_n or (n in have and not rerun):
             continue
         started = time.time()
-        d = run(exe, ["--n", str(n), "--engine", "convolution"])
-        have[n] = {"n": n, "eta": d["eta"], "inelasticity": d["inelasticity"],
-                   "A": d["inelasticity"] * n ** (2 / 3), "collisions": d["collisions"],
-                   "energy_error": d["energy_error"], "stop_reason": d["stop_reason"],
-                   "engine": d["engine"], "dynamics_s": d["timing"]["dynamics_s"],
-                   "peak_memory_mb": d["peak_memory_mb"], "version": d["version"]}
+        have[n] = point(run(exe, ["--n", str(n), "--engine", "convolution"]))
         print(f"n = {n}: A = {have[n]['A']:.6f} ({time.time() - started:.1f} s)", flush=True)
-        store["points"] = [have[k] for k in sorted(have)]
-        store["command"] = "bench/convolution.py --exe build/restitution asymptote --max-n N"
-        STORE.write_text(json.dumps(store, indent=1) + "\n")
+        save(store, have)
     for p in store["points"]:
         print(f"| {p['n']} | {p['A']:.6f} | {p['collisions']} | {p['dynamics_s']:.1f} |")
 
@@ -124,6 +142,7 @@ def main():
     ap.add_argument("--sizes", default="1000,2000,3000,5000,10000,30000,100000")
     ap.add_argument("--modes-max", type=int, default=100000)
     ap.add_argument("--rerun", action="store_true")
+    ap.add_argument("--add", action="append", default=[], help="a finished run's --json output")
     a = ap.parse_args()
     if "accuracy" in a.parts:
         accuracy(a.exe)
@@ -133,7 +152,7 @@ def main():
         timing(a.exe, sizes, a.modes_max, load=False)
         timing(a.exe, [s for s in sizes if s >= 10000], a.modes_max, load=True)
     if "asymptote" in a.parts:
-        asymptote(a.exe, a.max_n, a.rerun)
+        asymptote(a.exe, a.max_n, a.rerun, a.add)
 
 
 if __name__ == "__main__":

@@ -234,9 +234,9 @@ void section3_homogeneous(Context& ctx) {
        .note = fmt::format(
            "A(n) = {}; at n = {}: {}; the closed form is {}. Larger n: eq16_asymptote", trend,
            n_big, g6(big.inelasticity * std::pow(nn, 2.0 / 3.0)), g6(A_closed))});
-  // eq16_asymptote: the same A(n) out to n = 10^7 with the convolution engine. Sizes above those
+  // eq16_asymptote: the same A(n) out to n = 10^8 with the convolution engine. Sizes above those
   // computed here come from docs/data/eq16_asymptote.json, the stored results of long runs
-  // (bench/convolution.py asymptote; 10^7 takes ~15 min). The verdict: is A_inf, fitted as
+  // (bench/convolution.py asymptote; 10^7 takes ~10 min, 10^8 over an hour). The verdict: is A_inf, fitted as
   // A_inf + c n^-gamma over every size, within two of its errors of the closed form? Its error
   // is the largest change of A_inf when the fit leaves out the first size, the last size, or
   // every size below 10^4 (the range the fit leans on).
@@ -277,7 +277,9 @@ void section3_homogeneous(Context& ctx) {
     ctx.claims.add(
         {.id = "eq16_asymptote",
          .section = "III, Eq. 16",
-         .claim = "(1 - eta) n^(2/3) -> A = 0.6522 (Eq. 16's limit), tested to n = 10^7",
+         .claim = fmt::format(
+             "(1 - eta) n^(2/3) -> A = 0.6522 (Eq. 16's limit), tested to n = 10^{:.0f}",
+             std::log10(sn.back())),
          .paper = A_closed,
          .measured = {{"A_inf", all.A_inf},
                       {"A_inf_error", spread},
@@ -289,7 +291,7 @@ void section3_homogeneous(Context& ctx) {
                 "quarter decades above from the stored runs; A_inf + c n^-gamma fitted over all "
                 "sizes, its error the largest change when the first size, the "
                 "last size or all below 10^4 are left out",
-         .command = "build/restitution hard --n N --engine convolution --json  (N = 10^3..10^7; "
+         .command = "build/restitution hard --n N --engine convolution --json  (N = 10^3..10^8; "
                     "bench/convolution.py asymptote stores them)",
          .note = fmt::format("A(n) = {}; sizes above {:.0f} read from {}", points, a_n.back(),
                              source)});
