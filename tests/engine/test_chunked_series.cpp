@@ -48,8 +48,7 @@ TEST(ChunkedSeries, ExtendsWithZerosAndFreesItsFront) {
   s.drop_before(chunk + 5);  // the first chunk goes, the second (holding chunk + 5) stays
   EXPECT_EQ(s.begin(), chunk);
   EXPECT_EQ(s[chunk + 1], 1.0);
-  EXPECT_THROW(s.for_pieces(chunk - 1, 2, [](std::span<double>, std::size_t) {}),
-               std::logic_error);
+  EXPECT_THROW(s.for_pieces(chunk - 1, 2, [](std::span<double>, std::size_t) {}), std::logic_error);
   s.drop_before(10 * chunk);  // never past the chunk that holds the end
   EXPECT_EQ(s.begin(), 2 * chunk);
   EXPECT_EQ(s.end(), 2 * chunk + 3);
