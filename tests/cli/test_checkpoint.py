@@ -40,9 +40,13 @@ def test_kill_9_and_resume_is_bit_identical(tmp_path, command):
     for attempt in range(40):
         p = subprocess.Popen([EXE, *args, "--json"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
-        # The first checkpoint is written when the dynamics starts (after the spectrum); a run
-        # killed before that has nothing to lose.
-        while not checkpoint.exists() and p.poll() is None and time.monotonic() - started < 600:
+        # Every run writes a checkpoint when its dynamics starts (after the spectrum, or after
+        # reading the one it resumes): the kill comes after that, so each attempt gets on. (A
+        # fixed delay from the start could fall within a resume's own start-up every time on a
+        # fast or a loaded machine, where that start-up is most of the delay.)
+        before = checkpoint.stat().st_mtime_ns if checkpoint.exists() else None
+        while p.poll() is None and time.monotonic() - started < 600 and (
+                not checkpoint.exists() or checkpoint.stat().st_mtime_ns == before):
             time.sleep(0.01)
         time.sleep(rng.uniform(0.1, 0.4) * span)
         if p.poll() is None:
