@@ -8,7 +8,8 @@
 #               under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
 #   make fuzz   the libFuzzer harnesses (clang-14) for FUZZ_SECONDS each; fuzz-smoke: 30 s each
 #   make bench  benchmarks (speed, memory, peers); never part of `make test`
-#   make bench-large  the opt-in large cases: n = 10^6 (modes), convolution to n = 10^7 (~20 min)
+#   make bench-large  the opt-in large cases: n = 10^6 (modes), convolution to n = 10^7, and the
+#               far field's peak memory at n = 10^8 (far_field_probe, ~15 GB; ~1 h in all)
 #   make build  configure and build only
 #   make format / make format-check   clang-format the C++ files / check them (CI runs the check)
 PYTHON ?= /usr/bin/python3
@@ -103,6 +104,8 @@ bench-large: build
 	$(PYTHON) bench/convolution.py --exe $(BUILD_DIR)/restitution timing \
 	  --sizes 10000,100000,1000000,10000000 --modes-max 100000
 	$(PYTHON) bench/convolution.py --exe $(BUILD_DIR)/restitution asymptote --max-n 10000000
+	cmake --build $(BUILD_DIR) --target far_field_probe
+	$(BUILD_DIR)/far_field_probe 100000000 134218728
 
 format: deps
 	scripts/format.sh

@@ -188,7 +188,12 @@ def run_script(code, **popen):
                             stderr=subprocess.PIPE, text=True, **popen)
 
 
-@pytest.mark.parametrize("call", ["rs.hard_wall(rs.homogeneous(40000))",
+# Each call runs far longer than the 1 s before the signal on any machine (auto would give
+# n = 40000 to the convolution engine, done within that second on a fast one). The convolution
+# engine's n stays moderate: an interrupted run still makes its final modes (one type-2 transform,
+# ~0.1 s at 2 10^5, ~0.8 s at 10^6) before it returns.
+@pytest.mark.parametrize("call", ["rs.hard_wall(rs.homogeneous(40000), engine='modes')",
+                                  "rs.hard_wall(rs.homogeneous(200000), engine='convolution')",
                                   "rs.spectrum(rs.random_chain(40000, 1))"])
 def test_ctrl_c_raises_keyboard_interrupt_within_half_a_second(call):
     import signal
@@ -208,12 +213,13 @@ def test_ctrl_c_raises_keyboard_interrupt_within_half_a_second(call):
 
 
 def test_fork_child_after_a_threaded_run_does_not_hang():
-    # The parent's threaded run (n >= 12288: the passes fork) and then a fork child's.
+    # The parent's threaded run (the modes engine from n = 12288: its passes fork) and then a
+    # fork child's.
     p = run_script(
         "import multiprocessing as mp, restitution as rs\n"
-        "def child(n):\n    return rs.hard_wall(rs.homogeneous(n), threads=2).eta\n"
+        "def child(n):\n    return rs.hard_wall(rs.homogeneous(n), threads=2, engine='modes').eta\n"
         "if __name__ == '__main__':\n"
-        "    parent = rs.hard_wall(rs.homogeneous(13000), threads=2).eta\n"
+        "    parent = rs.hard_wall(rs.homogeneous(13000), threads=2, engine='modes').eta\n"
         "    with mp.get_context('fork').Pool(1) as pool:\n"
         "        print(pool.apply_async(child, (13000,)).get(timeout=120) == parent)\n")
     out, err = p.communicate(timeout=200)
@@ -228,7 +234,8 @@ def test_not_final_is_a_warning():
 
 def test_threads_keyword_gives_the_same_bits():
     c = rs.homogeneous(13000)
-    assert rs.hard_wall(c, threads=1).eta == rs.hard_wall(c, threads=2).eta
+    assert rs.hard_wall(c, threads=1, engine="modes").eta == rs.hard_wall(c, threads=2, engine="modes").eta
+    assert rs.hard_wall(c, threads=1).eta == rs.hard_wall(c, threads=2).eta  # auto: convolution
     with pytest.raises(ValueError, match="threads"):
         rs.hard_wall(c, threads=-1)
 
