@@ -57,23 +57,20 @@ TEST_P(RelaxedConvolutionPaths, EqualsTheDirectSumInItsWindow) {
   EXPECT_THROW((void)conv.output(0, count + lookahead), std::logic_error);
 }
 
-INSTANTIATE_TEST_SUITE_P(Limits, RelaxedConvolutionPaths,
-                         ::testing::Values(RelaxedLimits{}, RelaxedLimits{32, 128}));
-
-TEST(RelaxedConvolution, RestoredStateContinuesBitForBit) {
+TEST_P(RelaxedConvolutionPaths, RestoredStateContinuesBitForBit) {
   const auto source = [](std::size_t first, std::span<double> a, std::span<double> b) {
     for (std::size_t i = 0; i < a.size(); ++i) {
       a[i] = kernel_value(0, first + i);
       b[i] = kernel_value(1, first + i);
     }
   };
-  RelaxedConvolution whole(20, 4, source), part(20, 4, source);
+  RelaxedConvolution whole(20, 4, source, 128, GetParam()), part(20, 4, source, 128, GetParam());
   for (std::size_t k = 0; k < 700; ++k) {
     const double x = std::sin(static_cast<double>(k));
     whole.push(x);
     if (k < 300) part.push(x);
     if (k == 299) {
-      RelaxedConvolution fresh(20, 4, source);
+      RelaxedConvolution fresh(20, 4, source, 128, GetParam());
       const auto held = [](const ChunkedSeries& series, std::size_t first) {
         std::vector<double> out;
         for (std::size_t i = first; i < series.end(); ++i) out.push_back(series[i]);
@@ -94,6 +91,9 @@ TEST(RelaxedConvolution, RestoredStateContinuesBitForBit) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Limits, RelaxedConvolutionPaths,
+                         ::testing::Values(RelaxedLimits{}, RelaxedLimits{32, 128}));
 
 }  // namespace
 }  // namespace restitution::engine
