@@ -69,14 +69,23 @@ std::size_t read_some(int fd, unsigned char* p, std::size_t n) {
 
 }  // namespace
 
+FileDescriptor::~FileDescriptor() {
+  close();
+}
+
+void FileDescriptor::close() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
 CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
     : target_(path.string()),
       // One name: a kill -9 in the middle of a write leaves it behind, and the next write
       // replaces it (two processes checkpointing to one file is a mistake in any case).
       temporary_(target_ + ".tmp"),
       sum_(fnv_basis) {
-  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0)
+  fd_ = FileDescriptor(::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
+  if (!fd_.open())
     throw InputError("--checkpoint", "cannot write " + temporary_ + ": " + std::strerror(errno));
   buffer_.reserve(io_block);
   append(checkpoint_magic, sizeof checkpoint_magic);
@@ -84,15 +93,15 @@ CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
 }
 
 CheckpointWriter::~CheckpointWriter() {
-  if (fd_ >= 0) {
-    ::close(fd_);
+  if (fd_.open()) {
+    fd_.close();
     ::unlink(temporary_.c_str());
   }
 }
 
 void CheckpointWriter::flush() {
   sum_ = fnv1a(sum_, buffer_.data(), buffer_.size());
-  write_all(fd_, buffer_.data(), buffer_.size(), temporary_);
+  write_all(fd_.get(), buffer_.data(), buffer_.size(), temporary_);
   buffer_.clear();
 }
 
@@ -123,10 +132,10 @@ void CheckpointWriter::put(const Spectrum& s) {
 void CheckpointWriter::commit() {
   flush();
   const std::uint64_t sum = sum_;
-  write_all(fd_, reinterpret_cast<const unsigned char*>(&sum), sizeof sum, temporary_);
-  if (::fsync(fd_) != 0) throw std::runtime_error("checkpoint: fsync failed on " + temporary_);
-  ::close(fd_);
-  fd_ = -1;
+  write_all(fd_.get(), reinterpret_cast<const unsigned char*>(&sum), sizeof sum, temporary_);
+  if (::fsync(fd_.get()) != 0)
+    throw std::runtime_error("checkpoint: fsync failed on " + temporary_);
+  fd_.close();
   if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
     ::unlink(temporary_.c_str());
     throw InputError("--checkpoint", "cannot replace " + target_ + ": " + std::strerror(errno));
@@ -142,12 +151,11 @@ void CheckpointWriter::commit() {
 }
 
 CheckpointReader::CheckpointReader(const std::filesystem::path& path) : source_(path.string()) {
-  fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd_ < 0) throw InputError("--resume", "cannot read " + source_ + ": " + std::strerror(errno));
+  fd_ = FileDescriptor(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
+  if (!fd_.open())
+    throw InputError("--resume", "cannot read " + source_ + ": " + std::strerror(errno));
   struct stat info {};
-  if (::fstat(fd_, &info) != 0 || !S_ISREG(info.st_mode)) {
-    ::close(fd_);
-    fd_ = -1;
+  if (::fstat(fd_.get(), &info) != 0 || !S_ISREG(info.st_mode)) {
     throw InputError("--resume", source_ + " is not a regular file");
   }
   const auto size = static_cast<std::size_t>(info.st_size);
@@ -160,7 +168,7 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& path) : source_(
     const std::size_t payload = size - sizeof stored;
     for (std::size_t done = 0; done < payload;) {
       const std::size_t want = std::min(io_block, payload - done);
-      if (read_some(fd_, buffer_.data(), want) != want) {
+      if (read_some(fd_.get(), buffer_.data(), want) != want) {
         whole = false;
         break;
       }
@@ -168,35 +176,18 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& path) : source_(
       sum = fnv1a(sum, buffer_.data(), want);
       done += want;
     }
-    whole = whole && read_some(fd_, reinterpret_cast<unsigned char*>(&stored), sizeof stored) ==
-                         sizeof stored;
+    whole = whole && read_some(fd_.get(), reinterpret_cast<unsigned char*>(&stored),
+                               sizeof stored) == sizeof stored;
   }
-  if (!whole || std::memcmp(magic, checkpoint_magic, sizeof checkpoint_magic) != 0) {
-    ::close(fd_);
-    fd_ = -1;
+  if (!whole || std::memcmp(magic, checkpoint_magic, sizeof checkpoint_magic) != 0)
     throw InputError("--resume", source_ + " is not a restitution checkpoint");
-  }
-  if (sum != stored) {
-    ::close(fd_);
-    fd_ = -1;
-    corrupt();
-  }
+  if (sum != stored) corrupt();
   // Second pass: the payload after the magic.
-  if (::lseek(fd_, static_cast<off_t>(sizeof checkpoint_magic), SEEK_SET) < 0) {
-    ::close(fd_);
-    fd_ = -1;
+  if (::lseek(fd_.get(), static_cast<off_t>(sizeof checkpoint_magic), SEEK_SET) < 0)
     throw InputError("--resume", "cannot read " + source_ + ": " + std::strerror(errno));
-  }
   left_ = size - sizeof stored - sizeof checkpoint_magic;
-  if (get<std::uint32_t>() != checkpoint_format) {
-    ::close(fd_);
-    fd_ = -1;
+  if (get<std::uint32_t>() != checkpoint_format)
     throw InputError("--resume", source_ + " was written by another version of the format");
-  }
-}
-
-CheckpointReader::~CheckpointReader() {
-  if (fd_ >= 0) ::close(fd_);
 }
 
 void CheckpointReader::take(void* out, std::size_t size) {
@@ -204,7 +195,7 @@ void CheckpointReader::take(void* out, std::size_t size) {
   auto* p = static_cast<unsigned char*>(out);
   while (size > 0) {
     if (at_ == buffered_) {
-      buffered_ = read_some(fd_, buffer_.data(), std::min(io_block, left_));
+      buffered_ = read_some(fd_.get(), buffer_.data(), std::min(io_block, left_));
       at_ = 0;
       if (buffered_ == 0) corrupt();  // the file shrank since the checksum's pass
     }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "engine/aligned_vector.hpp"
@@ -22,6 +23,26 @@ namespace restitution::engine {
 
 inline constexpr char checkpoint_magic[8] = {'R', 'S', 'T', 'C', 'K', 'P', 'T', '\n'};
 inline constexpr std::uint32_t checkpoint_format = 1;
+
+// An open file descriptor, closed with its owner (also when a constructor throws part-way).
+class FileDescriptor {
+ public:
+  FileDescriptor() = default;
+  explicit FileDescriptor(int fd) noexcept : fd_(fd) {}
+  ~FileDescriptor();
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(FileDescriptor&& other) noexcept {
+    std::swap(fd_, other.fd_);
+    return *this;
+  }
+  int get() const noexcept { return fd_; }
+  bool open() const noexcept { return fd_ >= 0; }
+  void close() noexcept;
+
+ private:
+  int fd_ = -1;
+};
 
 // Streams to `path`.tmp as it goes (a checkpoint of 10^8 particles is ~10 GB: never held in
 // memory twice), with the checksum kept running; commit() makes it the file at `path`.
@@ -63,7 +84,7 @@ class CheckpointWriter {
 
  private:
   std::string target_, temporary_;
-  int fd_ = -1;
+  FileDescriptor fd_;
   std::uint64_t sum_;
   std::vector<unsigned char> buffer_;
   void append(const void* data, std::size_t size);
@@ -75,9 +96,6 @@ class CheckpointReader {
   // Checks magic, format and checksum in one pass over the file, then reads it in a second
   // (InputError naming --resume); the file is never held in memory whole.
   explicit CheckpointReader(const std::filesystem::path& path);
-  ~CheckpointReader();
-  CheckpointReader(const CheckpointReader&) = delete;
-  CheckpointReader& operator=(const CheckpointReader&) = delete;
   template <class T>
   void get(T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -107,7 +125,7 @@ class CheckpointReader {
   bool done() const noexcept { return left_ == 0; }
 
  private:
-  int fd_ = -1;
+  FileDescriptor fd_;
   std::size_t left_ = 0;  // payload bytes not yet taken (checksum excluded)
   std::vector<unsigned char> buffer_;
   std::size_t buffered_ = 0, at_ = 0;  // buffer_[at_, buffered_) read but not taken
