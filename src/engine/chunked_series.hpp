@@ -3,11 +3,13 @@
 // without moving what it holds (a vector's doubling would hold old and new storage at once, at
 // 10^8 cells several GB) and frees its front once nothing reads it (the relaxed convolution's
 // outputs before the current cell). Indices are absolute; new entries are zero.
+#include <algorithm>
 #include <cstddef>
 #include <deque>
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
 
 namespace restitution::engine {
 
@@ -40,40 +42,37 @@ class ChunkedSeries {
   double& operator[](std::size_t i) noexcept {
     return chunks_[(i >> chunk_bits) - first_chunk_][i & (chunk - 1)];
   }
-  const double* at(std::size_t i) const noexcept {
-    return &chunks_[(i >> chunk_bits) - first_chunk_][i & (chunk - 1)];
+  double operator[](std::size_t i) const noexcept {
+    return chunks_[(i >> chunk_bits) - first_chunk_][i & (chunk - 1)];
   }
-  double operator[](std::size_t i) const noexcept { return *at(i); }
   // fn(std::span<double> piece, std::size_t offset) over [first, first + count) in contiguous
-  // pieces, offset = the piece's start minus first.
+  // pieces, offset = the piece's start minus first (std::span<const double> on a const series).
   template <class F>
   void for_pieces(std::size_t first, std::size_t count, F&& fn) {
-    check(first, count);
-    for (std::size_t done = 0; done < count;) {
-      const std::size_t i = first + done, in_chunk = chunk - (i & (chunk - 1));
-      const std::size_t take = std::min(in_chunk, count - done);
-      fn(std::span<double>(&(*this)[i], take), done);
-      done += take;
-    }
+    pieces(*this, first, count, fn);
   }
   template <class F>
   void for_pieces(std::size_t first, std::size_t count, F&& fn) const {
-    check(first, count);
-    for (std::size_t done = 0; done < count;) {
-      const std::size_t i = first + done, in_chunk = chunk - (i & (chunk - 1));
-      const std::size_t take = std::min(in_chunk, count - done);
-      fn(std::span<const double>(at(i), take), done);
-      done += take;
-    }
+    pieces(*this, first, count, fn);
   }
 
  private:
   std::deque<std::unique_ptr<double[]>> chunks_;
   std::size_t first_chunk_ = 0, end_ = 0;
 
-  void check(std::size_t first, std::size_t count) const {
-    if (first < begin() || first + count > end_)
+  template <class Self, class F>
+  static void pieces(Self& self, std::size_t first, std::size_t count, F& fn) {
+    if (first < self.begin() || first + count > self.end_)
       throw std::logic_error("ChunkedSeries: range not held");
+    for (std::size_t done = 0; done < count;) {
+      const std::size_t i = first + done, in_chunk = chunk - (i & (chunk - 1));
+      const std::size_t take = std::min(in_chunk, count - done);
+      // (unique_ptr does not pass const on: a const series hands out const pieces itself)
+      using Value = std::conditional_t<std::is_const_v<Self>, const double, double>;
+      Value* p = &self.chunks_[(i >> chunk_bits) - self.first_chunk_][i & (chunk - 1)];
+      fn(std::span<Value>(p, take), done);
+      done += take;
+    }
   }
 };
 

@@ -1,7 +1,6 @@
 #include "engine/relaxed_convolution.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <stdexcept>
 
 namespace restitution::engine {
@@ -67,6 +66,22 @@ RelaxedConvolution::Segment& RelaxedConvolution::segment(std::size_t s) {
   return *segments_[s];
 }
 
+void RelaxedConvolution::load_inputs(std::size_t first, std::size_t count, double* to,
+                                     std::size_t padded) const {
+  inputs_.for_pieces(first, count, [&](std::span<const double> piece, std::size_t at) {
+    std::copy(piece.begin(), piece.end(), to + at);
+  });
+  std::fill(to + count, to + padded, 0.0);
+}
+
+void RelaxedConvolution::add_outputs(int c, std::size_t first, std::size_t count,
+                                     const double* from) {
+  f_[c].extend(first + count);
+  f_[c].for_pieces(first, count, [&](std::span<double> piece, std::size_t at) {
+    for (std::size_t i = 0; i < piece.size(); ++i) piece[i] += from[at + i];
+  });
+}
+
 void RelaxedConvolution::apply_block(std::size_t s) {
   Segment& seg = segment(s);
   if (seg.block > limits_.max_block) {
@@ -83,10 +98,7 @@ void RelaxedConvolution::apply_block(std::size_t s) {
     work_size_ = size;
   }
   double* r = input_work_.get();
-  inputs_.for_pieces(K - B, B, [&](std::span<const double> piece, std::size_t at) {
-    std::copy(piece.begin(), piece.end(), r + at);
-  });
-  std::fill(r + B, r + size + 2, 0.0);
+  load_inputs(K - B, B, r, size + 2);
   auto* x = reinterpret_cast<std::complex<double>*>(r);
   seg.forward->forward_real(r, x);
   const std::size_t first = K - B + seg.first_lag;
@@ -104,10 +116,7 @@ void RelaxedConvolution::apply_block(std::size_t s) {
     }
     seg.inverse->backward_real(p, q);
     // q[i] = sum over the block's k and the segment's d with (k - (K - B)) + (d - D_s) = i.
-    f_[c].extend(first + size - 1);
-    f_[c].for_pieces(first, size - 1, [&](std::span<double> piece, std::size_t at) {
-      for (std::size_t i = 0; i < piece.size(); ++i) piece[i] += q[at + i];
-    });
+    add_outputs(c, first, size - 1, q);
   }
 }
 
@@ -132,11 +141,7 @@ void RelaxedConvolution::apply_in_parts(Segment& seg) {
     for (auto& a : part_sum_) std::fill(a.get(), a.get() + M + 1, std::complex<double>{});
     for (std::size_t i = part < P ? 0 : part - P + 1; i <= std::min(part, P - 1); ++i) {
       const std::size_t j = part - i;
-      inputs_.for_pieces(K - seg.block + i * M, M,
-                         [&](std::span<const double> piece, std::size_t at) {
-                           std::copy(piece.begin(), piece.end(), r + at);
-                         });
-      std::fill(r + M, r + size + 2, 0.0);
+      load_inputs(K - seg.block + i * M, M, r, size + 2);
       part_forward_->forward_real(r, x);
       for (int c = 0; c < channels; ++c) {
         std::copy_n(seg.samples[c].data() + j * M, M, q);
@@ -151,10 +156,7 @@ void RelaxedConvolution::apply_in_parts(Segment& seg) {
       std::complex<double>* acc = part_sum_[c].get();
       for (std::size_t f = 0; f <= M; ++f) p[f] = acc[f] * scale;
       part_inverse_->backward_real(p, q);
-      f_[c].extend(first + size - 1);
-      f_[c].for_pieces(first, size - 1, [&](std::span<double> piece, std::size_t at) {
-        for (std::size_t i = 0; i < piece.size(); ++i) piece[i] += q[at + i];
-      });
+      add_outputs(c, first, size - 1, q);
     }
   }
 }
@@ -179,7 +181,7 @@ void RelaxedConvolution::push(double a) {
 
 double RelaxedConvolution::output(int c, std::size_t m) const {
   const std::size_t K = pushed();
-  if (m < K || m >= K + lookahead_ || work_size_ == SIZE_MAX)
+  if (released_ || m < K || m >= K + lookahead_)
     throw std::logic_error("RelaxedConvolution: output outside the complete window");
   return m < f_[c].end() ? f_[c][m] : 0.0;
 }
@@ -210,7 +212,8 @@ void RelaxedConvolution::release_work() {
   part_input_.reset();
   part_kernel_.reset();
   for (auto& a : part_sum_) a.reset();
-  work_size_ = SIZE_MAX;
+  work_size_ = 0;
+  released_ = true;
 }
 
 }  // namespace restitution::engine

@@ -90,6 +90,7 @@ class RelaxedConvolution {
   std::vector<std::unique_ptr<Segment>> segments_;
   FftwBuffer<double> input_work_, kernel_work_;  // 2 B + 2 doubles each
   std::size_t work_size_ = 0;
+  bool released_ = false;  // release_work() was called
 
   // Segments longer than max_block: shared plans and work space.
   std::unique_ptr<Fft> part_forward_, part_inverse_;
@@ -99,6 +100,10 @@ class RelaxedConvolution {
   Segment& segment(std::size_t s);
   void apply_block(std::size_t s);
   void apply_in_parts(Segment& seg);
+  // to[0, count) = inputs [first, first + count), to[count, padded) = 0.
+  void load_inputs(std::size_t first, std::size_t count, double* to, std::size_t padded) const;
+  // Outputs [first, first + count) of channel c += from[0, count).
+  void add_outputs(int c, std::size_t first, std::size_t count, const double* from);
 };
 
 }  // namespace restitution::engine
