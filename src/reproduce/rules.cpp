@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -153,7 +155,83 @@ std::string words(const json& c) {
   return fmt::format("{} {} {}", x, test, num(c["bound"]));
 }
 
+// The measured value a check reads (its "of" pointer applied).
+const json& operand(const json& c, const json& measured) {
+  if (!c.contains("of")) return measured;
+  const json::json_pointer at(c["of"].get<std::string>());
+  if (!measured.contains(at)) malformed(c, "the measurement has no " + c["of"].dump());
+  return measured.at(at);
+}
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double margin_of(const json& c, const json& measured) {
+  const json& x = operand(c, measured);
+  const std::string test = c["test"];
+  if (test == "within") {
+    const double v = number(c, x), target = field(c, "target");
+    if (c.contains("abs")) return 1 - std::abs(v - target) / field(c, "abs");
+    return 1 - std::abs(v / target - 1) / field(c, "rel");
+  }
+  if (test == "within_errors") {
+    const double v = number(c, x[c["value"].get<std::string>()]);
+    const double e = number(c, x[c["error"].get<std::string>()]);
+    return 1 - std::abs(v - field(c, "target")) / (field(c, "k") * e);
+  }
+  if (test == ">=" || test == ">" || test == "<=" || test == "<") {
+    const double v = number(c, x), b = field(c, "bound");
+    const double above = test[0] == '>' ? v - b : b - v;
+    return b == 0 ? above : above / std::abs(b);
+  }
+  if (test == "all" || test == "any") {
+    double m = test == "all" ? inf : -inf;
+    for (const json& r : c["rules"]) {
+      const double sub = margin_of(r, x);
+      if (std::isnan(sub)) continue;
+      m = test == "all" ? std::min(m, sub) : std::max(m, sub);
+    }
+    return std::isinf(m) ? nan : m;
+  }
+  if (test == "each") {
+    double m = inf;
+    for (const json& element : x) {
+      const double sub = margin_of(c["rule"], element);
+      if (!std::isnan(sub)) m = std::min(m, sub);
+    }
+    return std::isinf(m) ? nan : m;
+  }
+  return nan;  // == and true: met or not, no distance
+}
+
 }  // namespace
+
+json margin(const json& check, const json& measured) {
+  if (check.is_null()) return nullptr;
+  holds(check, measured);  // the same errors for a malformed check as judge()
+  const double m = margin_of(check, measured);
+  return std::isfinite(m) ? json(m) : json(nullptr);
+}
+
+json scaled(const json& check, double factor) {
+  if (check.is_null() || !check.is_object() || !check.contains("test")) return check;
+  json c = check;
+  const std::string test = c["test"];
+  if (test == "within") {
+    for (const char* key : {"abs", "rel"})
+      if (c.contains(key) && c[key].is_number()) c[key] = c[key].get<double>() * factor;
+  } else if (test == "within_errors" && c.contains("k") && c["k"].is_number()) {
+    c["k"] = c["k"].get<double>() * factor;
+  } else if ((test == "<=" || test == "<") && c.contains("bound") && c["bound"].is_number() &&
+             c["bound"].get<double>() > 0) {
+    c["bound"] = c["bound"].get<double>() * factor;
+  } else if ((test == "all" || test == "any") && c.contains("rules") && c["rules"].is_array()) {
+    for (json& r : c["rules"]) r = scaled(r, factor);
+  } else if (test == "each" && c.contains("rule")) {
+    c["rule"] = scaled(c["rule"], factor);
+  }
+  return c;
+}
 
 std::string judge(const json& check, const json& measured) {
   if (check.is_null()) return "not checkable";

@@ -41,4 +41,15 @@ std::string judge(const nlohmann::json& check, const nlohmann::json& measured);
 // The check in words, e.g. "agrees if |x - 0.75| <= 0.03".
 std::string describe(const nlohmann::json& check);
 
+// How far the measurement is from the check's threshold, in units of the tolerance: positive
+// inside, negative outside, 0 on it. within: 1 - |x - target| / tolerance; within_errors:
+// 1 - |x - target| / (k error); a bound b: (x - b) / |b| on the side that agrees (x itself for
+// b = 0); all and each: the smallest; any: the largest. Null for a null check or an equality.
+nlohmann::json margin(const nlohmann::json& check, const nlohmann::json& measured);
+
+// The check with its tolerances multiplied by `factor`: within's abs or rel, within_errors' k,
+// and an upper bound b > 0 (<=, <) scaled to factor b; lower bounds and equalities stay as they
+// are. The sensitivity table's "half" (0.5) and "double" (2) rules.
+nlohmann::json scaled(const nlohmann::json& check, double factor);
+
 }  // namespace restitution::reproduction

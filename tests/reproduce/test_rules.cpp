@@ -62,3 +62,53 @@ TEST(Rules, MalformedChecksAreRefused) {
   EXPECT_THROW(judge(json{{"test", "within"}, {"target", 1.0}}, 1.0), std::invalid_argument);
   EXPECT_THROW(judge(check::is_true(), 1.0), std::invalid_argument);
 }
+
+TEST(Rules, MarginInUnitsOfTheTolerance) {
+  // Hand-worked: inside is positive, outside negative, the threshold 0.
+  EXPECT_NEAR(margin(check::within(2.0, 0.1), 2.05).get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(margin(check::within(2.0, 0.1), 2.3).get<double>(), -2.0, 1e-12);
+  EXPECT_NEAR(margin(check::within_relative(1.0, 0.1), 1.05).get<double>(), 0.5, 1e-12);
+  const json fit = {{"value", 0.66}, {"error", 0.01}};
+  EXPECT_NEAR(margin(check::within_errors(0.65, 2, "value", "error"), fit).get<double>(), 0.5,
+              1e-12);
+  EXPECT_NEAR(margin(check::at_most(0.1), 0.089).get<double>(), 0.11, 1e-12);
+  EXPECT_NEAR(margin(check::at_least(0.9), 0.45).get<double>(), -0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(margin(check::above(0.0), 0.25).get<double>(), 0.25);
+  // all: the smallest; any: the largest; equalities have none.
+  const json m = {{"a", 0.05}, {"b", 0.5}};
+  EXPECT_NEAR(
+      margin(check::all({check::of("a", check::at_most(0.1)), check::of("b", check::at_most(1.0))}),
+             m)
+          .get<double>(),
+      0.5, 1e-12);
+  EXPECT_NEAR(
+      margin(check::any({check::of("a", check::at_most(0.1)), check::of("b", check::at_most(0.6))}),
+             m)
+          .get<double>(),
+      0.5, 1e-12);
+  EXPECT_TRUE(margin(check::equals(3), 3).is_null());
+  EXPECT_TRUE(margin(nullptr, 1.0).is_null());
+  // Its sign follows the verdict wherever both are defined.
+  for (double x : {0.0, 0.04, 0.1, 0.16, 0.3})
+    EXPECT_EQ(margin(check::within(0.1, 0.05), x).get<double>() >= 0,
+              judge(check::within(0.1, 0.05), x) == "agrees")
+        << x;
+  EXPECT_THROW(margin(check::of("missing", check::above(0.0)), json{{"a", 1.0}}),
+               std::invalid_argument);
+}
+
+TEST(Rules, ScaledTolerancesForTheSensitivityTable) {
+  EXPECT_EQ(scaled(check::within(2.0, 0.1), 0.5), check::within(2.0, 0.05));
+  EXPECT_EQ(scaled(check::within_relative(2.0, 0.1), 2.0), check::within_relative(2.0, 0.2));
+  EXPECT_EQ(scaled(check::within_errors(1.0, 2, "v", "e"), 2.0),
+            check::within_errors(1.0, 4, "v", "e"));
+  EXPECT_EQ(scaled(check::at_most(0.1), 2.0), check::at_most(0.2));
+  EXPECT_EQ(scaled(check::at_least(0.9), 2.0), check::at_least(0.9));  // lower bounds stay
+  EXPECT_EQ(scaled(check::equals(4), 2.0), check::equals(4));
+  EXPECT_EQ(scaled(check::of("x", check::at_most(0.1)), 0.5), check::of("x", check::at_most(0.05)));
+  EXPECT_EQ(scaled(check::each(check::within(2.0, 0.2)), 0.5),
+            check::each(check::within(2.0, 0.1)));
+  // The fragile verdict the table is for: 0.089 against a bound of 0.1 flips at half of it.
+  EXPECT_EQ(judge(check::at_most(0.1), 0.089), "agrees");
+  EXPECT_EQ(judge(scaled(check::at_most(0.1), 0.5), 0.089), "disagrees");
+}
