@@ -4,6 +4,7 @@
 // summary into --out/beyond.md, the figures drawn by scripts/plot_beyond.py.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
 #include "restitution/md.hpp"
+#include "restitution/stats.hpp"
 #include "restitution/thermal.hpp"
 
 namespace restitution::cli {
@@ -92,7 +94,7 @@ class BeyondCommand : public Command {
     write_json(dir / "data" / "two_chains.json", two);
 
     // Thermal chains.
-    const std::size_t draws = quick_ ? 200 : 1000;
+    const std::size_t draws = quick_ ? 200 : 4000;
     const Chain chain = homogeneous(20);
     const Spectrum s = spectrum(chain);
     const HardWallResult cold = hard_wall(chain, s);
@@ -103,6 +105,12 @@ class BeyondCommand : public Command {
         "| T (m v_c^2) | eta mean | eta std | 5 % | 50 % | 95 % | P(eta > 1) | Tasaki ratio |\n"
         "|---|---|---|---|---|---|---|---|\n",
         chain.name, draws, cold.eta);
+    // The tail of s = (e - 1) / sqrt(T / (M v_c^2)), Tasaki's variable: its upper quantiles
+    // settle as the draws grow, its sample maximum (the Tasaki ratio) keeps growing.
+    std::string tails = fmt::format(
+        "\nThe tail of s = (e - 1) / sqrt(T / (M v_c^2)) over the first N draws: the quantiles "
+        "converge, the sample maximum (Tasaki ratio) grows with N.\n\n"
+        "| T (m v_c^2) | N | s 95 % | s 99 % | P(s > 0) | max s |\n|---|---|---|---|---|---|\n");
     for (const double t : {0.01, 0.1, 1.0}) {
       line.update(0.3, "thermal T = " + format_number(t));
       std::vector<double> eta, e;
@@ -123,7 +131,26 @@ class BeyondCommand : public Command {
       page += fmt::format("| {} | {:.6f} | {:.6f} | {:.6f} | {:.6f} | {:.6f} | {:.4f} | {:.3f} |\n",
                           t, sum.eta_mean, sum.eta_std, sum.eta_quantiles[0], sum.eta_quantiles[2],
                           sum.eta_quantiles[4], sum.p_eta_above_1, sum.tasaki_ratio);
+      const double unit = std::sqrt(t / chain.total_mass());
+      nlohmann::json by_draws = nlohmann::json::array();
+      for (std::size_t count = draws / 8; count <= draws; count *= 2) {
+        std::vector<double> scaled;
+        for (std::size_t i = 0; i < count; ++i) scaled.push_back((e[i] - 1) / unit);
+        const double above = static_cast<double>(std::count_if(scaled.begin(), scaled.end(),
+                                                               [](double x) { return x > 0; })) /
+                             static_cast<double>(count);
+        const double most = *std::max_element(scaled.begin(), scaled.end());
+        tails += fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.4f} | {:.3f} |\n", t, count,
+                             quantile(scaled, 0.95), quantile(scaled, 0.99), above, most);
+        by_draws.push_back({{"draws", count},
+                            {"s_q95", quantile(scaled, 0.95)},
+                            {"s_q99", quantile(scaled, 0.99)},
+                            {"p_s_above_0", above},
+                            {"max_s", most}});
+      }
+      thermal["temperatures"].back()["tail_by_draws"] = by_draws;
     }
+    page += tails;
     write_json(dir / "data" / "thermal.json", thermal);
 
     // Bonds.
