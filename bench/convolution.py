@@ -9,11 +9,13 @@
              fitted exponent of time against n
   asymptote  A(n) = (1 - eta) n^(2/3) on log-spaced n (homogeneous, convolution engine), merged
              into docs/data/eq16_asymptote.json (which `reproduce` reads for its eq16_asymptote
-             row and figure); sizes already in the file are kept unless --rerun
+             row and figure); sizes already in the file are kept unless --rerun. --dense C adds
+             20 sizes evenly spread over C (1 +- 5%), which `reproduce` averages into one point
+             (A(n) oscillates with n); --extra N,N,.. adds sizes of its own
 
 Each run is build/restitution as a child process with --json; every figure printed is measured
 by this script. Usage: bench/convolution.py --exe build/restitution [accuracy] [timing]
-[asymptote --max-n N [--rerun] [--add RUN.json]]
+[asymptote --max-n N [--rerun] [--add RUN.json] [--dense C] [--extra N,N]]
 """
 import argparse
 import json
@@ -108,11 +110,17 @@ def point(d):
 def save(store, have):
     store["points"] = [have[k] for k in sorted(have)]
     store["command"] = ("bench/convolution.py --exe build/restitution asymptote --max-n N "
+                        "[--dense C] [--extra N,N] "
                         "[--add RUN.json: a run made by hand, e.g. n = 10^8 with --checkpoint]")
     STORE.write_text(json.dumps(store, indent=1) + "\n")
 
 
-def asymptote(exe, max_n, rerun, add):
+def dense_sizes(center):
+    """20 sizes evenly spread over center (1 +- 5%), the window `reproduce` averages."""
+    return [int(round(center * (0.95 + 0.1 * i / 19))) for i in range(20)]
+
+
+def asymptote(exe, max_n, rerun, add, extra=()):
     store = json.loads(STORE.read_text()) if STORE.exists() else {"points": []}
     have = {p["n"]: p for p in store["points"]}
     for path in add:  # runs made outside this script (hours long, checkpointed): their JSON
@@ -122,9 +130,10 @@ def asymptote(exe, max_n, rerun, add):
         have[d["n"]] = point(d)
         print(f"n = {d['n']}: A = {have[d['n']]['A']:.6f} (from {path})")
         save(store, have)
-    sizes = sorted({int(round(10 ** (3 + k / 4))) for k in range(0, 21)})
+    sizes = sorted({int(round(10 ** (3 + k / 4))) for k in range(0, 21) if 10 ** (3 + k / 4) <= max_n}
+                   | set(extra))
     for n in sizes:
-        if n > max_n or (n in have and not rerun):
+        if n in have and not rerun:
             continue
         started = time.time()
         have[n] = point(run(exe, ["--n", str(n), "--engine", "convolution"]))
@@ -143,6 +152,9 @@ def main():
     ap.add_argument("--modes-max", type=int, default=100000)
     ap.add_argument("--rerun", action="store_true")
     ap.add_argument("--add", action="append", default=[], help="a finished run's --json output")
+    ap.add_argument("--dense", action="append", type=float, default=[],
+                    help="a centre C: 20 sizes over C (1 +- 5%%)")
+    ap.add_argument("--extra", default="", help="more sizes, comma-separated")
     a = ap.parse_args()
     if "accuracy" in a.parts:
         accuracy(a.exe)
@@ -152,7 +164,10 @@ def main():
         timing(a.exe, sizes, a.modes_max, load=False)
         timing(a.exe, [s for s in sizes if s >= 10000], a.modes_max, load=True)
     if "asymptote" in a.parts:
-        asymptote(a.exe, a.max_n, a.rerun, a.add)
+        extra = [int(float(x)) for x in a.extra.split(",") if x]
+        for c in a.dense:
+            extra += dense_sizes(c)
+        asymptote(a.exe, a.max_n, a.rerun, a.add, extra)
 
 
 if __name__ == "__main__":
