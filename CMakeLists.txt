@@ -118,9 +118,13 @@ add_library(restitution_reproduce STATIC
   src/reproduce/rules.cpp
   src/reproduce/rod_model.cpp
   src/reproduce/section2_md.cpp
+  src/reproduce/section2_bracketing.cpp
+  src/reproduce/asymptote_theory.cpp
   src/reproduce/section3_homogeneous.cpp
+  src/reproduce/section3_asymptote.cpp
   src/reproduce/section4_cushioned.cpp
   src/reproduce/section5_soft_wall.cpp
+  src/reproduce/section6_remarks.cpp
   src/reproduce/reproduce.cpp
 )
 target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS})

@@ -19,7 +19,7 @@ BUILD_DIR := build
 # Debian packages the build, the tests and the benchmarks need.
 DEPS := cmake ninja-build g++ liblapack-dev liblapacke-dev libcli11-dev libfmt-dev \
         nlohmann-json3-dev libgtest-dev libgmock-dev python3 python3-pytest \
-        python3-dev pybind11-dev python3-numpy python3-matplotlib clang-format \
+        python3-dev pybind11-dev python3-numpy python3-scipy python3-matplotlib clang-format \
         python3-pip python3-setuptools python3-wheel mypy python3-nbconvert python3-ipykernel \
         pkg-config libfftw3-dev libtomlplusplus-dev libsqlite3-dev libssl-dev libopenmpi-dev openmpi-bin \
         slurmctld slurmd slurm-client munge

@@ -220,18 +220,36 @@ def crossover(d, out):
 
 
 def eq16_asymptote(d, out):
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    """A(n) to 10^8 against Eq. 16 and the end-phase theory; the end phase's impulse density."""
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.5), gridspec_kw={"width_ratios": [3, 2]})
     n, a = np.array(d["n"]), np.array(d["A"])
-    ax.semilogx(n, a, "o-", ms=4, lw=0.8, label=r"$(1-\eta)\,n^{2/3}$ (exact hard wall)")
-    ax.axhline(d["A_closed"], color="k", lw=0.8, label=f"Eq. 16: A = {d['A_closed']:.4f}")
-    lo, hi = d["A_inf"] - 2 * d["A_inf_error"], d["A_inf"] + 2 * d["A_inf_error"]
-    ax.axhspan(lo, hi, color="C1", alpha=0.25,
-               label=f"fit $A_\\infty + c n^{{-\\gamma}}$: $A_\\infty$ = {d['A_inf']:.3f} "
-                     f"$\\pm$ 2 x {d['A_inf_error']:.3f}, $\\gamma$ = {d['gamma']:.2f}")
+    ax.semilogx(n, a, "o", ms=3, label=r"$(1-\eta)\,n^{2/3}$ (exact hard wall; dense windows "
+                "at $10^5$, $10^6$ averaged)")
+    ax.axhline(d["A_closed"], color="k", lw=0.8, label=f"Eq. 16 (sharp end): {d['A_closed']:.4f}")
+    ax.axhline(d["A_derived"], color="C3", lw=0.8,
+               label=f"end-phase theory: $A_\\infty$ = {d['A_derived']:.4f}")
+    if "fit" in d:
+        f = d["fit"]
+        nn = np.logspace(np.log10(f["from"]), np.log10(n.max()), 100)
+        ax.semilogx(nn, f["A_inf"] + f["c1"] * nn ** (-1 / 3), color="C1", lw=0.8,
+                    label=f"fit $A_\\infty + c_1 n^{{-1/3}}$ from $10^4$: {d['A_inf']:.4f} "
+                          f"$\\pm$ {d['A_inf_error']:.4f}")
     ax.set_xlabel("n (particles)")
     ax.set_ylabel(r"$(1-\eta)\,n^{2/3}$")
-    ax.set_title("homogeneous chain, hard wall: the approach to Eq. 16's constant")
-    ax.legend(fontsize=8)
+    ax.set_title("homogeneous chain, hard wall: the approach to Eq. 16's limit")
+    ax.legend(fontsize=7)
+    th = d["theory"]
+    prof = np.array(th["profile"])
+    bx.plot(prof[:, 0], prof[:, 1], color="C3", label=r"$\Phi(\tau) = 1 - 2\,S(a\tau)$")
+    for k, run in enumerate(d["engine"]):
+        bx.plot(th["profile_taus"], run["profile"], "o", ms=3, color=f"C{k}",
+                label=f"engine, n = {run['n']:.0e} (window $\\pm${th['profile_window'] / 2})")
+    bx.axvline(th["tau0"], color="0.5", lw=0.6, ls="--", label=r"$\tau_0$")
+    bx.set_xlabel(r"$\tau = (t - 2n)\,/\,n^{1/3}$")
+    bx.set_ylabel("impulse density (plateau = 1)")
+    bx.set_title("the end phase")
+    bx.legend(fontsize=7)
+    fig.tight_layout()
     save(fig, out, "eq16_asymptote")
 
 

@@ -41,6 +41,7 @@ add_executable(restitution_tests
   engine/test_chunked_series.cpp
   engine/test_relaxed_convolution.cpp
   engine/test_convolution_engine.cpp
+  reproduce/test_asymptote_theory.cpp
   reproduce/test_rules.cpp
   reproduce/test_rod_model.cpp
   sweep/test_canonical.cpp
@@ -65,7 +66,14 @@ add_test(NAME cli
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>" TIMEOUT 600)
 
-# The values recorded before the layout change of issue 17, bit for bit (tests/golden).
+# reproduce's verdicts: the same with and without --quick, idle and beside two busy loops (the
+# full run: ~5 min on 2 cores).
+add_test(NAME verdicts
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/verdicts
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(verdicts PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>" TIMEOUT 2400)
+
+# The values recorded before the library's layout change, bit for bit (tests/golden).
 add_test(NAME golden
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/golden
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

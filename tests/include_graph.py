@@ -4,6 +4,7 @@
   engine room (src/);
 - MD (md.hpp, src/md.cpp) does not reach the modal engine it cross-checks;
 - reading a chain file (chain_file.hpp) needs only the chain;
+- reproduce (src/reproduce/) reaches neither the command line (src/cli/) nor generated headers;
 - every public header has its test file, tests/test_<header>.cpp.
 
 Prints the depth of each public header's include tree (the longest chain of project headers)."""
@@ -72,6 +73,13 @@ def main():
     extra = [f.name for f in chain_file if f.name not in ("chain_file.hpp", "chain.hpp")]
     if extra:
         failures.append(f"chain_file.hpp needs more than the chain: {extra}")
+    # reproduce is a library module: the CLI hands it its paths (ReproduceSettings), so no file
+    # of src/reproduce/ reaches the command line's headers or the generated ones.
+    generated = a.generated.resolve()
+    for f in sorted((a.source / "src" / "reproduce").glob("*.cpp")):
+        for d in deps(a.compiler, a.source, a.generated, f, private=True):
+            if (src / "cli") in d.parents or generated in d.parents:
+                failures.append(f"src/reproduce/{f.name} reaches the command line: {d}")
     for h in headers:
         if not (a.source / "tests" / f"test_{h.stem}.cpp").exists():
             failures.append(f"{h.name} has no tests/test_{h.stem}.cpp")
@@ -81,7 +89,8 @@ def main():
     if failures:
         print("\n".join(failures), file=sys.stderr)
         sys.exit(1)
-    print("ok: no public header reaches src/; MD and chain files do not reach the modal engine")
+    print("ok: no public header reaches src/; MD and chain files do not reach the modal engine; "
+          "reproduce does not reach the command line")
 
 
 main()

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "output.hpp"
@@ -57,6 +58,17 @@ class ReproduceCommand : public Command {
         "Smaller sweeps and largest sizes (n = 10^4 instead of 10^5 for the plateau rows); the "
         "verdicts do not depend on it");
     app_->add_flag("--no-figures", no_figures_, "Write claims and data only, do not run Python");
+    app_->add_option(
+            "--stages", stages_,
+            "Run only these stages (comma-separated; implies --no-figures): " +
+                [] {
+                  std::string keys;
+                  for (const std::string& k : reproduce_stages())
+                    keys += (keys.empty() ? "" : ", ") + k;
+                  return keys;
+                }())
+        ->delimiter(',')
+        ->check(CLI::IsMember(reproduce_stages()));
     app_->add_option("--rejudge", rejudge_,
                      "Read a claims.json, recompute every status from its measured value and "
                      "check, print the rows as JSON and exit (no run)");
@@ -86,6 +98,8 @@ class ReproduceCommand : public Command {
     const auto start = std::chrono::steady_clock::now();
     ReproduceSettings settings;
     settings.quick = quick_;
+    settings.data_dirs = {fs::path(data_source_dir), fs::path(scripts_installed_dir)};
+    settings.stages = stages_;
     settings.progress = [&](const std::string& stage, int done, int total) {
       if (!tty) return;
       const double s =
@@ -118,20 +132,12 @@ class ReproduceCommand : public Command {
         throw;
       }
     }();
-    int agree = 0, disagree = 0;
-    for (const auto& row : result.claims) {
-      agree += row["status"] == "agrees";
-      disagree += row["status"] == "disagrees";
-    }
-    std::printf("%zu claims: %d agree, %d disagree, %zu not checkable; wrote %s\n",
-                result.claims.size(), agree, disagree,
-                result.claims.size() - static_cast<std::size_t>(agree + disagree),
-                (dir / "claims.md").c_str());
+    std::printf("%s; wrote %s\n", tally_line(result.claims).c_str(), (dir / "claims.md").c_str());
     for (const std::string& run : result.not_final)
       std::fprintf(stderr, "warning: not final: %s (the claims resting on it are not proved)\n",
                    run.c_str());
     const int status_of_runs = result.not_final.empty() ? 0 : 3;
-    if (no_figures_) return status_of_runs;
+    if (no_figures_ || !stages_.empty()) return status_of_runs;
     if (!run_script("plot_figures.py", {dir.string()})) {
       std::fprintf(stderr, "claims and data are in %s\n", dir.c_str());
       return 1;
@@ -147,6 +153,7 @@ class ReproduceCommand : public Command {
   CLI::App* app_ = nullptr;
   bool force_ = false;
   std::string out_ = "out", rejudge_;
+  std::vector<std::string> stages_;
   bool quick_ = false, no_figures_ = false;
 };
 

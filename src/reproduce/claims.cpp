@@ -13,18 +13,51 @@
 namespace restitution::reproduction {
 
 void Claims::add(Row row) {
-  const std::string status = judge(row.check, row.measured);
   const std::string rule = describe(row.check) + (row.how.empty() ? "" : "; " + row.how);
-  rows_.push_back({{"id", row.id},
-                   {"section", row.section},
-                   {"claim", row.claim},
-                   {"paper", std::move(row.paper)},
-                   {"measured", std::move(row.measured)},
-                   {"status", status},
-                   {"rule", rule},
-                   {"check", std::move(row.check)},
-                   {"command", row.command},
-                   {"note", row.note}});
+  json alternatives = json::array();
+  for (auto& [name, check] : row.alternatives)
+    alternatives.push_back({{"name", name}, {"check", std::move(check)}});
+  json out = {{"id", row.id},
+              {"kind", row.derived ? "derived" : "paper"},
+              {"section", row.section},
+              {"claim", row.claim},
+              {"paper", std::move(row.paper)},
+              {"measured", std::move(row.measured)},
+              {"rule", rule},
+              {"check", std::move(row.check)},
+              {"alternatives", std::move(alternatives)},
+              {"command", row.command},
+              {"note", row.note}};
+  evaluate(out);
+  rows_.push_back(std::move(out));
+}
+
+void evaluate(json& row) {
+  const json& check = row["check"];
+  const json& measured = row["measured"];
+  row["status"] = judge(check, measured);
+  row["margin"] = margin(check, measured);
+  json sensitivity = json::object();
+  if (!check.is_null()) {
+    for (const auto& [name, factor] :
+         {std::pair{"half tolerance", 0.5}, {"double tolerance", 2.0}}) {
+      const json other = scaled(check, factor);
+      if (other != check)
+        sensitivity[name] = {{"rule", describe(other)}, {"status", judge(other, measured)}};
+    }
+  }
+  if (row.contains("alternatives")) {
+    if (!row["alternatives"].is_array())
+      throw std::invalid_argument("alternatives is not an array");
+    for (const json& alt : row["alternatives"]) {
+      if (!alt.is_object() || !alt.contains("name") || !alt["name"].is_string() ||
+          !alt.contains("check"))
+        throw std::invalid_argument("an alternative without name and check");
+      sensitivity[alt["name"].get<std::string>()] = {{"rule", describe(alt["check"])},
+                                                     {"status", judge(alt["check"], measured)}};
+    }
+  }
+  row["sensitivity"] = std::move(sensitivity);
 }
 
 std::vector<double> log_space(double from, double to, std::size_t count) {
@@ -167,6 +200,24 @@ namespace restitution {
 using reproduction::g6;
 using reproduction::json;
 
+std::string tally_line(const json& claims) {
+  std::string line;
+  for (const char* kind : {"paper", "derived"}) {
+    std::size_t rows = 0, agree = 0, disagree = 0;
+    for (const auto& row : claims) {
+      if (row.value("kind", "paper") != kind) continue;
+      ++rows;
+      agree += row["status"] == "agrees";
+      disagree += row["status"] == "disagrees";
+    }
+    line += fmt::format(
+        "{}{} {} rows: {} agree, {} disagree, {} not checkable", line.empty() ? "" : "; ",
+        kind == std::string("paper") ? "the paper's claims:" : "derived here:", rows, agree,
+        disagree, rows - agree - disagree);
+  }
+  return line;
+}
+
 json rejudge(const json& claims) {
   if (!claims.is_array()) throw std::invalid_argument("the claims are not a JSON array");
   json out = claims;
@@ -176,7 +227,7 @@ json rejudge(const json& claims) {
       throw std::invalid_argument("a row without id, measured and check: " +
                                   row.dump().substr(0, 80));
     try {
-      row["status"] = reproduction::judge(row["check"], row["measured"]);
+      reproduction::evaluate(row);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("row " + row["id"].dump() + ": " + e.what());
     }
@@ -214,24 +265,47 @@ std::string claims_markdown(const nlohmann::json& claims, bool quick, const std:
       "each row, written in the code before the measurement and stored in claims.json "
       "(`check`); the status is that check applied to the measured value and nothing else "
       "(`build/restitution reproduce --rejudge claims.json` recomputes it). *not checkable* "
-      "where the paper gives nothing to compare. Units: m = a = v_c = 1.\n\n",
+      "where the paper gives nothing to compare. Margin: the distance to the check's threshold "
+      "in units of its tolerance (positive inside; rules.hpp). Rows *derived here* test the "
+      "project's own model or theory, not the paper, and are tallied apart. Every judged value "
+      "is a computed number or a count, never a wall-clock time, so the verdicts do not depend "
+      "on the machine's load. Units: m = a = v_c = 1.\n\n",
       quick ? " --quick" : "");
-  int agree = 0, disagree = 0;
-  for (const auto& row : claims) {
-    agree += row["status"] == "agrees";
-    disagree += row["status"] == "disagrees";
-  }
   if (!partial.empty())
     md += "**Partial: " + partial + " stages done; the run was stopped or is still going.**\n\n";
-  md += fmt::format("{} rows: {} agree, {} disagree, {} not checkable.\n\n", claims.size(), agree,
-                    disagree, claims.size() - static_cast<std::size_t>(agree + disagree));
-  md += "| id | section | claim | paper | measured | status | rule | command | note |\n";
-  md += "|---|---|---|---|---|---|---|---|---|\n";
+  md += tally_line(claims) + "\n\n";
+  auto margin_cell = [&](const json& row) -> std::string {
+    if (!row.contains("margin") || !row["margin"].is_number()) return "";
+    return fmt::format("{:+.2g}", row["margin"].get<double>());
+  };
+  for (const char* kind : {"paper", "derived"}) {
+    md += kind == std::string("paper") ? "## The paper's claims\n\n" : "## Derived here\n\n";
+    md += "| id | section | claim | paper | measured | status | margin | rule | command | note |\n";
+    md += "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& row : claims) {
+      if (row.value("kind", "paper") != kind) continue;
+      md +=
+          fmt::format("| {} | {} | {} | {} | {} | **{}** | {} | {} | `{}` | {} |\n",
+                      cell(row["id"]), cell(row["section"]), cell(row["claim"]), cell(row["paper"]),
+                      cell(row["measured"]), cell(row["status"]), margin_cell(row),
+                      cell(row["rule"]), cell(row["command"]), cell(row["note"]));
+    }
+    md += "\n";
+  }
+  md +=
+      "## Sensitivity\n\nEach judged row's verdict under other reasonable rules: its "
+      "tolerances halved and doubled, and the other readings a row names. A verdict that "
+      "flips is marked.\n\n| id | verdict | margin | other rules |\n|---|---|---|---|\n";
   for (const auto& row : claims) {
-    md += fmt::format("| {} | {} | {} | {} | {} | **{}** | {} | `{}` | {} |\n", cell(row["id"]),
-                      cell(row["section"]), cell(row["claim"]), cell(row["paper"]),
-                      cell(row["measured"]), cell(row["status"]), cell(row["rule"]),
-                      cell(row["command"]), cell(row["note"]));
+    if (!row.contains("sensitivity") || row["sensitivity"].empty()) continue;
+    std::string others;
+    for (const auto& [name, alt] : row["sensitivity"].items()) {
+      const bool flips = alt.value("status", "") != row["status"];
+      others += fmt::format("{}{}: {}{}", others.empty() ? "" : "; ", name,
+                            alt.value("status", "?"), flips ? " (**flips**)" : "");
+    }
+    md += fmt::format("| {} | {} | {} | {} |\n", cell(row["id"]), cell(row["status"]),
+                      margin_cell(row), others);
   }
   return md;
 }

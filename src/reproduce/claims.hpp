@@ -25,14 +25,23 @@ inline constexpr const char* reproduce_command = "build/restitution reproduce";
 // value, the measured value, the check that judges it (rules.hpp; null: not checkable), how the
 // value is measured and why the check is this one, the command that measures it and a note.
 // The check is written here, next to the claim, before any number is seen; the status comes
-// only from judge(check, measured).
+// only from judge(check, measured). A row is a claim of the paper or a result derived here (the
+// project's own model or theory: tallied apart). Its sensitivity is the verdict under other
+// reasonable rules: the tolerances halved and doubled (rules.hpp, scaled()), and any rule the
+// row names in `alternatives`.
 struct Row {
   std::string id, section, claim;
   json paper, measured;
   json check;       // rules.hpp; null: "not checkable"
   std::string how;  // what is measured and why this check
   std::string command, note = "";
+  bool derived = false;  // derived here, not a claim of the paper
+  std::vector<std::pair<std::string, json>> alternatives = {};  // (name, check)
 };
+
+// A row's status, margin and sensitivity (its verdict under the other rules) from its check,
+// alternatives and measured value: Claims::add and rejudge() both come here.
+void evaluate(json& row);
 
 class Claims {
  public:
@@ -99,11 +108,14 @@ inline constexpr const char* oscillation_how =
 
 // The stages, one paper section each (section*.cpp).
 void section2_md(Context& ctx);           // Sec. II: the MD check
+void section2_bracketing(Context& ctx);   // Sec. II: the fixed-step bracketing search
 void section3_homogeneous(Context& ctx);  // Fig. 1, Eq. 16, the plateau
+void section3_asymptote(Context& ctx);    // Eq. 16's limit: stored runs, the end-phase theory
 void section3_nine(Context& ctx);         // Figs. 2-4: n = 9, k = 8
 void section3_fig5(Context& ctx);         // Fig. 5: n = 1001, k = 1000
 void section4_sweeps(Context& ctx);       // Figs. 6-7: cushioned sweeps
 void section4_cushion33(Context& ctx);    // Figs. 8-11: n = 33, k_w/k_s = 0.2; large n
 void section5_soft_wall(Context& ctx);    // Sec. V: soft walls
+void section6_remarks(Context& ctx);      // Sec. VI: the high-frequency modes
 
 }  // namespace restitution::reproduction

@@ -23,6 +23,7 @@ RodContact cushion_rods(double ratio, double until, int steps_per_transit) {
   RodContact out;
   bool touching = true;
   double u0 = 0, start = 0;  // the wall end's distance from the wall
+  double impulse = 0;        // J, the wall force summed over the steps in contact
   for (std::size_t k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * h;
     // The wall end: clamped while the wall pushes (P >= 0), free (P = 0) while away from it.
@@ -44,6 +45,7 @@ RodContact cushion_rods(double ratio, double until, int steps_per_transit) {
         p = in_wall, v = 0;
       }
     }
+    if (touching) impulse += p * h;
     wall_up[k] = p + zw * v;
     // The joint: velocity and force continuous, each rod's outgoing wave from the incoming ones.
     const double from_w = arrived(wall_up, k, nw, -zw), from_s = arrived(end_down_s, k, ns, zs);
@@ -56,6 +58,10 @@ RodContact cushion_rods(double ratio, double until, int steps_per_transit) {
   if (touching) out.contacts.emplace_back(start, until);
   out.main_end = out.contacts.front().second;
   out.contact_time = out.contacts.back().second;
+  // Each rod's mass is its impedance times its transit (Z = mass per length times c).
+  const double mass = (zw * static_cast<double>(nw) + zs * static_cast<double>(ns)) * h;
+  const double after = impulse / mass - 1.0;
+  out.eta = after * after;
   return out;
 }
 

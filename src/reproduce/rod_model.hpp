@@ -17,6 +17,8 @@
 // Any k_w/k_s: both halves as rods (stiff transit sqrt(k_w/k_s) T_w/2, impedance
 // sqrt(k_s/k_w) Z), followed exactly by their characteristics on a time grid that divides both
 // transits; the only approximation is the stiff transit rounded to the grid (below 1e-5 T_w).
+// The rebound follows from the wall's impulse J = integral of P at the wall end: the rods' total
+// momentum goes from -M v_c to J - M v_c, M the two rods' mass (each impedance times transit).
 #include <utility>
 #include <vector>
 
@@ -28,6 +30,7 @@ struct RodContact {
   std::vector<std::pair<double, double>> contacts;  // [start, end] of each wall contact (T_w)
   double main_end = 0;                              // end of the first contact (T_w)
   double contact_time = 0;                          // end of the last contact (T_w)
+  double eta = 0;  // (V_after / v_c)^2, V_after = J / M - v_c, J the wall's total impulse
 };
 
 // ratio = k_w / k_s in (0, 1]; followed until `until` T_w (the chain has left well before 4).

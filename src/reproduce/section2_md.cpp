@@ -21,9 +21,11 @@ void section2_md(Context& ctx) {
   // various n = 100 chains, both homogeneous and not." For a chain that is not homogeneous, k
   // must be one of its springs: the stiffest keeps dt the same fraction of the fastest period
   // (the scaled reading). Read literally in the paper's units (dt = 0.001) it is reported too.
-  json scaled = json::object(), literal = json::object();
-  double worst_scaled = 0, worst_literal = 0;
+  json scaled = json::object(), literal = json::object(), eta_pairs = json::object();
+  double worst_scaled = 0, worst_literal = 0, worst_eta = 0, nm_energy = 0;
   for (const Chain& ch : {homogeneous(100), cushioned(100, 0.2), random_chain(100, 1)}) {
+    const HardWallResult exact = hard(ch);
+    nm_energy = std::max(nm_energy, exact.energy_error);
     for (int reading = 0; reading < 2; ++reading) {
       MdOptions o;
       o.integrator = Integrator::euler_cromer;
@@ -34,6 +36,10 @@ void section2_md(Context& ctx) {
       (reading == 0 ? scaled : literal)[ch.name] = r.energy_drift;
       double& worst = reading == 0 ? worst_scaled : worst_literal;
       worst = std::max(worst, r.energy_drift);
+      if (reading == 0) {
+        eta_pairs[ch.name] = {{"md", r.eta}, {"normal_modes", exact.eta}};
+        worst_eta = std::max(worst_eta, std::abs(r.eta - exact.eta));
+      }
     }
   }
   ctx.claims.add(
@@ -55,6 +61,33 @@ void section2_md(Context& ctx) {
                            "drift is {:.2g}, {} the 0.05%",
                            worst_literal, worst_literal <= 5e-4 ? "within" : "beyond")});
 
+  ctx.claims.add(
+      {.id = "md_comparable",
+       .section = "II",
+       .claim = "molecular and normal mode dynamics 'lead to comparable results'",
+       .paper = "comparable",
+       .measured = {{"largest_eta_difference", worst_eta}, {"eta", eta_pairs}},
+       .check = check::of("largest_eta_difference", check::at_most(0.01)),
+       .how = "|eta_MD - eta_modes| for the same three n = 100 chains, Euler-Cromer at dt = "
+              "0.001 sqrt(m / k_max); 'comparable' read as within 0.01",
+       .command = "build/restitution md --n 100 --integrator euler-cromer --json; "
+                  "build/restitution hard --n 100 --json"});
+  ctx.claims.add(
+      {.id = "md_less_accurate",
+       .section = "II",
+       .claim = "normal mode dynamics is 'more accurate': 'every calculation ... can essentially "
+                "be reduced to machine accuracy'",
+       .paper = "more accurate",
+       .measured = {{"md_energy_drift", worst_scaled},
+                    {"modes_energy_error", nm_energy},
+                    {"ratio", worst_scaled / std::max(nm_energy, 1e-300)}},
+       .check = check::all({check::of("ratio", check::at_least(100.0)),
+                            check::of("modes_energy_error", check::at_most(1e-12))}),
+       .how = "energy conservation of each method on the three n = 100 chains: MD's largest "
+              "|E(t)/E_0 - 1| against the normal modes' |E_end/E_0 - 1|; more accurate read as "
+              "100 times smaller and at machine accuracy (<= 1e-12)",
+       .command = "build/restitution md --n 100 --json; build/restitution hard --n 100 --json"});
+
   using clock = std::chrono::steady_clock;
   auto seconds = [](auto&& f, int repeat) {
     double best = 1e300;
@@ -67,53 +100,62 @@ void section2_md(Context& ctx) {
   };
   MdOptions o;
   o.integrator = Integrator::euler_cromer;
-  // Both methods over the same sizes, best of repeats: the cost's order in n and the ratio.
-  std::vector<double> sizes, t_md, t_nm;
+  // Both methods over the same sizes in both modes. The judged measure is a count of work, so
+  // that the verdict cannot depend on the machine or its load: MD's particle-steps (steps x n)
+  // and the normal modes' mode-passes (passes over all modes x n). Wall-clock times, best of
+  // repeats, are reported beside them and never judged.
+  const int md_repeat = quick ? 1 : 3, nm_repeat = quick ? 5 : 50;
+  std::vector<double> sizes, work_md, t_md, t_nm;
   json ratio_by_n = json::object();
-  double eta_error = 0;
-  for (std::size_t n : quick ? std::vector<std::size_t>{50, 100, 200}
-                             : std::vector<std::size_t>{50, 100, 200, 400}) {
+  double md_work_100 = 0, nm_work_100 = 0;
+  for (std::size_t n : {50u, 100u, 200u, 400u}) {
     const Chain h = homogeneous(n);
-    double eta_md = 0, eta_nm = 0;
-    const double a = seconds([&] { eta_md = md(h, o).eta; }, 3);
-    const double b = seconds([&] { eta_nm = hard(h).eta; }, 50);
-    sizes.push_back(static_cast<double>(n));
+    MdResult r_md;
+    HardWallResult r_nm;
+    const double a = seconds([&] { r_md = md(h, o); }, md_repeat);
+    const double b = seconds([&] { r_nm = hard(h); }, nm_repeat);
+    const double nn = static_cast<double>(n);
+    sizes.push_back(nn);
+    work_md.push_back(static_cast<double>(r_md.steps) * nn);
     t_md.push_back(a);
     t_nm.push_back(b);
     ratio_by_n[fmt::format("n={}", n)] = a / b;
-    if (n == 100) eta_error = std::abs(eta_md - eta_nm);
+    if (n == 100) md_work_100 = work_md.back(), nm_work_100 = static_cast<double>(r_nm.passes) * nn;
   }
-  // The normal-mode method's O(n^2) shows only where its run time is not fixed costs.
-  std::vector<double> sizes_nm, t_nm_large;
-  for (std::size_t n : quick ? std::vector<std::size_t>{1000, 2000, 4000}
-                             : std::vector<std::size_t>{1000, 2000, 4000, 8000}) {
+  // The normal-mode method's O(n^2) is counted where its fixed costs do not hide it in time.
+  std::vector<double> sizes_nm, work_nm, t_nm_large;
+  for (std::size_t n : {1000u, 2000u, 4000u, 8000u}) {
     const Chain h = homogeneous(n);
     sizes_nm.push_back(static_cast<double>(n));
     HardWallOptions modes;  // the paper's normal-mode method (the convolution engine is not)
     modes.engine = HardWallEngine::modes;
-    t_nm_large.push_back(seconds([&] { hard(h, {}, modes); }, 3));
+    HardWallResult r;
+    t_nm_large.push_back(seconds([&] { r = hard(h, {}, modes); }, quick ? 1 : 3));
+    work_nm.push_back(static_cast<double>(r.passes) * static_cast<double>(n));
   }
   const double at100 = ratio_by_n["n=100"].get<double>();
-  const double p_md = -fit_power_law(sizes, t_md).beta;
-  const double p_nm = -fit_power_law(sizes_nm, t_nm_large).beta;
+  const double p_md = -fit_power_law(sizes, work_md).beta;
+  const double p_nm = -fit_power_law(sizes_nm, work_nm).beta;
+  const double time_md = -fit_power_law(sizes, t_md).beta;
+  const double time_nm = -fit_power_law(sizes_nm, t_nm_large).beta;
   ctx.claims.add(
       {.id = "md_speed",
        .section = "II",
-       .claim = "normal-mode dynamics 'is faster by a factor of about 20 and more accurate' than "
-                "Euler-Cromer MD",
+       .claim = "normal-mode dynamics 'is faster by a factor of about 20' than Euler-Cromer MD",
        .paper = 20.0,
-       .measured = at100,
-       .check = check::all({check::at_least(10.0), check::at_most(40.0)}),
-       .how = "best-of-repeats time ratio, homogeneous n = 100 (the paper's n), one run of this "
-              "machine; 'about 20' read as within a factor 2",
+       .measured = {{"time_ratio_n100", at100},
+                    {"work_ratio_n100", md_work_100 / nm_work_100},
+                    {"md_particle_steps_n100", md_work_100},
+                    {"normal_modes_mode_passes_n100", nm_work_100}},
+       .check = nullptr,
+       .how = "not checkable: a speed ratio belongs to two implementations and a machine, and "
+              "on a busy machine the measured ratio moves by a factor 2-4 between runs. Shown: "
+              "the best-of-repeats time ratio at n = 100 on this machine, and the ratio of "
+              "counted work (MD particle-steps against normal-mode passes x modes)",
        .command = "make bench  (Peers table)",
-       .note =
-           fmt::format("the ratio by n: {}; MD's eta error at n = 100: {:.1e}. A speed ratio "
-                       "belongs to two implementations and a machine. Both costs are O(n^2) "
-                       "(md_order: exponents {:.2f} and {:.2f}), so at large n the ratio "
-                       "goes as n^({:+.2f}), not as n; at these small n the normal modes' fixed "
-                       "costs still weigh",
-                       ratio_by_n.dump(), eta_error, p_md, p_nm, p_md - p_nm)});
+       .note = fmt::format("time ratio by n (this run, this machine): {}; MD's eta error at "
+                           "n = 100 is in md_comparable. Both costs are O(n^2) (md_order)",
+                           ratio_by_n.dump())});
   ctx.claims.add(
       {.id = "md_order",
        .section = "II",
@@ -122,11 +164,14 @@ void section2_md(Context& ctx) {
        .paper = 2.0,
        .measured = {{"md", p_md}, {"normal_modes", p_nm}},
        .check = check::each(check::within(2.0, 0.2)),
-       .how = fmt::format("fitted exponent of the run time against n: MD over n = 50..{}, normal "
-                          "modes over n = 1000..{} (below, fixed costs hide it)",
-                          sizes.back(), sizes_nm.back()),
-       .command = "build/restitution md --n N --integrator euler-cromer; build/restitution hard "
-                  "--n N --engine modes"});
+       .how = "fitted exponent of the counted work against n: MD's particle-steps over n = "
+              "50..400, the normal modes' mode-passes (passes over all modes x n, --engine "
+              "modes) over n = 1000..8000; the counts do not depend on the machine",
+       .command = "build/restitution md --n N --integrator euler-cromer --json (steps); "
+                  "build/restitution hard --n N --engine modes --json (passes)",
+       .note = fmt::format("wall-clock exponents of the same runs (reported, not judged): MD "
+                           "{:.2f}, normal modes {:.2f}",
+                           time_md, time_nm)});
 }
 
 }  // namespace restitution::reproduction

@@ -1,12 +1,9 @@
 // The claims of paper Sec. III: the homogeneous chain (Figs. 1-5, Eqs. 14-16).
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include "cli/paths.hpp"
 #include "reproduce/claims.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/hard_wall.hpp"
@@ -73,9 +70,10 @@ void section3_homogeneous(Context& ctx) {
     loss.push_back(hard(homogeneous(n)).inelasticity);
   }
   const PowerLaw fit = fit_power_law(ns, loss), direct = fit_power_law_nonlinear(ns, loss);
-  const std::size_t n_cont = quick ? 2000 : 10000;
+  // The same sizes with and without --quick, so that the verdict cannot depend on it.
+  const std::size_t n_cont = 10000;
   std::vector<double> ns_cont, loss_cont;
-  for (std::size_t n : log_sizes(50, n_cont, quick ? 12 : 20)) {
+  for (std::size_t n : log_sizes(50, n_cont, 20)) {
     ns_cont.push_back(static_cast<double>(n));
     loss_cont.push_back(hard(homogeneous(n)).inelasticity);
   }
@@ -121,11 +119,18 @@ void section3_homogeneous(Context& ctx) {
        .paper = 0.68,
        .measured =
            fitted(fit_cont.beta, fit_cont.beta_error, direct_cont.beta, direct_cont.beta_error),
-       .check = fit_check(0.68),
-       .how = fit_how,
+       // Not fit_check: over a range this wide the log-log and direct fits part by the
+       // oscillation, and 2 u accepted beta anywhere in [0.33, 1.02]. The trend 'evident to
+       // 10^4' is the paper's beta to its two digits.
+       .check = check::of("log_log", check::within(0.68, 0.01)),
+       .how = "log_log: least squares of log(1 - eta) on log n over n = 50..10^4 (20 log-spaced "
+              "sizes); the paper's two digits, 0.68 +- 0.01",
        .command = "build/restitution hard --n N --json  (N log-spaced)",
        .note = fmt::format("A = {} (log-log) over the continuation; Eq. 16 predicts beta -> 2/3",
-                           g6(fit_cont.A))});
+                           g6(fit_cont.A)),
+       .alternatives = {
+           {"fit rule (2 u)", fit_check(0.68)},
+           {"Eq. 16's 2/3 +- 0.01", check::of("log_log", check::within(2.0 / 3.0, 0.01))}}});
 
   // Eq. 16: 1 - eta ~ n^-2/3 (16 kappa^2 / (pi lambda^2)) I, I = int_0^inf sin^2(u^3/3) / u^2 du.
   // With s = u^3/3: I = 3^(-4/3) int_0^inf s^(-4/3) sin^2 s ds, and for 0 < mu < 2
@@ -165,12 +170,9 @@ void section3_homogeneous(Context& ctx) {
        .note = fmt::format(
            "integral = {:.6f}; with the measured lambda, kappa at n = {}: A = {}", integral, n_big,
            g6(16 * big.kappa * big.kappa / (pi * big.lambda * big.lambda) * integral))});
-  // The verdict reads the trend, so that it does not depend on how far the sizes go or on where
-  // the last size falls: A(n) is exact to ~1e-9 but oscillates with n by several per cent, so the
-  // trend is a straight line of A on log10 n through all sizes, with standard errors. If the line
-  // at the largest n lies below the limit and still falls, both beyond two standard errors, a
-  // monotone approach cannot end at the limit. The extrapolation A_inf + c n^-gamma is reported
-  // beside it, with its sensitivity to the fitted range (first or last size left out).
+  // Shown, not judged (eq16_asymptote judges Eq. 16's limit once, to n = 10^8): A(n) is exact to
+  // ~1e-9 but oscillates with n by several per cent, so its trend is a straight line of A on
+  // log10 n through all sizes, with standard errors, and A_inf + c n^-gamma beside it.
   const std::size_t m = a_val.size();
   double trend_slope = 0, trend_error = 0, line_at_largest = 0, line_error = 0;
   {
@@ -223,8 +225,9 @@ void section3_homogeneous(Context& ctx) {
                     {"A_inf", ex.A_inf},
                     {"A_inf_error", ex_error},
                     {"gamma", ex.gamma}},
-       .check = check::any({check::of("line_upper", check::at_least(A_closed)),
-                            check::of("trend_upper", check::at_least(0.0))}),
+       // Not judged: Eq. 16's constant is judged once, by eq16_asymptote over n = 10^3..10^8;
+       // this row shows the range --quick computes itself.
+       .check = nullptr,
        .how = "A(n) = (1 - eta) n^(2/3) on log-spaced n from 10^3 to the largest, against the "
               "closed form; a least-squares line of A on log10 n: line_upper its value at the "
               "largest n plus 2 standard errors, trend_upper its slope plus 2 standard errors. "
@@ -232,77 +235,9 @@ void section3_homogeneous(Context& ctx) {
               "size is left out",
        .command = "build/restitution hard --n N --json  (N = 10^3..10^4.4, inelasticity)",
        .note = fmt::format(
-           "A(n) = {}; at n = {}: {}; the closed form is {}. Larger n: eq16_asymptote", trend,
-           n_big, g6(big.inelasticity * std::pow(nn, 2.0 / 3.0)), g6(A_closed))});
-  // eq16_asymptote: the same A(n) out to n = 10^8 with the convolution engine. Sizes above those
-  // computed here come from docs/data/eq16_asymptote.json, the stored results of long runs
-  // (bench/convolution.py asymptote; 10^7 takes ~10 min, 10^8 over an hour). The verdict: is A_inf, fitted as
-  // A_inf + c n^-gamma over every size, within two of its errors of the closed form? Its error
-  // is the largest change of A_inf when the fit leaves out the first size, the last size, or
-  // every size below 10^4 (the range the fit leans on).
-  {
-    std::vector<double> sn = a_n, sa = a_val;
-    std::string source = "computed here only (no stored results found)";
-    for (const std::filesystem::path& dir : {std::filesystem::path(cli::data_source_dir),
-                                             std::filesystem::path(cli::scripts_installed_dir)}) {
-      std::ifstream in(dir / "eq16_asymptote.json");
-      if (!in) continue;
-      const nlohmann::json stored = nlohmann::json::parse(in);
-      for (const auto& p : stored.at("points")) {
-        const double n = p.at("n").get<double>();
-        if (n <= sn.back() || p.at("stop_reason") != "receded") continue;
-        sn.push_back(n);
-        sa.push_back(p.at("A").get<double>());
-      }
-      source = (dir / "eq16_asymptote.json").string();
-      break;
-    }
-    const std::size_t k = sn.size();
-    const Extrapolation all = extrapolate(sn, sa);
-    double spread = 0;
-    const auto refit = [&](auto keep) {
-      std::vector<double> xn, xa;
-      for (std::size_t i = 0; i < k; ++i)
-        if (keep(i)) xn.push_back(sn[i]), xa.push_back(sa[i]);
-      if (xn.size() >= 4)
-        spread = std::max(spread, std::abs(extrapolate(xn, xa).A_inf - all.A_inf));
-    };
-    refit([&](std::size_t i) { return i != 0; });
-    refit([&](std::size_t i) { return i + 1 != k; });
-    refit([&](std::size_t i) { return sn[i] >= 1e4; });
-    std::string points;
-    for (std::size_t i = 0; i < k; ++i)
-      if (sn[i] >= 1e5 || i == 0)
-        points += fmt::format("{}{} (n = {:.0f})", points.empty() ? "" : ", ", g6(sa[i]), sn[i]);
-    ctx.claims.add(
-        {.id = "eq16_asymptote",
-         .section = "III, Eq. 16",
-         .claim = fmt::format(
-             "(1 - eta) n^(2/3) -> A = 0.6522 (Eq. 16's limit), tested to n = 10^{:.0f}",
-             std::log10(sn.back())),
-         .paper = A_closed,
-         .measured = {{"A_inf", all.A_inf},
-                      {"A_inf_error", spread},
-                      {"gamma", all.gamma},
-                      {"A_largest", sa.back()},
-                      {"n_largest", sn.back()}},
-         .check = check::within_errors(A_closed, 2, "A_inf", "A_inf_error"),
-         .how = "A(n) on log-spaced n (homogeneous, hard wall): 10^3..10^4.4 computed here, "
-                "quarter decades above from the stored runs; A_inf + c n^-gamma fitted over all "
-                "sizes, its error the largest change when the first size, the "
-                "last size or all below 10^4 are left out",
-         .command = "build/restitution hard --n N --engine convolution --json  (N = 10^3..10^8; "
-                    "bench/convolution.py asymptote stores them)",
-         .note = fmt::format("A(n) = {}; sizes above {:.0f} read from {}", points, a_n.back(),
-                             source)});
-    ctx.out.figures["eq16_asymptote"] = {{"n", sn},
-                                         {"A", sa},
-                                         {"A_closed", A_closed},
-                                         {"A_inf", all.A_inf},
-                                         {"A_inf_error", spread},
-                                         {"gamma", all.gamma},
-                                         {"source", source}};
-  }
+           "A(n) = {}; at n = {}: {}; the closed form is {}. The verdict on Eq. 16's limit is "
+           "eq16_asymptote's (to 10^8; one disagreement, counted once)",
+           trend, n_big, g6(big.inelasticity * std::pow(nn, 2.0 / 3.0)), g6(A_closed))});
   auto plateau = [&](const char* id, const char* claim, double paper, double value,
                      const char* what) {
     ctx.claims.add({.id = id,
@@ -504,32 +439,45 @@ void section3_nine(Context& ctx) {
     dt_med.push_back(h.lambda);
     v_med.push_back(h.kappa);
   }
+  const std::string rise_note = [&] {
+    std::string s;
+    for (std::size_t i = 0; i < sizes.size(); ++i)
+      s += fmt::format("{}n = {}: {}, {}", i ? "; " : "median dt_p*, v_p*: ", sizes[i],
+                       g6(dt_med[i]), g6(v_med[i]));
+    const auto top = std::max_element(dt_med.begin(), dt_med.end()) - dt_med.begin();
+    return s + fmt::format(". dt_p* is largest at n = {} ({}), against {} at n = {}",
+                           sizes[static_cast<std::size_t>(top)],
+                           g6(dt_med[static_cast<std::size_t>(top)]), g6(dt_med.back()),
+                           sizes.back());
+  }();
+  // One row each: the two halves of the sentence can part (dt falls to lambda from above for
+  // n >= 6 while v rises), and one row for both would hide which.
   ctx.claims.add(
-      {.id = "fig3_rise",
+      {.id = "fig3_rise_dt",
        .section = "III, Fig. 3",
-       .claim = "the plateau values 'gradually rise' with n: dt_p from pi sqrt(m/2k) to lambda "
-                "sqrt(m/k), v_p from v_c to kappa v_c",
+       .claim = "the plateau interval 'gradually rises' with n, from pi sqrt(m/2k) at n = 2 to "
+                "lambda sqrt(m/k)",
        .paper = "rising",
-       .measured = {{"spearman_dt", spearman(sizes, dt_med)},
-                    {"spearman_v", spearman(sizes, v_med)},
-                    {"dt", dt_med},
-                    {"v", v_med}},
-       .check = check::all({check::of("spearman_dt", check::at_least(0.9)),
-                            check::of("spearman_v", check::at_least(0.9))}),
-       .how = "Spearman rank correlation of the median dt_p / sqrt(m/k) and median v_p with n, "
-              "n = 2..1024; 'gradually rises' read as at least 0.9",
-       .command = "build/restitution hard --n N --json  (lambda, kappa)",
-       .note = [&] {
-         std::string s;
-         for (std::size_t i = 0; i < sizes.size(); ++i)
-           s += fmt::format("{}n = {}: {}, {}", i ? "; " : "median dt_p*, v_p*: ", sizes[i],
-                            g6(dt_med[i]), g6(v_med[i]));
-         const auto top = std::max_element(dt_med.begin(), dt_med.end()) - dt_med.begin();
-         return s + fmt::format(". dt_p* is largest at n = {} ({}), against {} at n = {}",
-                                sizes[static_cast<std::size_t>(top)],
-                                g6(dt_med[static_cast<std::size_t>(top)]), g6(dt_med.back()),
-                                sizes.back());
-       }()});
+       .measured = {{"spearman", spearman(sizes, dt_med)},
+                    {"rise", dt_med.back() - dt_med.front()},
+                    {"dt", dt_med}},
+       .check = check::of("spearman", check::at_least(0.9)),
+       .how = "Spearman rank correlation of the median dt_p / sqrt(m/k) with n, n = 2..1024; "
+              "'gradually rises' read as at least 0.9",
+       .command = "build/restitution hard --n N --json  (lambda)",
+       .note = rise_note,
+       .alternatives = {
+           {"rises overall (n = 1024 above n = 2)", check::of("rise", check::above(0.0))}}});
+  ctx.claims.add(
+      {.id = "fig3_rise_v",
+       .section = "III, Fig. 3",
+       .claim = "the plateau speed 'similarly' rises with n, from v_c to kappa v_c",
+       .paper = "rising",
+       .measured = {{"spearman", spearman(sizes, v_med)}, {"v", v_med}},
+       .check = check::of("spearman", check::at_least(0.9)),
+       .how = "Spearman rank correlation of the median v_p / v_c with n, n = 2..1024; at least 0.9",
+       .command = "build/restitution hard --n N --json  (kappa)",
+       .note = rise_note});
 
   // Fig. 2: "a well defined front ... propagates up and down it at the speed of sound
   // v_s = a sqrt(k/m)". Measured on a chain long enough to fit the front's speed away from the ends.

@@ -1,6 +1,7 @@
 // The claims of paper Sec. IV: the cushioned chain (Figs. 6-11).
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -106,11 +107,41 @@ double weak_time(const Chain& c) {  // T_w = n sqrt(m/k_w)
   return static_cast<double>(c.size()) / std::sqrt(c.springs.front());
 }
 
+// Fig. 8's front in the weak half, on a chain long enough to fit a line through it: n = 101,
+// k_w/k_s = 0.2 (interface after particle 51), particles 13..38.
+void front_in_weak_half(Context& ctx) {
+  const Chain c = cushioned(101, 0.2);
+  const double k_w = c.springs.front();
+  // A twentieth of the time the front takes per site, so each crossing is resolved.
+  TrajectoryRecorder path(c, 0.05 / std::sqrt(k_w), 0.25);
+  const HardWallResult r = hard(c, {&path});
+  const Fronts f = fronts(path.trajectory(), 1.0, median(intervals(r)));
+  const std::size_t from = 12, to = 37;  // 0-based
+  const double unit = std::sqrt(k_w);    // sites per unit time at a sqrt(k_w/m)
+  ctx.claims.add(
+      {.id = "fig8_front_weak",
+       .section = "IV, Fig. 8",
+       .claim = "'a front that propagates up and down the weaker half of the chain, traveling at "
+                "the speed of sound in that region, v_sw = a sqrt(k_w/m)'",
+       .paper = 1.0,
+       .measured = {{"compression_front", front_speed(f.compression, from, to) / unit},
+                    {"release_front", front_speed(f.release, from, to) / unit}},
+       .check = check::of("compression_front", check::within_relative(1.0, 0.03)),
+       .how = "n = 101, k_w/k_s = 0.2: the time each particle is stopped (velocity above -v_c/2), "
+              "a straight line through particles 13..38 (inside the weak half, away from the "
+              "wall and the interface); its speed in a sqrt(k_w/m), within 3% (the plateau "
+              "rule's tolerance). The release front (above +v_c/2) over the same particles is "
+              "reported, not judged",
+       .command = "build/restitution hard --preset cushioned --n 101 --ratio 0.2 --record "
+                  "trajectory"});
+}
+
 }  // namespace
 
 // Figs. 8-11: the n = 33, k_w/k_s = 0.2 cushioned chain; Fig. 9's times at large n.
 void section4_cushion33(Context& ctx) {
   const bool quick = ctx.settings.quick;
+  front_in_weak_half(ctx);
   const Chain c = cushioned(33, 0.2);
   ModeEnergyRecorder energies(all_modes(c));
   FinalModeRecorder final_modes;
@@ -308,6 +339,7 @@ void section4_cushion33(Context& ctx) {
   double Tw_soft = 0;
   std::size_t brk_soft = 0;
   HardWallResult rb;
+  std::map<std::size_t, double> eta_by_n;  // k_w/k_s = 0.2
   for (std::size_t n :
        quick ? std::vector<std::size_t>{1001} : std::vector<std::size_t>{1001, 10001}) {
     for (double ratio : scan_ratios) {
@@ -316,6 +348,7 @@ void section4_cushion33(Context& ctx) {
       const double tw = weak_time(ch);
       const Contact got = contact_in(run, tw);
       const RodContact model = cushion_rods(ratio);
+      if (ratio == 0.2) eta_by_n[n] = run.eta;
       by_n +=
           fmt::format("{}n = {}, {}: T = {:.3f} T_w (rods {:.3f}), main contact {:.3f}",
                       by_n.empty() ? "" : "; ", n, ratio, got.T, model.contact_time, got.main_end);
@@ -328,6 +361,32 @@ void section4_cushion33(Context& ctx) {
         soft = got, Tw_soft = tw, brk_soft = plateau_break(intervals(run)), rb = run;
     }
   }
+  // eta in the continuum limit: the rods' rebound, against the engine at two sizes.
+  for (std::size_t n : {1001u, 10001u})
+    if (!eta_by_n.count(n)) eta_by_n[n] = hard(cushioned(n, 0.2)).eta;
+  const double eta_rods = cushion_rods(0.2).eta;
+  ctx.claims.add(
+      {.id = "cushion_eta_limit",
+       .section = "abstract, IV",
+       .claim = "for the cushioned chain 'eta remains significantly less than one even in the "
+                "thermodynamic limit' (k_w/k_s = 0.2)",
+       .paper = "significantly below 1",
+       .measured = {{"eta_rods", eta_rods},
+                    {"eta_engine_n1001", eta_by_n[1001]},
+                    {"eta_engine_n10001", eta_by_n[10001]},
+                    {"one_minus_eta_rods", 1 - eta_rods},
+                    {"engine_minus_rods", std::abs(eta_by_n[10001] - eta_rods)}},
+       .check = check::all({check::of("one_minus_eta_rods", check::at_least(0.1)),
+                            check::of("engine_minus_rods", check::at_most(0.05))}),
+       .how = "the limit n -> infinity as two St Venant rods of equal mass (rod_model.hpp): "
+              "eta = (J / (M v_c) - 1)^2 from the wall's impulse J; 'significantly' read as "
+              "1 - eta >= 0.1 (as fig6_trend), and the engine at n = 10001 within 0.05 of it so "
+              "that the limit is the chain's",
+       .command = "build/restitution hard --preset cushioned --n N --ratio 0.2 --json  (N = "
+                  "1001, 10001)",
+       .note =
+           fmt::format("|eta_engine - eta_rods| = {:.3g} at n = 1001, {:.3g} at n = 10001",
+                       std::abs(eta_by_n[1001] - eta_rods), std::abs(eta_by_n[10001] - eta_rods))});
   const double t_break = brk_soft ? rb.impact_times[brk_soft - 1] / Tw_soft : 0.0;
   const std::string big_cmd = fmt::format(
       "build/restitution hard --preset cushioned --n {} --ratio 0.01 --record impacts", n_big);
@@ -368,7 +427,8 @@ void section4_cushion33(Context& ctx) {
        .how = fmt::format("the last impact before the longest interval, in T_w, at n = {}, "
                           "k_w/k_s = 0.01; 2% for finite n and ratio",
                           n_big),
-       .command = big_cmd});
+       .command = big_cmd,
+       .derived = true});
   ctx.claims.add(
       {.id = "fig9_T_rods",
        .section = "IV (derived here)",
@@ -379,7 +439,8 @@ void section4_cushion33(Context& ctx) {
        .how = fmt::format("|T_engine / T_rods - 1| at n = {} for k_w/k_s = 0.2, 0.05, 0.02, "
                           "0.01; 2% for finite n",
                           n_big),
-       .command = "build/restitution hard --preset cushioned --n N --ratio R --json"});
+       .command = "build/restitution hard --preset cushioned --n N --ratio R --json",
+       .derived = true});
 }
 
 }  // namespace restitution::reproduction

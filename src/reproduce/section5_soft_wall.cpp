@@ -167,6 +167,73 @@ void section5_soft_wall(Context& ctx) {
        .how = "the exact lowest omega' over sqrt(zeta / M), three chains, zeta = 10^-4 k_min / n",
        .command = "build/restitution soft --n 30 --zeta Z --model well --json"});
 
+  // Eq. 19 against the exact amplitudes. The initial state (y = 0, every velocity -v_c) has
+  // C'_j = -i v_c (M^{1/2} 1 . e'_j) on the exact eigenvectors e'_j of K'; since K' 1 = zeta e_1
+  // exactly, (M^{1/2} 1 . e'_j) = zeta g'_j / (sqrt(m_1) omega'_j^2). Eq. 19's j = 1 term is
+  // |C'_1| = v_c where this gives v_c sqrt(M): its C' are per sqrt(M), and so are these.
+  json eq19 = json::object();
+  double eq19_worst = 0;
+  for (std::size_t n : {10u, 30u, 100u}) {
+    const Chain h = homogeneous(n, 1.0);
+    const Spectrum fs = spectrum(h);
+    const double zeta = 0.1 / static_cast<double>(n * n);
+    const Spectrum exact = wall_spectrum(h, zeta);
+    const std::vector<double> ratio = first_order_amplitudes(h, fs, zeta);  // C'_j / C'_1
+    const double root_mass = std::sqrt(h.total_mass()), v_c = 1.0;
+    std::vector<double> amp(n);  // |C'_j| exact, per sqrt(M)
+    for (std::size_t j = 0; j < n; ++j)
+      amp[j] = v_c * zeta * exact.g[j] /
+               (std::sqrt(h.masses[0]) * exact.omega[j] * exact.omega[j] * root_mass);
+    // The same projections summed over the eigenvectors themselves (the three-term recurrence
+    // of K' u = omega'^2 M u from u_1 = g'_j / sqrt(m_1)): a check of the identity.
+    double projection_check = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double lambda = exact.omega[j] * exact.omega[j];
+      double before = 0, u = exact.g[j] / std::sqrt(h.masses[0]), sum = h.masses[0] * u;
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double left = i == 0 ? zeta : h.springs[i - 1];
+        const double next =
+            ((left + h.springs[i] - lambda * h.masses[i]) * u - left * before) / h.springs[i];
+        before = u, u = next;
+        sum += h.masses[i + 1] * u;
+      }
+      projection_check =
+          std::max(projection_check, std::abs(std::abs(sum) / root_mass / amp[j] - 1));
+    }
+    const double largest = *std::max_element(amp.begin() + 1, amp.end());
+    double worst = 0;
+    int compared = 0;
+    for (std::size_t j = 1; j < n; ++j) {
+      if (amp[j] < 1e-3 * largest) continue;
+      worst = std::max(worst, std::abs(v_c * std::abs(ratio[j]) / amp[j] - 1));
+      ++compared;
+    }
+    eq19_worst = std::max(eq19_worst, worst);
+    eq19[fmt::format("n={}", n)] = {{"largest_relative_error", worst},
+                                    {"modes", compared},
+                                    {"cm_amplitude", amp[0] / v_c},
+                                    {"projection_check", projection_check}};
+  }
+  ctx.claims.add(
+      {.id = "eq19",
+       .section = "V, Eq. 19",
+       .claim = "first order: C'_j = -i v_c [delta_j1 + (1 - delta_j1) (zeta / (m sqrt n)) "
+                "(g . e_j) / omega_j^2]",
+       .paper = "Eq. 19",
+       .measured = {{"largest_relative_error", eq19_worst}, {"by_n", eq19}},
+       .check = check::of("largest_relative_error", check::at_most(0.05)),
+       .how = "|C'_j| of Eq. 19 against the exact |c_j|: the initial state (y = 0, velocities "
+              "-v_c) projected on the normalised eigenvectors of K' = K + zeta e_1 e_1^T, "
+              "-i v_c (M^{1/2} 1 . e'_j) = -i v_c zeta g'_j / (sqrt(m) omega'_j^2) (K' 1 = zeta "
+              "e_1), divided by sqrt(M) = sqrt(n m): Eq. 19's j = 1 term is |C'_1| = v_c, so its "
+              "C' are per sqrt(n) of the c.m. amplitude (cm_amplitude: the exact |c_1| / "
+              "(v_c sqrt n), 1 to O(zeta)). Magnitudes only (eigenvector signs are arbitrary); "
+              "homogeneous n = 10, 30, 100 at zeta = 0.1 k / n^2 (zeta / (m omega_2^2) ~ 0.01, "
+              "adiabatic), over j >= 2 with |c_j| >= 1e-3 max_{j>=2} |c_j|; first order read as "
+              "within 5%. projection_check: the same projections summed over the eigenvectors "
+              "from their three-term recurrence",
+       .command = "build/restitution soft --n N --zeta Z --model well --json"});
+
   // 1 - eta ~ zeta^2 as zeta -> 0 for every chain (exact one-sided wall).
   json exponents = json::object();
   for (const Chain& ch : chains) {

@@ -64,11 +64,23 @@ def test_claims_rows_are_complete(quick):
                    "fig4_E2", "fig4_E3", "fig4_E4", "fig5_range", "fig6_trend", "fig7_persists",
                    "fig9_phases", "fig9_Tw", "fig9_T", "fig11_E2", "eq21_vs_eq20", "eq20_vs_well",
                    "eq20_vs_one_sided", "md_energy", "md_speed", "md_order", "eta_scale_free",
-                   "fig3_plateau", "fig3_rise", "front_speed", "eq14", "fig9_kw_plateau",
+                   "fig3_plateau", "fig3_rise_dt", "fig3_rise_v", "front_speed", "eq14",
+                   "fig9_kw_plateau",
                    "fig9_overcompressed", "fig10_exchange", "fig10_growth", "fig11_all_sizes",
                    "fig9_main_contact", "fig9_T_rods", "eq17", "omega1_all_chains",
-                   "soft_growth_all", "eq16_asymptote"):
+                   "soft_growth_all", "eq16_asymptote", "eq16_derived", "eq16_sharp_end",
+                   "eq16_low_mode", "eq16_median_frequency", "eq16_tau0", "eq16_end_profile",
+                   "eq16_beta", "md_comparable", "md_less_accurate", "fig8_front_weak",
+                   "cushion_eta_limit", "bracketing", "eq19", "vi_high_frequency"):
         assert needed in ids, needed
+    for row in rows:
+        assert row["kind"] in ("paper", "derived"), row["id"]
+        # The margin's sign is the verdict's wherever the check has a distance.
+        if isinstance(row.get("margin"), (int, float)) and row["status"] != "not checkable":
+            assert (row["margin"] >= 0) == (row["status"] == "agrees"), row["id"]
+    derived = {row["id"] for row in rows if row["kind"] == "derived"}
+    assert {"fig9_main_contact", "fig9_T_rods", "eq16_derived", "eq16_sharp_end"} <= derived
+    assert "eq16_asymptote" not in derived and "fig1_A" not in derived
     md = (out / "claims.md").read_text()
     assert md.count("\n| ") >= len(rows)  # header + one line per row
 
@@ -96,6 +108,42 @@ def test_eq16_integral_against_quadrature(quick):
     h = u[1] - u[0]
     integral = h / 3 * (f[0] + f[-1] + 4 * f[1:-1:2].sum() + 2 * f[2:-1:2].sum()) + 0.5 / U
     assert abs(fig["eq16"]["A"] - 4 / np.pi * integral) < 1e-5
+
+
+def test_end_phase_theory_against_an_independent_quadrature(quick):
+    """Eq. 16's end-phase constants (src/reproduce/asymptote_theory.cpp) again with scipy's Airy
+    function, scipy's adaptive quadrature and a uniform Simpson rule in k: another method for
+    every step (x_0, B(k), the k-integral, its tail, the median)."""
+    special = pytest.importorskip("scipy.special")
+    integrate = pytest.importorskip("scipy.integrate")
+    optimize = pytest.importorskip("scipy.optimize")
+    out, _ = quick
+    rows = {row["id"]: row for row in json.loads((out / "claims.json").read_text())}
+    ai = lambda x: special.airy(x)[0]  # noqa: E731
+    x0 = optimize.brentq(lambda x: integrate.quad(ai, x, 20, limit=200)[0] - 0.5, -2, 0,
+                         xtol=1e-15)
+    a = 4 ** (1 / 3)
+    # int_{x0}^inf Ai(x) e^{-ikx} dx on a fine Gauss-Legendre grid in x
+    g, w = np.polynomial.legendre.leggauss(600)
+    xs, ws = x0 + (14 - x0) * (g + 1) / 2, w * (14 - x0) / 2 * ai(x0 + (14 - x0) * (g + 1) / 2)
+    K = 30.0
+    k = np.linspace(1e-9, K, 600_001)
+    dens = np.empty_like(k)
+    for i in range(0, k.size, 20_000):
+        kk = k[i:i + 20_000]
+        F = np.exp(-1j * np.outer(kk, xs)) @ ws
+        dens[i:i + 20_000] = np.abs(1 - 2 * np.exp(-1j * kk**3 / 3) * F) ** 2 / kk**2
+    h = k[1] - k[0]
+    simpson = h / 3 * (dens[0] + dens[-1] + 4 * dens[1:-1:2].sum() + 2 * dens[2:-1:2].sum())
+    A_x0 = ai(x0)
+    tail = 1 / K + 4 * A_x0**2 / (3 * K**3)  # the smooth part; the rest is O(K^-5)
+    A_inf = 2 / (np.pi * a) * (simpson + tail)
+    assert abs(rows["eq16_derived"]["paper"] - A_inf) < 2e-6, (rows["eq16_derived"]["paper"], A_inf)
+    assert abs(rows["eq16_tau0"]["paper"] - (-x0 / a)) < 1e-9
+    assert abs(rows["eq16_low_mode"]["paper"] - 4 * special.airy(x0)[1] ** 2 / a**2) < 1e-9
+    cumulative = np.concatenate([[0], np.cumsum((dens[1:] + dens[:-1]) / 2 * h)])
+    k50 = np.interp(0.5 * (simpson + tail), cumulative, k)
+    assert abs(rows["eq16_median_frequency"]["paper"] - a * k50) < 1e-4
 
 
 def test_bad_out_is_one_line_exit_2(tmp_path):

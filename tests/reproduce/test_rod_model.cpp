@@ -44,3 +44,31 @@ TEST(RodModel, AgreesWithTheExactDiscreteChain) {
     EXPECT_NEAR(r.contact_time / T_w / cushion_rods(ratio).contact_time, 1.0, 0.01) << ratio;
   }
 }
+
+TEST(RodModel, EqualHalvesReboundElastically) {
+  // One uniform rod hitting a wall returns with its speed (St Venant): eta = 1.
+  EXPECT_NEAR(cushion_rods(1.0).eta, 1.0, 1e-3);
+}
+
+TEST(RodModel, EtaIndependentOfTheGrid) {
+  for (double ratio : {0.2, 0.05, 0.01}) {
+    const double coarse = cushion_rods(ratio, 4.0, 10000).eta,
+                 fine = cushion_rods(ratio, 4.0, 40000).eta;
+    EXPECT_NEAR(coarse, fine, 5e-4) << ratio;
+    EXPECT_GT(fine, 0.0) << ratio;
+    EXPECT_LT(fine, 1.0) << ratio;
+  }
+}
+
+TEST(RodModel, TheEngineApproachesTheRodsEta) {
+  // The discrete chain's eta at two sizes: the larger one closer to the continuum, within 0.05.
+  const double rods = cushion_rods(0.2).eta;
+  double gap[2];
+  int k = 0;
+  for (std::size_t n : {1001u, 10001u}) {
+    const Chain c = cushioned(n, 0.2);
+    gap[k++] = std::abs(hard_wall(c, spectrum(c)).eta - rods);
+  }
+  EXPECT_LE(gap[1], gap[0]);
+  EXPECT_LE(gap[1], 0.05);
+}
