@@ -189,9 +189,11 @@ double lost_energy_tail(double K, double x0) {
   const std::complex<double> i(0, 1);
   return smooth + std::real(h * std::exp(-i * psi) / (i * dpsi));
 }
-// |B_14|^2 = 2 - 2 cos(k^3/3): int_K^inf = 2/K + 2 sin(K^3/3) / K^4 + O(K^-7).
+// |B_14|^2 = 2 - 2 cos(k^3/3): int_K^inf = 2/K + 2 sin(K^3/3) / K^4 - 8 cos(K^3/3) / K^7
+// + O(K^-10) (by parts twice, d sin(k^3/3) = k^2 cos(k^3/3) dk).
 double sharp_end_tail(double K) {
-  return 2 / K + 2 * std::sin(K * K * K / 3) / std::pow(K, 4);
+  const double c = K * K * K / 3;
+  return 2 / K + 2 * std::sin(c) / std::pow(K, 4) - 8 * std::cos(c) / std::pow(K, 7);
 }
 
 struct Quadrature {
@@ -218,15 +220,14 @@ Quadrature scaled_integral(const std::function<double(double)>& f,
 
 // The k below which `share` of the integral lies, by bisection inside the integer interval
 // that holds it (the fine run's cumulative sums to integer k).
-double quantile(const Quadrature& q, double share) {
+double quantile(const Quadrature& q, const std::function<double(double)>& f, double share) {
   const double want = share * q.total;
   std::size_t m = 0;
   while (m + 1 < q.cumulative.size() && q.cumulative[m + 1] < want) ++m;
   double lo = static_cast<double>(m), hi = lo + 1;
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
-    const double c =
-        q.cumulative[m] + integrate(lost_energy_density, static_cast<double>(m), mid, 0.02);
+    const double c = q.cumulative[m] + integrate(f, static_cast<double>(m), mid, 0.02);
     (c < want ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
@@ -260,8 +261,8 @@ AsymptoteTheory asymptote_theory() {
   t.A_sharp_error = sharp.error;
   const double d = airy_ai_prime(t.x0);
   t.low_mode = 4 * d * d / (t.a * t.a);
-  t.omega50 = t.a * quantile(lost, 0.5);
-  t.omega90 = t.a * quantile(lost, 0.9);
+  t.omega50 = t.a * quantile(lost, lost_energy_density, 0.5);
+  t.omega90 = t.a * quantile(lost, lost_energy_density, 0.9);
   return t;
 }
 

@@ -53,8 +53,12 @@ void evaluate(json& row) {
       if (!alt.is_object() || !alt.contains("name") || !alt["name"].is_string() ||
           !alt.contains("check"))
         throw std::invalid_argument("an alternative without name and check");
+      // margin() reads every part of the check (judge() stops at the first that decides) and
+      // refuses a malformed one, which describe() assumes away.
+      margin(alt["check"], measured);
+      const std::string status = judge(alt["check"], measured);
       sensitivity[alt["name"].get<std::string>()] = {{"rule", describe(alt["check"])},
-                                                     {"status", judge(alt["check"], measured)}};
+                                                     {"status", status}};
     }
   }
   row["sensitivity"] = std::move(sensitivity);
@@ -230,6 +234,8 @@ json rejudge(const json& claims) {
       reproduction::evaluate(row);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("row " + row["id"].dump() + ": " + e.what());
+    } catch (const nlohmann::json::exception& e) {  // a value of the wrong type in a check
+      throw std::invalid_argument("row " + row["id"].dump() + ": " + e.what());
     }
   }
   return out;
@@ -276,7 +282,7 @@ std::string claims_markdown(const nlohmann::json& claims, bool quick, const std:
   md += tally_line(claims) + "\n\n";
   auto margin_cell = [&](const json& row) -> std::string {
     if (!row.contains("margin") || !row["margin"].is_number()) return "";
-    return fmt::format("{:+.2g}", row["margin"].get<double>());
+    return fmt::format("{:+.3g}", row["margin"].get<double>());
   };
   for (const char* kind : {"paper", "derived"}) {
     md += kind == std::string("paper") ? "## The paper's claims\n\n" : "## Derived here\n\n";

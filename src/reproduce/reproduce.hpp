@@ -4,7 +4,7 @@
 //
 // A claim row: id, section, the claim in words, the paper's value, the measured value, a status
 // ("agrees", "disagrees" or "not checkable"), the rule the status came from, the command that
-// measures it and a note (why, where we disagree). The rules are fixed before the numbers are
+// measures it and a note (why, where the measurement and the paper part). The rules are fixed before the numbers are
 // seen (below, next to each claim); nothing is tuned to match.
 #include <filesystem>
 #include <functional>

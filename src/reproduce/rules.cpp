@@ -77,7 +77,8 @@ bool holds(const json& c, const json& measured) {
   if (!c.is_object() || !c.contains("test") || !c["test"].is_string()) malformed(c, "no test");
   const json* x = &measured;
   if (c.contains("of")) {
-    if (!c["of"].is_string()) malformed(c, "\"of\" is not a string");
+    if (!c["of"].is_string() || c["of"].get<std::string>().rfind('/', 0) != 0)
+      malformed(c, "\"of\" is not a JSON pointer (\"/key\")");
     const json::json_pointer at(c["of"].get<std::string>());
     if (!measured.contains(at)) malformed(c, "the measurement has no " + c["of"].dump());
     x = &measured.at(at);
@@ -167,6 +168,9 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 double margin_of(const json& c, const json& measured) {
+  // holds() first: it throws for a malformed check, which all/any's short circuit would
+  // otherwise leave unread until here.
+  holds(c, measured);
   const json& x = operand(c, measured);
   const std::string test = c["test"];
   if (test == "within") {
@@ -208,9 +212,11 @@ double margin_of(const json& c, const json& measured) {
 
 json margin(const json& check, const json& measured) {
   if (check.is_null()) return nullptr;
-  holds(check, measured);  // the same errors for a malformed check as judge()
   const double m = margin_of(check, measured);
-  return std::isfinite(m) ? json(m) : json(nullptr);
+  // A distance whose sign is not the verdict's (an "all" failing on an equality the margin
+  // skips, a strict bound met with equality) is no distance: none is given.
+  if (!std::isfinite(m) || (m > 0) != holds(check, measured) || m == 0) return nullptr;
+  return m;
 }
 
 json scaled(const json& check, double factor) {
@@ -223,7 +229,7 @@ json scaled(const json& check, double factor) {
   } else if (test == "within_errors" && c.contains("k") && c["k"].is_number()) {
     c["k"] = c["k"].get<double>() * factor;
   } else if ((test == "<=" || test == "<") && c.contains("bound") && c["bound"].is_number() &&
-             c["bound"].get<double>() > 0) {
+             c["bound"].get<double>() > 0 && c["bound"].get<double>() < 1) {
     c["bound"] = c["bound"].get<double>() * factor;
   } else if ((test == "all" || test == "any") && c.contains("rules") && c["rules"].is_array()) {
     for (json& r : c["rules"]) r = scaled(r, factor);

@@ -42,14 +42,16 @@ std::string judge(const nlohmann::json& check, const nlohmann::json& measured);
 std::string describe(const nlohmann::json& check);
 
 // How far the measurement is from the check's threshold, in units of the tolerance: positive
-// inside, negative outside, 0 on it. within: 1 - |x - target| / tolerance; within_errors:
+// where it agrees, negative where not. within: 1 - |x - target| / tolerance; within_errors:
 // 1 - |x - target| / (k error); a bound b: (x - b) / |b| on the side that agrees (x itself for
-// b = 0); all and each: the smallest; any: the largest. Null for a null check or an equality.
+// b = 0); all and each: the smallest; any: the largest. Null for a null check, an equality, or
+// where the distance's sign is not the verdict's (an "all" that fails on an equality).
 nlohmann::json margin(const nlohmann::json& check, const nlohmann::json& measured);
 
 // The check with its tolerances multiplied by `factor`: within's abs or rel, within_errors' k,
-// and an upper bound b > 0 (<=, <) scaled to factor b; lower bounds and equalities stay as they
-// are. The sensitivity table's "half" (0.5) and "double" (2) rules.
+// and an upper bound 0 < b < 1 (<=, <: a fraction such as 10 %, 3 % or 1e-12) scaled to
+// factor b; bounds of 1 and above (qualitative thresholds: "below the plateau"), lower bounds
+// and equalities stay as they are. The sensitivity table's "half" (0.5) and "double" (2) rules.
 nlohmann::json scaled(const nlohmann::json& check, double factor);
 
 }  // namespace restitution::reproduction

@@ -168,15 +168,16 @@ double mean_profile(double tau) {
   return s * h / 3 / profile_window;
 }
 
-// The stored A(n) (docs/data/eq16_asymptote.json): a size and its A, or, for a dense window of
-// 20 sizes within 5% of a centre, their mean (A oscillates with n) and its standard error.
+// The stored A(n) (docs/data/eq16_asymptote.json): a size and its A, or, for a dense window (the
+// 20 sizes of bench/convolution.py --dense and any other run within 5% of the centre), their
+// mean (A oscillates with n) and its standard error. `raw` holds every run as stored.
 struct StoredPoint {
   double n = 0, A = 0, spread = 0;  // spread: standard error of a window's mean (0: one run)
   std::size_t runs = 1;
 };
 std::vector<StoredPoint> stored_points(const std::vector<std::filesystem::path>& dirs,
-                                       std::string& source) {
-  std::vector<std::pair<double, double>> raw;
+                                       std::string& source,
+                                       std::vector<std::pair<double, double>>& raw) {
   source = "(no stored results found)";
   for (const std::filesystem::path& dir : dirs) {
     std::ifstream in(dir / "eq16_asymptote.json");
@@ -344,13 +345,21 @@ void section3_asymptote(Context& ctx) {
          .derived = true});
   }
 
-  // A(n) to 10^8: the stored runs (and these three, which must equal them).
+  // A(n) to 10^8: the stored runs, and these three compared with the stored runs of the same
+  // sizes (equal to the last bits on the instruction set that made them).
   std::string source;
-  const std::vector<StoredPoint> stored = stored_points(ctx.settings.data_dirs, source);
-  double store_mismatch = 0;
+  std::vector<std::pair<double, double>> raw;
+  const std::vector<StoredPoint> stored = stored_points(ctx.settings.data_dirs, source, raw);
+  double store_mismatch = -1;
   for (const EngineRun& r : runs)
-    for (const StoredPoint& p : stored)
-      if (p.runs == 1 && p.n == r.n) store_mismatch = std::max(store_mismatch, std::abs(p.A - r.A));
+    for (const auto& [n, A] : raw)
+      if (n == r.n) store_mismatch = std::max(store_mismatch, std::abs(A - r.A));
+  const std::string store_check =
+      store_mismatch < 0 ? "No stored run has the sizes computed here"
+                         : fmt::format(
+                               "The engine's runs here (10^4, 10^5, 10^6) differ from the "
+                               "stored ones by at most {:.1e} in A",
+                               store_mismatch);
   std::vector<double> sn, sa;
   for (const StoredPoint& p : stored) sn.push_back(p.n), sa.push_back(p.A);
   if (sn.size() < 4) {  // no store: the engine's three sizes alone
@@ -407,7 +416,7 @@ void section3_asymptote(Context& ctx) {
       "build/restitution hard --n N --engine convolution --json  (N = 10^3..10^8; "
       "bench/convolution.py asymptote stores them in docs/data/eq16_asymptote.json)";
   const std::string fit_how =
-      "A(n) = (1 - eta) n^(2/3), stored runs n = 10^3..10^8 (dense windows of 20 sizes within 5% "
+      "A(n) = (1 - eta) n^(2/3), stored runs n = 10^3..10^8 (dense windows of 21 sizes within 5% "
       "of 10^5 and 10^6 averaged, A oscillates with n); A_inf + c1 n^(-1/3) by least squares "
       "from n = 10^4 (the theory's correction; below, the oscillation dominates); its error the "
       "larger of the standard error and the change of A_inf for fits from 10^3.5 or 10^5 and "
@@ -424,10 +433,11 @@ void section3_asymptote(Context& ctx) {
        .how = fit_how,
        .command = asym_cmd,
        .note = fmt::format(
-           "A(n) = {}. The derived limit (eq16_derived) is {:.5f}: Eq. 14's sharp end at t = 2n "
-           "leaves out the end phase, whose Airy-shaped release changes the constant at order "
-           "one. The engine's runs here equal the stored ones to {:.1e}. Sizes read from {}",
-           points, theory.A_inf, store_mismatch, source)});
+           "A(n) = {}. Fitted A_inf = {:.5f} +- {:.5f}; derived (eq16_derived) {:.6f} +- "
+           "{:.1e} (quadrature): Eq. 14's sharp end at t = 2n leaves out the end phase, whose "
+           "Airy-shaped release changes the constant at order one. The engine's runs here "
+           "equal the stored ones to {:.1e}. Sizes read from {}",
+           points, A_fit, A_fit_error, theory.A_inf, theory.A_inf_error, store_mismatch, source)});
   ctx.claims.add(
       {.id = "eq16_derived",
        .section = "III, Eq. 16 (derived here)",

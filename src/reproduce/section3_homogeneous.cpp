@@ -120,7 +120,7 @@ void section3_homogeneous(Context& ctx) {
        .measured =
            fitted(fit_cont.beta, fit_cont.beta_error, direct_cont.beta, direct_cont.beta_error),
        // Not fit_check: over a range this wide the log-log and direct fits part by the
-       // oscillation, and 2 u accepted beta anywhere in [0.33, 1.02]. The trend 'evident to
+       // oscillation, and 2 u accepts beta anywhere in [0.46, 0.90]. The trend 'evident to
        // 10^4' is the paper's beta to its two digits.
        .check = check::of("log_log", check::within(0.68, 0.01)),
        .how = "log_log: least squares of log(1 - eta) on log n over n = 50..10^4 (20 log-spaced "
@@ -228,7 +228,8 @@ void section3_homogeneous(Context& ctx) {
        // Not judged: Eq. 16's constant is judged once, by eq16_asymptote over n = 10^3..10^8;
        // this row shows the range --quick computes itself.
        .check = nullptr,
-       .how = "A(n) = (1 - eta) n^(2/3) on log-spaced n from 10^3 to the largest, against the "
+       .how = "not judged here (eq16_asymptote judges Eq. 16's limit, to 10^8). A(n) = (1 - "
+              "eta) n^(2/3) on log-spaced n from 10^3 to the largest, against the "
               "closed form; a least-squares line of A on log10 n: line_upper its value at the "
               "largest n plus 2 standard errors, trend_upper its slope plus 2 standard errors. "
               "A_inf: A_inf + c n^-gamma fitted, its error the change when the first or last "
@@ -458,16 +459,12 @@ void section3_nine(Context& ctx) {
        .claim = "the plateau interval 'gradually rises' with n, from pi sqrt(m/2k) at n = 2 to "
                 "lambda sqrt(m/k)",
        .paper = "rising",
-       .measured = {{"spearman", spearman(sizes, dt_med)},
-                    {"rise", dt_med.back() - dt_med.front()},
-                    {"dt", dt_med}},
+       .measured = {{"spearman", spearman(sizes, dt_med)}, {"dt", dt_med}},
        .check = check::of("spearman", check::at_least(0.9)),
        .how = "Spearman rank correlation of the median dt_p / sqrt(m/k) with n, n = 2..1024; "
               "'gradually rises' read as at least 0.9",
        .command = "build/restitution hard --n N --json  (lambda)",
-       .note = rise_note,
-       .alternatives = {
-           {"rises overall (n = 1024 above n = 2)", check::of("rise", check::above(0.0))}}});
+       .note = rise_note});
   ctx.claims.add(
       {.id = "fig3_rise_v",
        .section = "III, Fig. 3",

@@ -54,6 +54,12 @@ FILES = {
     "sw_spec.json": '{"solver": "hard", "options": {"n": [}}',
     "sw_not_a_store.sqlite": "plain text, not SQLite\n",
     "sw_good.toml": 'solver = "hard"\n[options]\nn = 5\n',
+    # claims files for `reproduce --rejudge`: malformed checks behind a short circuit, alternatives
+    "rj_pointer.json": '[{"id": "x", "measured": {"v": 1}, "check": {"test": "<=", "bound": 2, "of": "v"}}]',
+    "rj_hidden.json": '[{"id": "x", "measured": {"v": 1}, "check": {"test": "all", "rules": [{"test": ">", "bound": 5, "of": "/v"}, {"bound": 1}]}}]',
+    "rj_alt.json": '[{"id": "x", "measured": {"v": 1}, "check": null, "alternatives": [{"name": "a", "check": {"test": "any", "rules": [{"test": "<", "bound": 5, "of": "/v"}, {"test": 7}]}}]}]',
+    "rj_alt_type.json": '[{"id": "x", "measured": {"v": 1}, "check": null, "alternatives": 3}]',
+    "rj_wrong_type.json": '[{"id": "x", "measured": {"v": 1}, "check": {"test": "within", "target": "1", "abs": 1, "of": "/v"}}]',
 }
 
 

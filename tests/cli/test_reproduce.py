@@ -77,7 +77,7 @@ def test_claims_rows_are_complete(quick):
         assert row["kind"] in ("paper", "derived"), row["id"]
         # The margin's sign is the verdict's wherever the check has a distance.
         if isinstance(row.get("margin"), (int, float)) and row["status"] != "not checkable":
-            assert (row["margin"] >= 0) == (row["status"] == "agrees"), row["id"]
+            assert (row["margin"] > 0) == (row["status"] == "agrees"), row["id"]
     derived = {row["id"] for row in rows if row["kind"] == "derived"}
     assert {"fig9_main_contact", "fig9_T_rods", "eq16_derived", "eq16_sharp_end"} <= derived
     assert "eq16_asymptote" not in derived and "fig1_A" not in derived
@@ -299,6 +299,9 @@ def test_changing_a_measurement_flips_its_verdict(quick, tmp_path):
     flipped = set()
     for v, j, row in zip(variants, judged, owner):
         assert j["status"] == _judge(v), (row["id"], v["measured"], j["status"])
+        # A margin, where one is given, has the verdict's sign.
+        if isinstance(j.get("margin"), (int, float)):
+            assert (j["margin"] > 0) == (j["status"] == "agrees"), (row["id"], j["margin"])
         if j["status"] != row["status"]:
             flipped.add(row["id"])
     checked = {row["id"] for row in rows if row["check"] is not None}

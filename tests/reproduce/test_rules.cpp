@@ -87,6 +87,12 @@ TEST(Rules, MarginInUnitsOfTheTolerance) {
           .get<double>(),
       0.5, 1e-12);
   EXPECT_TRUE(margin(check::equals(3), 3).is_null());
+  // An "all" that fails on an equality has no distance to give (the bound alone would say +).
+  EXPECT_TRUE(
+      margin(check::all({check::of("a", check::equals(2.0)), check::of("b", check::at_most(1.0))}),
+             m)
+          .is_null());
+  EXPECT_TRUE(margin(check::below(0.5), 0.5).is_null());  // on a strict bound: disagrees, 0
   EXPECT_TRUE(margin(nullptr, 1.0).is_null());
   // Its sign follows the verdict wherever both are defined.
   for (double x : {0.0, 0.04, 0.1, 0.16, 0.3})
@@ -94,6 +100,14 @@ TEST(Rules, MarginInUnitsOfTheTolerance) {
               judge(check::within(0.1, 0.05), x) == "agrees")
         << x;
   EXPECT_THROW(margin(check::of("missing", check::above(0.0)), json{{"a", 1.0}}),
+               std::invalid_argument);
+  // A malformed rule behind a failing one in "all" (which judge's short circuit never reads)
+  // is refused too, not read past.
+  const json bad_second = check::all({check::of("a", check::above(5.0)), json{{"test", 3}}});
+  EXPECT_EQ(judge(bad_second, json{{"a", 1.0}}), "disagrees");
+  EXPECT_THROW(margin(bad_second, json{{"a", 1.0}}), std::invalid_argument);
+  const json bad_error = check::within_errors(1.0, 2, "v", "missing");
+  EXPECT_THROW(margin(check::any({check::at_least(0.0), bad_error}), json{{"v", 1.0}}),
                std::invalid_argument);
 }
 
@@ -103,6 +117,7 @@ TEST(Rules, ScaledTolerancesForTheSensitivityTable) {
   EXPECT_EQ(scaled(check::within_errors(1.0, 2, "v", "e"), 2.0),
             check::within_errors(1.0, 4, "v", "e"));
   EXPECT_EQ(scaled(check::at_most(0.1), 2.0), check::at_most(0.2));
+  EXPECT_EQ(scaled(check::below(1.0), 0.5), check::below(1.0));        // a qualitative threshold
   EXPECT_EQ(scaled(check::at_least(0.9), 2.0), check::at_least(0.9));  // lower bounds stay
   EXPECT_EQ(scaled(check::equals(4), 2.0), check::equals(4));
   EXPECT_EQ(scaled(check::of("x", check::at_most(0.1)), 0.5), check::of("x", check::at_most(0.05)));
