@@ -271,16 +271,23 @@ void section3_asymptote(Context& ctx) {
        .command = engine_cmd,
        .derived = true,
        .alternatives = {}});
-  ctx.claims.add({.id = "eq16_tau0",
-                  .section = "III, Eq. 16 (derived here)",
-                  .claim = "the impulses stop at t = 2n + tau_0 n^(1/3), tau_0 = -x_0 / a",
-                  .paper = theory.tau0,
-                  .measured = approach(ns, last, theory.tau0),
-                  .check = check::of("extrapolated", check::within(theory.tau0, 0.05)),
-                  .how = std::string("the last impact's tau = (t_f - 2n) / n^(1/3); ") +
-                         approach_how + "; 0.05 in tau, twice the impacts' spacing at 10^6",
-                  .command = engine_cmd,
-                  .derived = true});
+  ctx.claims.add(
+      {.id = "eq16_tau0",
+       .section = "III, Eq. 16 (derived here)",
+       .claim = "the impulses stop at t = 2n + tau_0 n^(1/3), tau_0 = -x_0 / a",
+       .paper = theory.tau0,
+       .measured = approach(ns, last, theory.tau0),
+       .check = check::of("extrapolated", check::within(theory.tau0, 0.05)),
+       .how = std::string("the last impact's tau = (t_f - 2n) / n^(1/3); ") + approach_how +
+              "; 0.05 in tau, twice the impacts' spacing at 10^6",
+       .command = engine_cmd,
+       .note = "the last impact's tau moves in steps of lambda / n^(1/3) (0.11 at "
+               "10^4), so the extrapolation's own error is of the tolerance's size: "
+               "weak evidence either way",
+       .derived = true,
+       .alternatives = {{"the extrapolation's error within the tolerance too",
+                         check::all({check::of("extrapolated", check::within(theory.tau0, 0.05)),
+                                     check::of("extrapolated_error", check::at_most(0.05))})}}});
   {
     json by_tau = json::object();
     for (std::size_t k = 0; k < profile_taus.size(); ++k) {
@@ -435,9 +442,8 @@ void section3_asymptote(Context& ctx) {
        .note = fmt::format(
            "A(n) = {}. Fitted A_inf = {:.5f} +- {:.5f}; derived (eq16_derived) {:.6f} +- "
            "{:.1e} (quadrature): Eq. 14's sharp end at t = 2n leaves out the end phase, whose "
-           "Airy-shaped release changes the constant at order one. The engine's runs here "
-           "equal the stored ones to {:.1e}. Sizes read from {}",
-           points, A_fit, A_fit_error, theory.A_inf, theory.A_inf_error, store_mismatch, source)});
+           "Airy-shaped release changes the constant at order one. {}. Sizes read from {}",
+           points, A_fit, A_fit_error, theory.A_inf, theory.A_inf_error, store_check, source)});
   ctx.claims.add(
       {.id = "eq16_derived",
        .section = "III, Eq. 16 (derived here)",
@@ -483,8 +489,12 @@ void section3_asymptote(Context& ctx) {
                             "(c1 / 3A) n^(-1/3)"});
   }
 
+  std::vector<double> spread;
+  for (const StoredPoint& p : stored) spread.push_back(p.spread);
+  if (spread.size() != sn.size()) spread.assign(sn.size(), 0.0);
   json fig = {{"n", sn},
               {"A", sa},
+              {"A_window_error", spread},
               {"A_closed", A_closed},
               {"A_derived", theory.A_inf},
               {"A_inf", A_fit},
