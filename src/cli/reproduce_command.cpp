@@ -41,15 +41,17 @@ class ReproduceCommand : public Command {
         "that measures it), data/figNN.json, figNN.png (300 dpi), .svg and .pdf.");
     app_->footer(
         "Examples:\n"
-        "  restitution reproduce                    the full run (~2.5 minutes on 2 cores), into "
+        "  restitution reproduce                    the full run (~1 minute on 2 cores), into "
         "out/\n"
-        "  restitution reproduce --quick --out q    smaller sweeps and largest n (~20 s)\n"
-        "  restitution reproduce --rejudge out/claims.json   every status again from its check\n"
-        "The figures need Python with numpy and matplotlib (" +
-        std::string(python_executable) +
-        "; override with RESTITUTION_PYTHON).\n"
-        "Exit codes: 0 done, 2 bad input, 1 the figures could not be drawn (claims and data are\n"
-        "still written).");
+        "  restitution reproduce --quick --out q    smaller sweeps and largest n (~45 s), the "
+        "same verdicts\n"
+        "  restitution reproduce --stages md,soft   only these stages (claims and data)\n"
+        "  restitution reproduce --rejudge out/claims.json   every status, margin and "
+        "sensitivity again from its check\n"
+        "Exit codes: 0 done, 2 bad input, 3 a run did not reach a final result, 1 the figures "
+        "could not\nbe drawn (claims and data are still written).\nThe figures need Python with "
+        "numpy and matplotlib (" +
+        std::string(python_executable) + "; override with RESTITUTION_PYTHON).");
     app_->add_option("--out", out_, "Directory for the results (default out/)");
     app_->add_flag("--force", force_,
                    "Write into --out even if it holds files (they are overwritten)");
