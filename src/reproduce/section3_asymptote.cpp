@@ -13,6 +13,7 @@
 #include "restitution/chain.hpp"
 #include "restitution/hard_wall.hpp"
 #include "restitution/recorders.hpp"
+#include "restitution/stats.hpp"
 
 namespace restitution::reproduction {
 namespace {
@@ -194,16 +195,14 @@ std::vector<StoredPoint> stored_points(const std::vector<std::filesystem::path>&
   std::vector<bool> used(raw.size(), false);
   for (double centre : {1e5, 1e6}) {
     std::vector<double> window;
+    std::vector<std::size_t> members;
     for (std::size_t i = 0; i < raw.size(); ++i)
-      if (std::abs(raw[i].first / centre - 1) <= 0.0501) window.push_back(raw[i].second);
+      if (std::abs(raw[i].first / centre - 1) <= 0.0501)
+        window.push_back(raw[i].second), members.push_back(i);
     if (window.size() < 5) continue;
-    for (std::size_t i = 0; i < raw.size(); ++i)
-      if (std::abs(raw[i].first / centre - 1) <= 0.0501) used[i] = true;
-    double mean = 0, var = 0;
-    for (double a : window) mean += a / static_cast<double>(window.size());
-    for (double a : window) var += (a - mean) * (a - mean) / static_cast<double>(window.size() - 1);
-    points.push_back(
-        {centre, mean, std::sqrt(var / static_cast<double>(window.size())), window.size()});
+    for (std::size_t i : members) used[i] = true;
+    const Summary w = summarize(window);
+    points.push_back({centre, w.mean, w.sem, w.count});
   }
   for (std::size_t i = 0; i < raw.size(); ++i)
     if (!used[i]) points.push_back({raw[i].first, raw[i].second, 0.0, 1});
@@ -269,8 +268,7 @@ void section3_asymptote(Context& ctx) {
                           "E_j^(f) lies; ") +
               approach_how + "; 5%",
        .command = engine_cmd,
-       .derived = true,
-       .alternatives = {}});
+       .derived = true});
   ctx.claims.add(
       {.id = "eq16_tau0",
        .section = "III, Eq. 16 (derived here)",
