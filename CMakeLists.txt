@@ -78,6 +78,7 @@ add_library(restitution_core
   src/engine/wall_modes.cpp
   src/engine/scaling.cpp
   src/engine/checkpoint_io.cpp
+  src/engine/files.cpp
   src/engine/two_chains.cpp
   src/engine/fft.cpp
   src/engine/nufft.cpp

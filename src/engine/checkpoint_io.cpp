@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/files.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/version.hpp"
 
@@ -49,7 +50,8 @@ void write_all(int fd, const unsigned char* p, std::size_t n, const std::string&
     const ssize_t w = ::write(fd, p, n);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0)
-      throw std::runtime_error("checkpoint: cannot write " + path + ": " + std::strerror(errno));
+      throw files::OutputError("--checkpoint",
+                               "cannot write " + path + ": " + std::strerror(errno));
     p += w;
     n -= static_cast<std::size_t>(w);
   }
@@ -78,13 +80,43 @@ void FileDescriptor::close() noexcept {
   fd_ = -1;
 }
 
+namespace {
+
+bool is_checkpoint_or_empty(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return false;
+  char magic[sizeof checkpoint_magic] = {};
+  struct stat info {};
+  const bool regular = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode);
+  const std::size_t got =
+      regular ? read_some(fd, reinterpret_cast<unsigned char*>(magic), sizeof magic) : 0;
+  ::close(fd);
+  return regular && (info.st_size == 0 || (got == sizeof magic && std::memcmp(magic, checkpoint_magic,
+                                                                             sizeof magic) == 0));
+}
+
+files::OutputRule checkpoint_rule() {
+  return {"--checkpoint", "restitution checkpoint", false, is_checkpoint_or_empty};
+}
+
+}  // namespace
+
 CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
-    : target_(path.string()),
-      // One name: a kill -9 in the middle of a write leaves it behind, and the next write
-      // replaces it (two processes checkpointing to one file is a mistake in any case).
-      temporary_(target_ + ".tmp"),
-      sum_(fnv_basis) {
-  fd_ = FileDescriptor(::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
+    : target_(path.string()), sum_(fnv_basis) {
+  // The output-safety rule (files.hpp): a checkpoint replaces only a checkpoint (or an empty
+  // file), never an input of the run or a non-regular file; the temporary is a new file of its
+  // own, so that nothing beside the target is truncated either.
+  files::check_output(path, checkpoint_rule());
+  // One temporary name per target, so that a run killed in the middle of a write leaves one
+  // file behind, which the next write replaces; it is replaced only when it is such a leftover
+  // (a checkpoint's beginning, or empty), never a file of the user's.
+  const std::filesystem::path temporary =
+      (path.has_parent_path() ? path.parent_path() : std::filesystem::path(".")) /
+      ("." + path.filename().string() + ".restitution-tmp");
+  temporary_ = temporary.string();
+  files::check_output(temporary, {"--checkpoint", "restitution checkpoint's leftover", false,
+                                  is_checkpoint_or_empty});
+  fd_ = FileDescriptor(::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
   if (!fd_.open())
     throw InputError("--checkpoint", "cannot write " + temporary_ + ": " + std::strerror(errno));
   buffer_.reserve(io_block);
@@ -134,20 +166,28 @@ void CheckpointWriter::commit() {
   const std::uint64_t sum = sum_;
   write_all(fd_.get(), reinterpret_cast<const unsigned char*>(&sum), sizeof sum, temporary_);
   if (::fsync(fd_.get()) != 0)
-    throw std::runtime_error("checkpoint: fsync failed on " + temporary_);
-  fd_.close();
-  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    throw files::OutputError("--checkpoint",
+                             "fsync failed on " + temporary_ + ": " + std::strerror(errno));
+  if (::close(fd_.release()) != 0) {
     ::unlink(temporary_.c_str());
-    throw InputError("--checkpoint", "cannot replace " + target_ + ": " + std::strerror(errno));
+    throw files::OutputError("--checkpoint",
+                             "cannot write " + temporary_ + ": " + std::strerror(errno));
+  }
+  // The target again: it may have been replaced by something else since the last write.
+  try {
+    files::check_output(target_, checkpoint_rule());
+  } catch (...) {
+    ::unlink(temporary_.c_str());
+    throw;
+  }
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary_.c_str());
+    throw files::OutputError("--checkpoint",
+                             "cannot replace " + target_ + ": " + std::strerror(error));
   }
   // The rename itself is durable only once the directory is.
-  const std::filesystem::path path(target_);
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  files::sync_directory(target_);
 }
 
 CheckpointReader::CheckpointReader(const std::filesystem::path& path) : source_(path.string()) {

@@ -2,8 +2,9 @@
 // The bytes of a checkpoint file (checkpoint.hpp): a header (magic, format, solver, version,
 // instruction set), then the run's inputs and state as raw values in this machine's
 // representation (a checkpoint is resumed by the same build), then an FNV-1a checksum of all
-// before it. Written to a temporary file beside the target, fsync'ed, renamed over it and the
-// directory fsync'ed, so that the file on disk is always a whole checkpoint, old or new.
+// before it. Written to a new temporary file beside the target, fsync'ed, renamed over it and
+// the directory fsync'ed, so that the file on disk is always a whole checkpoint, old or new; the
+// target must be new, empty or a checkpoint (files.hpp's output-safety rule).
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -37,6 +38,7 @@ class FileDescriptor {
     return *this;
   }
   int get() const noexcept { return fd_; }
+  int release() noexcept { return std::exchange(fd_, -1); }
   bool open() const noexcept { return fd_ >= 0; }
   void close() noexcept;
 
