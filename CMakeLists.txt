@@ -71,6 +71,7 @@ add_library(restitution_core
   src/stats.cpp
   src/threads.cpp
   src/checkpoint.cpp
+  src/files.cpp
   src/engine/sturm_laguerre.cpp
   src/engine/mode_sums_simd.cpp
   src/engine/modal_state.cpp
@@ -78,7 +79,6 @@ add_library(restitution_core
   src/engine/wall_modes.cpp
   src/engine/scaling.cpp
   src/engine/checkpoint_io.cpp
-  src/engine/files.cpp
   src/engine/two_chains.cpp
   src/engine/fft.cpp
   src/engine/nufft.cpp

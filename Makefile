@@ -1,8 +1,10 @@
 # Front door: every target installs what it needs (Debian packages), configures and builds.
 #   make run    the main job: reproduce the paper (claims table and figures) into out/
-#   make test   every test: the release suite (C++ unit/physics tests, CLI, Python, README
-#               snippets), then test-sanitize and fuzz-smoke
-#   make test-release   the release suite only (ctest)
+#   make test   the release suite (ctest: C++ unit/physics tests, CLI, Python, README snippets,
+#               Slurm): what a newcomer runs to check an install
+#   make check  everything CI runs: make test, reproduce's verdicts (idle and loaded, ctest label
+#               "long"), test-sanitize and fuzz-smoke
+#   make test-release   the release suite (the same as make test)
 #   make test-slurm     the sweep's job scripts under a real one-node Slurm (part of test-release)
 #   make test-sanitize  the unit tests and the CLI's bad-input, signal, checkpoint and sweep tests
 #               under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
@@ -31,7 +33,7 @@ FUZZ_SECONDS ?= 300
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:exitcode=86 \
         UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86
 
-.PHONY: all deps build test test-release test-slurm test-sanitize fuzz fuzz-smoke fuzz-build fuzz-deps run bench bench-large \
+.PHONY: all deps build test check test-long test-release test-slurm test-sanitize fuzz fuzz-smoke fuzz-build fuzz-deps run bench bench-large \
         clean format format-check
 
 all: build
@@ -45,10 +47,16 @@ $(BUILD_DIR)/build.ninja:
 build: deps $(BUILD_DIR)/build.ninja
 	cmake --build --preset $(PRESET)
 
-test: test-release test-sanitize fuzz-smoke
+test: test-release
+
+check: test-release test-long test-sanitize fuzz-smoke
 
 test-release: build
-	ctest --preset $(PRESET)
+	ctest --preset $(PRESET) -LE long
+
+# The suites too long for a newcomer's check (reproduce's verdicts, ~6 min on 2 cores).
+test-long: build
+	ctest --preset $(PRESET) -L long
 
 # The real one-node Slurm test alone (it is part of test-release too).
 test-slurm: build

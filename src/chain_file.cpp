@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 
 namespace restitution {
 namespace {
@@ -179,35 +180,9 @@ Chain chain_from_json(const std::string& text, const std::string& source) {
 }
 
 Chain chain_from_file(const std::filesystem::path& path) {
-  // O_NONBLOCK: opening a FIFO with no writer must not wait for one; what is not a regular file
-  // (a FIFO, /dev/zero, a directory) is refused before anything is read.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) {
-    throw InputError("--chain",
-                     "cannot read " + printable(path.string()) + ": " + std::strerror(errno));
-  }
-  struct stat info {};
-  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
-    ::close(fd);
-    throw InputError("--chain", printable(path.string()) + " is not a regular file");
-  }
-  if (static_cast<std::uintmax_t>(info.st_size) > max_chain_file_bytes) {
-    ::close(fd);
-    throw InputError("--chain", printable(path.string()) + " holds " +
-                                    std::to_string(info.st_size) + " bytes, more than " +
-                                    std::to_string(max_chain_file_bytes) +
-                                    " (give longer chains through the library)");
-  }
-  std::string text(static_cast<std::size_t>(info.st_size), '\0');
-  std::size_t got = 0;
-  while (got < text.size()) {
-    const ssize_t r = ::read(fd, text.data() + got, text.size() - got);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) break;
-    got += static_cast<std::size_t>(r);
-  }
-  ::close(fd);
-  text.resize(got);
+  // files.hpp: a regular file only (a FIFO or /dev/zero is refused before anything is read),
+  // at most max_chain_file_bytes, noted as an input of the run (no output may replace it).
+  const std::string text = files::read_input(path, "--chain", max_chain_file_bytes);
   return chain_from_json(text, path.filename().string());
 }
 

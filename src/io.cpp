@@ -7,21 +7,27 @@
 #include <sstream>
 
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 
 namespace restitution {
 namespace {
 
 // A CSV file written through one buffer: numbers by std::to_chars, the shortest text that reads
-// back to the same double (exact and small), in 1 MB writes. Provenance comments first.
+// back to the same double (exact and small), in 1 MB writes. Provenance comments first. The file
+// is whole or absent (files.hpp's AtomicFile: every write checked, then renamed into place): an
+// existing file at the path is replaced, unless it is an input of the run or not a regular file.
 class CsvFile {
  public:
   CsvFile(const std::filesystem::path& path, const std::string& comment)
-      : out_(path, std::ios::binary) {
-    if (!out_) throw InputError("--out", "cannot write " + path.string());
+      : out_(path, {"--out", "CSV file", true, nullptr}) {
     buffer_.reserve(chunk + 64);
     buffer_ += comment;
   }
-  ~CsvFile() { flush(); }
+  // The last rows, then the file into place; without it (an exception) nothing is left behind.
+  void commit() {
+    flush();
+    out_.commit();
+  }
   CsvFile(const CsvFile&) = delete;
   CsvFile& operator=(const CsvFile&) = delete;
 
@@ -53,11 +59,11 @@ class CsvFile {
 
  private:
   static constexpr std::size_t chunk = 1 << 20;
-  std::ofstream out_;
+  files::AtomicFile out_;
   std::string buffer_;
 
   void flush() {
-    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    out_.write(buffer_);
     buffer_.clear();
   }
 };
@@ -76,6 +82,7 @@ void write_impacts_csv(const std::filesystem::path& path, const std::vector<doub
     out.number(speeds[p]).character(',').number(dt / time_scale).character(',');
     out.number(speeds[p] / velocity).end_row();
   }
+  out.commit();
 }
 
 void write_mode_energies_csv(const std::filesystem::path& path, const ModeEnergyRecorder& rec,
@@ -89,6 +96,7 @@ void write_mode_energies_csv(const std::filesystem::path& path, const ModeEnergy
     for (double e : rec.energies()[p]) out.character(',').number(e);
     out.end_row();
   }
+  out.commit();
 }
 
 void write_final_modes_csv(const std::filesystem::path& path, const FinalModeRecorder& rec,
@@ -99,6 +107,7 @@ void write_final_modes_csv(const std::filesystem::path& path, const FinalModeRec
     out.integer(j + 1).character(',').number(rec.omega()[j]).character(',');
     out.number(spectrum.g[j]).character(',').number(rec.energies()[j]).end_row();
   }
+  out.commit();
 }
 
 void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory,
@@ -113,6 +122,7 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
     for (double x : trajectory.positions[s]) out.character(',').number(x);
     out.end_row();
   }
+  out.commit();
 }
 
 }  // namespace restitution

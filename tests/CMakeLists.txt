@@ -9,6 +9,7 @@ add_executable(restitution_tests
   support.cpp
   test_support.cpp
   test_errors.cpp
+  test_files.cpp
   test_vocabulary.cpp
   test_version.cpp
   test_chain.cpp
@@ -71,7 +72,8 @@ set_tests_properties(cli PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:r
 add_test(NAME verdicts
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/verdicts
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(verdicts PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>" TIMEOUT 2400)
+set_tests_properties(verdicts PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>" TIMEOUT 2400
+                     LABELS long)
 
 # The values recorded before the library's layout change, bit for bit (tests/golden).
 add_test(NAME golden

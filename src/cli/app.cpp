@@ -11,6 +11,7 @@
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/schema.hpp"
 #include "restitution/threads.hpp"
 #include "restitution/version.hpp"
@@ -95,7 +96,9 @@ int run(int argc, const char* const* argv, bool check_only) {
       chosen->check();
       return 0;
     }
-    return chosen->run();
+    const int code = chosen->run();
+    files::flush_stdout();  // a result lost on the way out (a full device) is not a success
+    return code;
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", error_line(*chosen->app(), e).c_str());
     return 2;

@@ -18,6 +18,7 @@
 #include "provenance.hpp"
 #include "restitution/collide.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/hard_wall.hpp"
 #include "restitution/md.hpp"
 #include "restitution/stats.hpp"
@@ -28,10 +29,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A file of the record directory: whole or absent, every write checked (files.hpp).
 void write_json(const fs::path& path, const nlohmann::json& doc) {
-  std::ofstream out(path);
-  out << doc.dump(1) << '\n';
-  if (!out) throw InputError("--out", "cannot write " + path.string());
+  files::write_file(path, doc.dump(1) + '\n', {"--out", "file", true, nullptr});
 }
 
 class BeyondCommand : public Command {
@@ -213,10 +213,7 @@ class BeyondCommand : public Command {
                                 {"stop_reason", stops}});
     }
     write_json(dir / "data" / "bonds.json", bonds);
-    {
-      std::ofstream out(dir / "beyond.md");
-      out << page;
-    }
+    files::write_file(dir / "beyond.md", page, {"--out", "file", true, nullptr});
     line.update(1.0, "figures");
     std::printf("beyond: wrote %s (%.0f s)\n", (dir / "beyond.md").c_str(), clock.seconds());
     for (const std::string& run : not_final_)

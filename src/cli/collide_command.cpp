@@ -13,6 +13,7 @@
 #include "restitution/chain_file.hpp"
 #include "restitution/collide.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/io.hpp"
 #include "restitution/schema.hpp"
 #include "thermal_options.hpp"
@@ -196,8 +197,8 @@ class CollideCommand : public Command {
   }
 
   void write_impacts(const std::filesystem::path& path, const CollideResult& r) const {
-    std::ofstream out(path);
-    if (!out) throw InputError("--out", "cannot write " + path.string());
+    files::AtomicFile file(path, {"--out", "CSV file", true, nullptr});
+    std::ostream& out = file.out();
     out << provenance_comment();
     out << "p,t_p[t0],dt_p[t0],w_p[a/t0],J_p[m a/t0]\n";
     out.precision(17);
@@ -210,17 +211,19 @@ class CollideCommand : public Command {
       }
       out << ',' << r.impact_speeds[p] << ',' << r.impact_impulses[p] << '\n';
     }
+    file.commit();
   }
 
   static void write_modes(const std::filesystem::path& path, const std::vector<double>& omega,
                           const std::vector<double>& energy) {
-    std::ofstream out(path);
-    if (!out) throw InputError("--out", "cannot write " + path.string());
+    files::AtomicFile file(path, {"--out", "CSV file", true, nullptr});
+    std::ostream& out = file.out();
     out << provenance_comment();
     out << "j,omega_j[1/t0],E_j[m a^2/t0^2]\n";
     out.precision(17);
     for (std::size_t j = 0; j < energy.size(); ++j)
       out << j + 1 << ',' << omega[j] << ',' << energy[j] << '\n';
+    file.commit();
   }
 };
 

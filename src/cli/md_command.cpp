@@ -17,6 +17,7 @@
 #include "provenance.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/exact.hpp"
+#include "restitution/files.hpp"
 #include "restitution/io.hpp"
 #include "restitution/md.hpp"
 #include "restitution/recorders.hpp"
@@ -276,8 +277,8 @@ class MdCommand : public Command {
   int run_scan(const Chain& chain, MdOptions options, const Scan& scan) const {
     const std::filesystem::path dir = record_directory(out_, force_);
     const std::filesystem::path path = dir / "velocity_scan.csv";
-    std::ofstream out(path);
-    if (!out) throw InputError("--out", "cannot write " + path.string());
+    files::StreamFile file(path, {"--out", "CSV file", true, nullptr});
+    std::ostream& out = file.out();
     for (const double v : {scan.from, scan.to}) {  // refused before any row is written
       options.velocity = v;
       try {
@@ -306,7 +307,7 @@ class MdCommand : public Command {
       out << options.velocity << ',' << r.eta << ',' << r.velocity_ratio << ',' << r.collisions
           << ',' << r.contact_time << ',' << r.energy_drift << ',' << r.steps << ',' << r.dt << ','
           << to_string(r.stop_reason) << '\n';
-      out.flush();
+      file.flush();  // a killed scan keeps every finished row; a lost one stops the scan
       rows.push_back({{"velocity", options.velocity},
                       {"eta", r.eta},
                       {"collisions", r.collisions},
@@ -315,7 +316,7 @@ class MdCommand : public Command {
       line.update(static_cast<double>(i + 1) / static_cast<double>(scan.count),
                   "v " + std::to_string(i + 1) + " of " + std::to_string(scan.count));
     }
-    out.close();
+    file.close();
     const bool drawn = run_script(
         "plot_beyond.py", {"velocity-scan", path.string(), (dir / "velocity_scan").string(),
                            chain.name, to_string(options.bond), to_string(options.integrator)});

@@ -18,16 +18,17 @@
 #include "progress.hpp"
 #include "reproduce/reproduce.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 
 namespace restitution::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
+// A file of the record directory (record_directory() refused a directory holding files unless
+// --force): whole or absent, every write checked (files.hpp).
 void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw InputError("--out", "cannot write " + path.string());
+  files::write_file(path, text, {"--out", "file", true, nullptr});
 }
 
 class ReproduceCommand : public Command {
@@ -82,11 +83,9 @@ class ReproduceCommand : public Command {
 
   int run() override {
     if (!rejudge_.empty()) {
-      std::ifstream in(rejudge_);
-      if (!in) throw InputError("--rejudge", "cannot read " + rejudge_);
-      nlohmann::json rows;
+      nlohmann::json rows = files::parse_json(
+          files::read_input(rejudge_, "--rejudge", files::claims_limit), "--rejudge");
       try {
-        rows = nlohmann::json::parse(in);
         rows = rejudge(rows);
       } catch (const std::exception& e) {
         throw InputError("--rejudge", rejudge_ + ": " + e.what());

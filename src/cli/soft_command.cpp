@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "chain_options.hpp"
@@ -15,6 +16,7 @@
 #include "provenance.hpp"
 #include "restitution/checkpoint.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/io.hpp"
 #include "restitution/perturbation.hpp"
 #include "restitution/schema.hpp"
@@ -247,12 +249,10 @@ class SoftCommand : public Command {
   }
 
   int run_scan(const Chain& chain, const Spectrum& free, const Scan& scan) {
-    std::ofstream file;
-    if (out_opt_->count() > 0) {
-      const std::filesystem::path path = record_directory(out_, force_) / "zeta_scan.csv";
-      file.open(path);
-      if (!file) throw InputError("--out", "cannot write " + path.string());
-    }
+    std::optional<files::StreamFile> file;
+    if (out_opt_->count() > 0)
+      file.emplace(record_directory(out_, force_) / "zeta_scan.csv",
+                   files::OutputRule{"--out", "CSV file", true, nullptr});
     for (const double zeta : {scan.from, scan.to}) {  // refused before any row is written
       try {
         check_wall_stiffness(chain, zeta);
@@ -260,8 +260,8 @@ class SoftCommand : public Command {
         throw InputError("--zeta-scan", e.message());
       }
     }
-    std::ostream& out = file.is_open() ? static_cast<std::ostream&>(file) : std::cout;
-    if (file.is_open()) out << provenance_comment();
+    std::ostream& out = file ? file->out() : std::cout;
+    if (file) out << provenance_comment();
     out << "zeta[m/t0^2],eta_one_sided,inelasticity_one_sided,collisions,contact_time[t0],eta_well,"
            "inelasticity_well,inelasticity_eq20,inelasticity_eq21\n";
     out.precision(17);
@@ -282,10 +282,16 @@ class SoftCommand : public Command {
         out << row.theory.inelasticity_asymptotic;
       }
       out << '\n';
-      out.flush();  // a killed scan keeps every finished row
+      // A killed scan keeps every finished row; a row that cannot be written stops the scan.
+      if (file) {
+        file->flush();
+      } else if (!out.flush()) {
+        throw files::OutputError("stdout", "cannot write the scan's rows");
+      }
       line.update(static_cast<double>(i + 1) / static_cast<double>(scan.count),
                   "zeta " + std::to_string(i + 1) + " of " + std::to_string(scan.count));
     }
+    if (file) file->close();
     return exit_code(all_proved ? StopReason::receded : StopReason::horizon);
   }
 };

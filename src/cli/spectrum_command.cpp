@@ -11,6 +11,7 @@
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/spectrum.hpp"
 #include "restitution/version.hpp"
 
@@ -35,6 +36,7 @@ class SpectrumCommand : public Command {
     zeta_opt_ =
         app_->add_option("--zeta", zeta_, "Wall spring on particle 1, m/t0^2 (the modes of K')")
             ->check(positive_finite());
+    app_->add_flag("--force", force_, "Replace the --out file if it exists");
     app_->add_flag("--json", json_, "Print one JSON object (omega, g arrays) on stdout");
     out_opt_ =
         app_->add_option("--out", out_, "Write the modes to this CSV file: j, omega_j[1/t0], g_j");
@@ -58,6 +60,12 @@ class SpectrumCommand : public Command {
       throw InputError("--solver",
                        "closed-form needs a homogeneous chain (equal masses and springs)");
     }
+    const files::OutputRule rule{"--out", "spectrum CSV", force_, nullptr};
+    if (out_opt_->count() > 0) {  // refused before the work, not after it
+      const std::filesystem::path parent = std::filesystem::path(out_).parent_path();
+      if (!parent.empty()) record_directory(parent.string(), true);  // a file's folder
+      files::check_output(out_, rule);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     SpectrumProgressLine line;
     const Spectrum s = zeta_opt_->count() > 0
@@ -66,14 +74,13 @@ class SpectrumCommand : public Command {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (out_opt_->count() > 0) {
-      const std::filesystem::path parent = std::filesystem::path(out_).parent_path();
-      if (!parent.empty()) record_directory(parent.string(), true);  // a file's folder
-      std::ofstream out(out_);
-      if (!out) throw InputError("--out", "cannot write " + out_);
+      files::AtomicFile file(out_, rule);
+      std::ostream& out = file.out();
       out.precision(17);
       out << "j,omega_j[1/t0],g_j\n";
       for (std::size_t j = 0; j < s.size(); ++j)
         out << j + 1 << ',' << s.omega[j] << ',' << s.g[j] << '\n';
+      file.commit();
     }
     if (json_) {
       nlohmann::json doc = {
@@ -105,7 +112,7 @@ class SpectrumCommand : public Command {
   CLI::App* app_ = nullptr;
   ChainOptions chain_;
   double zeta_ = 0;
-  bool json_ = false;
+  bool json_ = false, force_ = false;
   std::string out_;
   CLI::Option *zeta_opt_ = nullptr, *out_opt_ = nullptr;
 };

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <fstream>
+#include <optional>
 #include <vector>
 
 #include "chain_options.hpp"
@@ -11,6 +12,7 @@
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/thermal.hpp"
 
 namespace restitution::cli {
@@ -62,14 +64,13 @@ int ThermalCli::run_samples(const std::function<ThermalSample(std::uint64_t)>& o
                             const Chain& chain, double mass, double velocity, bool json, bool jsonl,
                             const CLI::App& app, const std::string& out, bool force,
                             const nlohmann::json& extra) const {
-  std::ofstream csv;
+  std::optional<files::StreamFile> csv;
   std::filesystem::path dir;
   if (!out.empty()) {
     dir = record_directory(out, force);
-    csv.open(dir / "thermal_samples.csv");
-    if (!csv) throw InputError("--out", "cannot write " + (dir / "thermal_samples.csv").string());
-    csv << provenance_comment() << "seed,eta,e,collisions,stop_reason\n";
-    csv.precision(17);
+    csv.emplace(dir / "thermal_samples.csv", files::OutputRule{"--out", "CSV file", true, nullptr});
+    csv->out() << provenance_comment() << "seed,eta,e,collisions,stop_reason\n";
+    csv->out().precision(17);
   }
   std::vector<double> eta, e;
   std::size_t not_final = 0;
@@ -84,18 +85,18 @@ int ThermalCli::run_samples(const std::function<ThermalSample(std::uint64_t)>& o
     if (!is_final(r.stop_reason)) ++not_final;
     eta.push_back(r.eta);
     e.push_back(r.e);
-    if (csv.is_open()) {
-      csv << s << ',' << r.eta << ',' << r.e << ',' << r.collisions << ','
-          << to_string(r.stop_reason) << '\n';
-      csv.flush();
+    if (csv) {
+      csv->out() << s << ',' << r.eta << ',' << r.e << ',' << r.collisions << ','
+                 << to_string(r.stop_reason) << '\n';
+      csv->flush();  // a killed run keeps every draw; a lost one stops it
     }
     line.update(static_cast<double>(i + 1) / static_cast<double>(samples),
                 "draw " + std::to_string(i + 1) + " of " + std::to_string(samples));
   }
   const ThermalSummary sum = summarize_thermal(eta, e, temperature, mass, velocity);
   bool drawn = true;
-  if (csv.is_open()) {
-    csv.close();
+  if (csv) {
+    csv->close();
     drawn = run_script("plot_beyond.py", {"histogram", (dir / "thermal_samples.csv").string(),
                                           (dir / "thermal_histogram").string(), chain.name,
                                           format_number(temperature)});

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "engine/files.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/version.hpp"
 
 namespace restitution::engine {
@@ -91,8 +91,9 @@ bool is_checkpoint_or_empty(const std::filesystem::path& path) {
   const std::size_t got =
       regular ? read_some(fd, reinterpret_cast<unsigned char*>(magic), sizeof magic) : 0;
   ::close(fd);
-  return regular && (info.st_size == 0 || (got == sizeof magic && std::memcmp(magic, checkpoint_magic,
-                                                                             sizeof magic) == 0));
+  return regular &&
+         (info.st_size == 0 ||
+          (got == sizeof magic && std::memcmp(magic, checkpoint_magic, sizeof magic) == 0));
 }
 
 files::OutputRule checkpoint_rule() {

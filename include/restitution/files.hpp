@@ -63,8 +63,8 @@ nlohmann::json parse_json(std::string_view text, const std::string& field);
 
 // What may be replaced at a target path.
 struct OutputRule {
-  std::string field;  // the option that named the file ("--output", "--checkpoint")
-  std::string kind;   // what the file is, for messages ("CSV file", "checkpoint")
+  std::string field;   // the option that named the file ("--output", "--checkpoint")
+  std::string kind;    // what the file is, for messages ("CSV file", "checkpoint")
   bool force = false;  // replace an existing regular file of any kind (never an input)
   // An existing file of the same kind (a checkpoint, a store) may be replaced without force.
   std::function<bool(const std::filesystem::path&)> same_kind;
@@ -92,6 +92,28 @@ class AtomicFile {
   std::filesystem::path path_, temporary_;
   OutputRule rule_;
   std::unique_ptr<Stream> stream_;
+};
+
+// A file that grows as a run goes (a scan's rows, flushed after each, so that a killed run keeps
+// them): the same rule for the target, opened in place; flush() and close() check that every
+// byte so far reached the file (OutputError naming the field otherwise).
+class StreamFile {
+ public:
+  StreamFile(const std::filesystem::path& path, OutputRule rule);
+  ~StreamFile();
+  StreamFile(const StreamFile&) = delete;
+  StreamFile& operator=(const StreamFile&) = delete;
+  std::ostream& out();
+  void flush();
+  void close();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  struct Stream;
+  std::filesystem::path path_;
+  OutputRule rule_;
+  std::unique_ptr<Stream> stream_;
+  [[noreturn]] void fail(const std::string& what, int error);
 };
 
 // The whole of `text` to `path` through an AtomicFile.

@@ -1,4 +1,4 @@
-#include "engine/files.hpp"
+#include "restitution/files.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -12,20 +12,29 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <tuple>
 #include <utility>
 
 namespace restitution::files {
 namespace {
 
+// A file by its device, inode and change time: the inode alone would match a later file that
+// reuses the number of a deleted input (a long Python session reads many files).
+using FileKey = std::tuple<dev_t, ino_t, long long, long long>;
+FileKey key_of(const struct stat& info) {
+  return {info.st_dev, info.st_ino, static_cast<long long>(info.st_ctim.tv_sec),
+          static_cast<long long>(info.st_ctim.tv_nsec)};
+}
+
 std::mutex inputs_mutex;
-std::set<std::pair<dev_t, ino_t>>& inputs() {
-  static std::set<std::pair<dev_t, ino_t>> noted;
+std::set<FileKey>& inputs() {
+  static std::set<FileKey> noted;
   return noted;
 }
 
 void note(const struct stat& info) {
   const std::lock_guard<std::mutex> lock(inputs_mutex);
-  inputs().emplace(info.st_dev, info.st_ino);
+  inputs().insert(key_of(info));
 }
 
 std::string errno_text(int error) {
@@ -97,8 +106,7 @@ std::string read_input(const std::filesystem::path& path, const std::string& fie
   return text;
 }
 
-void require_regular(const std::filesystem::path& path, const std::string& field,
-                     bool must_exist) {
+void require_regular(const std::filesystem::path& path, const std::string& field, bool must_exist) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) {
     if (errno == ENOENT && !must_exist) return;
@@ -118,11 +126,12 @@ bool is_input(const std::filesystem::path& path) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) return false;
   const std::lock_guard<std::mutex> lock(inputs_mutex);
-  return inputs().count({info.st_dev, info.st_ino}) > 0;
+  return inputs().count(key_of(info)) > 0;
 }
 
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
-  struct stat x {}, y {};
+  struct stat x {
+  }, y{};
   return ::stat(a.c_str(), &x) == 0 && ::stat(b.c_str(), &y) == 0 && x.st_dev == y.st_dev &&
          x.st_ino == y.st_ino;
 }
@@ -131,8 +140,7 @@ nlohmann::json parse_json(std::string_view text, const std::string& field) {
   const nlohmann::json::parser_callback_t limit = [&](int depth, nlohmann::json::parse_event_t,
                                                       nlohmann::json&) {
     if (depth > json_depth_limit) {
-      throw InputError(field, "nested deeper than " + std::to_string(json_depth_limit) +
-                                  " levels");
+      throw InputError(field, "nested deeper than " + std::to_string(json_depth_limit) + " levels");
     }
     return true;
   };
@@ -156,8 +164,8 @@ void check_output(const std::filesystem::path& path, const OutputRule& rule) {
     const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
     struct stat d {};
     if (::stat(dir.c_str(), &d) != 0 || !S_ISDIR(d.st_mode))
-      throw InputError(rule.field, "cannot write " + shown(path) + ": its directory " +
-                                       shown(dir) + " does not exist");
+      throw InputError(rule.field, "cannot write " + shown(path) + ": its directory " + shown(dir) +
+                                       " does not exist");
     return;
   }
   if (!S_ISREG(info.st_mode))
@@ -165,7 +173,7 @@ void check_output(const std::filesystem::path& path, const OutputRule& rule) {
                                      "; restitution writes only regular files");
   {
     const std::lock_guard<std::mutex> lock(inputs_mutex);
-    if (inputs().count({info.st_dev, info.st_ino}) > 0)
+    if (inputs().count(key_of(info)) > 0)
       throw InputError(rule.field, shown(path) + " is an input of this run; it is never replaced");
   }
   if (rule.same_kind && rule.same_kind(path)) return;
@@ -181,9 +189,16 @@ int create_temporary(const std::filesystem::path& path, const std::string& field
   static std::atomic<unsigned long> counter{0};
   std::random_device entropy;
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const std::string name = "." + path.filename().string() + "." + std::to_string(::getpid()) +
-                             "-" + std::to_string(counter++) + "-" +
-                             std::to_string(entropy() % 100000) + ".tmp";
+    // (Appended piece by piece: gcc 12 warns falsely (-Wrestrict) on the chained operator+.)
+    std::string name(1, '.');
+    name += path.filename().string();
+    name += '.';
+    name += std::to_string(::getpid());
+    name += '-';
+    name += std::to_string(counter++);
+    name += '-';
+    name += std::to_string(entropy() % 100000);
+    name += ".tmp";
     temporary = dir / name;
     const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) return fd;
@@ -235,6 +250,7 @@ void AtomicFile::commit() {
     throw OutputError(rule_.field, "cannot write " + shown(path_) + ": " + what +
                                        (error != 0 ? ": " + errno_text(error) : ""));
   };
+  errno = 0;
   stream_->out.flush();
   if (!stream_->out) fail("a write failed", errno);
   if (::fsync(stream_->fd) != 0) fail("fsync failed", errno);
@@ -254,6 +270,48 @@ void AtomicFile::commit() {
     throw OutputError(rule_.field, "cannot replace " + shown(path_) + ": " + errno_text(error));
   }
   sync_directory(path_);
+}
+
+struct StreamFile::Stream {
+  __gnu_cxx::stdio_filebuf<char> buffer;
+  std::ostream out;
+  explicit Stream(int descriptor) : buffer(descriptor, std::ios::out, 1 << 16), out(&buffer) {}
+};
+
+StreamFile::StreamFile(const std::filesystem::path& path, OutputRule rule)
+    : path_(path), rule_(std::move(rule)) {
+  check_output(path_, rule_);
+  const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0)
+    throw OutputError(rule_.field, "cannot write " + shown(path_) + ": " + errno_text(errno));
+  stream_ = std::make_unique<Stream>(fd);
+}
+
+StreamFile::~StreamFile() = default;
+
+std::ostream& StreamFile::out() {
+  return stream_->out;
+}
+
+void StreamFile::fail(const std::string& what, int error) {
+  stream_.reset();
+  throw OutputError(rule_.field, "cannot write " + shown(path_) + ": " + what +
+                                     (error != 0 ? ": " + errno_text(error) : ""));
+}
+
+void StreamFile::flush() {
+  if (!stream_) return;
+  errno = 0;
+  stream_->out.flush();
+  if (!stream_->out) fail("a write failed", errno);
+}
+
+void StreamFile::close() {
+  if (!stream_) return;
+  flush();
+  errno = 0;
+  if (stream_->buffer.close() == nullptr) fail("close failed", errno);
+  stream_.reset();
 }
 
 void write_file(const std::filesystem::path& path, std::string_view text, const OutputRule& rule) {
