@@ -111,9 +111,11 @@ CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
   // One temporary name per target, so that a run killed in the middle of a write leaves one
   // file behind, which the next write replaces; it is replaced only when it is such a leftover
   // (a checkpoint's beginning, or empty), never a file of the user's.
+  std::string name(1, '.');  // (appended: gcc 12 warns falsely, -Wrestrict, on "." + string)
+  name += path.filename().string();
+  name += ".restitution-tmp";
   const std::filesystem::path temporary =
-      (path.has_parent_path() ? path.parent_path() : std::filesystem::path(".")) /
-      ("." + path.filename().string() + ".restitution-tmp");
+      (path.has_parent_path() ? path.parent_path() : std::filesystem::path(".")) / name;
   temporary_ = temporary.string();
   files::check_output(temporary, {"--checkpoint", "restitution checkpoint's leftover", false,
                                   is_checkpoint_or_empty});
