@@ -59,6 +59,7 @@ FILES = {
     "rj_hidden.json": '[{"id": "x", "measured": {"v": 1}, "check": {"test": "all", "rules": [{"test": ">", "bound": 5, "of": "/v"}, {"bound": 1}]}}]',
     "rj_alt.json": '[{"id": "x", "measured": {"v": 1}, "check": null, "alternatives": [{"name": "a", "check": {"test": "any", "rules": [{"test": "<", "bound": 5, "of": "/v"}, {"test": 7}]}}]}]',
     "rj_alt_type.json": '[{"id": "x", "measured": {"v": 1}, "check": null, "alternatives": 3}]',
+    "rj_deep.json": "[" * 100000 + "]" * 100000,
     "rj_wrong_type.json": '[{"id": "x", "measured": {"v": 1}, "check": {"test": "within", "target": "1", "abs": 1, "of": "/v"}}]',
 }
 
