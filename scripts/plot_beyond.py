@@ -20,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from plot_figures import STYLE  # noqa: E402,F401  (one style: importing it applies it)
+from plot_figures import STYLE, save_figure  # noqa: E402,F401  (importing STYLE applies it)
 
 plt.rcParams.update(STYLE)
 
@@ -28,7 +28,7 @@ plt.rcParams.update(STYLE)
 def save(fig, stem):
     fig.tight_layout()
     for ext in ("png", "svg", "pdf"):
-        fig.savefig(f"{stem}.{ext}")
+        save_figure(fig, f"{stem}.{ext}")
     plt.close(fig)
 
 

@@ -9,6 +9,7 @@ figure, with the paper's axes and quantities, all in one style (STYLE below). Un
 in a/v_c, energies in m v_c^2, spring and wall stiffnesses in m v_c^2/a^2.
 """
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -45,10 +46,27 @@ def load(data, name):
         return json.load(f)
 
 
+def save_figure(fig, path):
+    """One figure file, written as the tool writes every file (restitution/files.hpp): never over
+    something that is not a regular file, through a new temporary beside it renamed into place,
+    so the file is whole or absent."""
+    path = Path(path)
+    if path.exists() and not path.is_file():
+        raise SystemExit(f"error: --out: {path} is not a regular file; restitution writes only "
+                         "regular files")
+    temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        fig.savefig(temporary, format=path.suffix[1:])
+        os.replace(temporary, path)
+    except OSError as e:
+        temporary.unlink(missing_ok=True)
+        raise SystemExit(f"error: --out: cannot write {path}: {e.strerror or e}")
+
+
 def save(fig, out, name):
     fig.tight_layout()
     for ext in ("png", "svg", "pdf"):
-        fig.savefig(out / f"{name}.{ext}")
+        save_figure(fig, out / f"{name}.{ext}")
     plt.close(fig)
 
 
