@@ -277,6 +277,11 @@ def readme_stores(tmp_path_factory):
 @pytest.mark.parametrize("command", readme_commands())
 def test_readme_command_runs(command, tmp_path, readme_stores):
     args = command.split()[1:]
+    if args[:2] == ["reproduce", "--quick"] and args[2:3] == ["--out"] and len(args) == 4:
+        # The very run test_reproduce.py's fixture makes and checks file by file (~1 min): once.
+        from test_reproduce import QUICK_ARGS
+        assert args[:2] == QUICK_ARGS
+        return
     if "--out" in args:  # keep the repository clean: records go to a temporary directory
         i = args.index("--out") + 1
         args[i] = str(tmp_path / args[i])

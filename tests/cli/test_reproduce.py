@@ -15,10 +15,14 @@ FIGURES = [f"fig{i:02d}" for i in range(1, 12)] + ["soft_wall_crossover", "eq16_
 STATUSES = {"agrees", "disagrees", "not checkable"}
 
 
+# README's `build/restitution reproduce --quick --out out/quick`, run here once for both files.
+QUICK_ARGS = ["reproduce", "--quick"]
+
+
 @pytest.fixture(scope="module")
 def quick(tmp_path_factory):
     out = tmp_path_factory.mktemp("reproduce")
-    r = subprocess.run([EXE, "reproduce", "--quick", "--out", str(out)], capture_output=True,
+    r = subprocess.run([EXE, *QUICK_ARGS, "--out", str(out)], capture_output=True,
                        text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     return out, r
