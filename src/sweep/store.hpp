@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -30,7 +31,10 @@ struct Row {
 class Store {
  public:
   // Opens (creating it and its tables unless read_only); InputError naming `field` (the
-  // option that named the file) when it cannot, or when the file is not a results store.
+  // option that named the file) when it cannot, when it is not a regular file (read_only: or
+  // absent), read-only though written, or not a results store (another program's database,
+  // a results table without every column). Every later SQLite error is an InputError naming
+  // `field` as well: it comes from the file (a full disk, a damaged or hostile file).
   explicit Store(const std::string& path, bool read_only = false,
                  const std::string& field = "--store");
   ~Store();
@@ -38,6 +42,11 @@ class Store {
   Store& operator=(const Store&) = delete;
 
   const std::string& path() const { return path_; }
+  const std::string& field() const { return field_; }  // the option that named it
+  // An exclusive flock on the file, held until the store is closed: a second sweep writing the
+  // same store is refused (InputError: "... is in use by another sweep (pid N)"); readers are
+  // not affected.
+  void lock();
   // hash -> status of every row.
   std::unordered_map<std::string, std::string> statuses() const;
   // One transaction. A done row is never replaced; a failed one is replaced by its rerun.
@@ -49,15 +58,18 @@ class Store {
   void set_meta(const std::string& key, const std::string& value);
   std::optional<std::string> meta(const std::string& key) const;
   // The rows of another store (INSERT with the same rule as insert()), in one transaction;
-  // returns how many of its rows were new here or replaced a failure.
-  std::size_t merge_from(const std::string& other_path);
+  // returns how many of its rows were new here or replaced a failure. `field` names it in errors.
+  std::size_t merge_from(const std::string& other_path, const std::string& field = "parts");
   // PRAGMA integrity_check: "ok" when the file is sound.
   std::string integrity() const;
 
  private:
-  std::string path_;
+  std::string path_, field_;
   sqlite3* db_ = nullptr;
+  int lock_fd_ = -1;  // lock()'s descriptor, closed after the database
   void exec(const std::string& sql) const;
+  void check_schema(const std::set<std::string>& tables) const;
+  [[noreturn]] void fail(const std::string& what) const;
 };
 
 }  // namespace restitution::sweep

@@ -1,6 +1,7 @@
 // The store: a real SQLite file in WAL mode; done rows are never replaced, failures are; merges
 // follow the same rule.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -101,6 +102,74 @@ TEST(Store, RefusesWhatIsNotAStore) {
   EXPECT_THROW(Store(dir.file("text.sqlite")), InputError);
   EXPECT_THROW(Store(dir.file("missing.sqlite"), true), InputError);
   EXPECT_THROW(Store(dir.file("no/such/dir/x.sqlite")), InputError);
+}
+
+TEST(Store, LeavesAnotherProgramsDatabaseAlone) {
+  const TempDir dir;
+  {
+    Store s(dir.file("a.sqlite"));  // a store, then made foreign: a table dropped
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(dir.file("a.sqlite").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "DROP TABLE meta; CREATE TABLE people(name TEXT)", nullptr, nullptr,
+                         nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  EXPECT_THROW(Store(dir.file("a.sqlite")), InputError);
+  ASSERT_EQ(sqlite3_open(dir.file("a.sqlite").c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db, "SELECT count(*) FROM sqlite_master WHERE name = 'meta'", -1, &s, nullptr);
+  ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(s, 0), 0);  // no table added
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+}
+
+TEST(Store, RefusesAResultsTableWithoutItsColumns) {
+  const TempDir dir;
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(dir.file("a.sqlite").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "CREATE TABLE results(hash TEXT PRIMARY KEY, params TEXT, status TEXT);"
+                         "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT)",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  try {
+    Store s(dir.file("a.sqlite"), true, "store");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "store");
+    EXPECT_NE(std::string(e.what()).find("no column result"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Store, RefusesAFifoAtOnce) {
+  const TempDir dir;
+  ASSERT_EQ(mkfifo(dir.file("f").c_str(), 0600), 0);
+  EXPECT_THROW(Store(dir.file("f")), InputError);  // (SQLite's open would wait for a writer)
+  EXPECT_THROW(Store(dir.file("f"), true), InputError);
+}
+
+TEST(Store, OneSweepAtATimeReadersAlways) {
+  const TempDir dir;
+  Store first(dir.file("a.sqlite"));
+  first.lock();
+  first.insert({row("a", "done")});
+  Store second(dir.file("a.sqlite"));
+  try {
+    second.lock();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is in use by another sweep (pid " +
+                                         std::to_string(getpid()) + ")"),
+              std::string::npos)
+        << e.what();
+  }
+  const Store reader(dir.file("a.sqlite"), true);
+  EXPECT_EQ(reader.count(), 1u);
+  first.insert({row("b", "done")});  // (the refused lock released none of SQLite's locks)
+  EXPECT_EQ(reader.count(), 2u);
 }
 
 }  // namespace
