@@ -4,10 +4,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <limits>
-#include <sstream>
+#include <utility>
+#include <vector>
 
+#include "engine/files.hpp"
 #include "restitution/errors.hpp"
 
 namespace restitution::sweep {
@@ -17,6 +18,101 @@ std::string type_name(const nlohmann::json& v) {
   return std::string(v.type_name());
 }
 
+// Skips the string starting at t[i] (basic or literal, one or three quotes); returns the index
+// after it (t.size() when unterminated: the parser reports that).
+std::size_t skip_string(std::string_view t, std::size_t i) {
+  const char quote = t[i];
+  const bool triple = t.substr(i, 3) == std::string(3, quote);
+  i += triple ? 3 : 1;
+  while (i < t.size()) {
+    if (quote == '"' && t[i] == '\\') {
+      i += 2;
+    } else if (triple ? t.substr(i, 3) == std::string(3, quote) : t[i] == quote) {
+      return i + (triple ? 3 : 1);
+    } else if (!triple && t[i] == '\n') {
+      return i;
+    } else {
+      ++i;
+    }
+  }
+  return t.size();
+}
+
+// The deepest nesting of tables and arrays a TOML text asks for, from its syntax alone (an
+// upper bound). toml++ bounds inline nesting (TOML_MAX_NESTED_VALUES, 256) but not dotted keys:
+// a header "[a.a.a...]" of 10^5 parts is 10^5 nested tables, and toml::parse recurses once per
+// level and overflows the stack. So the text is measured before it is parsed.
+int toml_depth(std::string_view t) {
+  struct Open {
+    bool table;
+    int depth;
+  };
+  std::vector<Open> open;  // inline tables and arrays, innermost last
+  int base = 0;            // the depth of the table the last header opened (0: the root)
+  int holder = 0;          // the depth of the container that holds the next value
+  int deepest = 0;
+  bool want_key = true;
+  // A key up to '=' (or a header's up to ']'): the number of its dotted parts.
+  const auto key_parts = [&](std::size_t& i, char end) {
+    int parts = 1;
+    while (i < t.size() && t[i] != end && t[i] != '\n') {
+      if (t[i] == '"' || t[i] == '\'') {
+        i = skip_string(t, i);
+      } else {
+        parts += t[i] == '.' ? 1 : 0;
+        ++i;
+      }
+    }
+    return parts;
+  };
+  for (std::size_t i = 0; i < t.size();) {
+    const char c = t[i];
+    if (c == ' ' || c == '\t' || c == '\r') {
+      ++i;
+    } else if (c == '#') {
+      while (i < t.size() && t[i] != '\n') ++i;
+    } else if (c == '\n') {
+      want_key = want_key || open.empty();
+      ++i;
+    } else if (want_key && open.empty() && c == '[') {
+      const bool array_table = t.substr(i, 2) == "[[";
+      i += array_table ? 2 : 1;
+      base = key_parts(i, ']') + (array_table ? 1 : 0);
+      deepest = std::max(deepest, base);
+      while (i < t.size() && t[i] == ']') ++i;
+    } else if (want_key && c != '}') {
+      const int here = open.empty() ? base : open.back().depth;
+      holder = here + key_parts(i, '=') - 1;
+      deepest = std::max(deepest, holder + 1);
+      want_key = false;
+      if (i < t.size() && t[i] == '=') ++i;
+    } else if (c == '"' || c == '\'') {
+      i = skip_string(t, i);
+    } else if (c == '{' || c == '[') {
+      open.push_back({c == '{', holder + 1});
+      deepest = std::max(deepest, holder + 1);
+      holder = holder + 1;
+      want_key = c == '{';
+      ++i;
+    } else if (c == '}' || c == ']') {
+      if (!open.empty()) open.pop_back();
+      holder = open.empty() ? base : open.back().depth;
+      want_key = false;
+      ++i;
+    } else if (c == ',') {
+      if (!open.empty()) {
+        holder = open.back().depth;
+        want_key = open.back().table;
+      }
+      ++i;
+    } else {
+      ++i;
+    }
+  }
+  return deepest;
+}
+
+// (Recursion bounded by toml_depth: at most json_depth_limit levels.)
 nlohmann::json from_toml(const toml::node& node, const std::string& where) {
   switch (node.type()) {
     case toml::node_type::table: {
@@ -63,6 +159,13 @@ std::string option_key(const std::string& key) {
   return name;
 }
 
+// A value in a message: its JSON, cut short (a value may be megabytes).
+std::string brief(const nlohmann::json& v) {
+  std::string text = v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (text.size() > 60) text = text.substr(0, 60) + "...";
+  return text;
+}
+
 bool is_scalar(const nlohmann::json& v) {
   return v.is_number() || v.is_string() || v.is_boolean();
 }
@@ -107,7 +210,7 @@ Spec spec_from_json(const nlohmann::json& doc) {
   if (doc.contains("combine")) {
     const nlohmann::json& c = doc["combine"];
     if (!c.is_string() || (c != "product" && c != "zip"))
-      throw InputError("combine", "expected \"product\" or \"zip\", got " + c.dump());
+      throw InputError("combine", "expected \"product\" or \"zip\", got " + brief(c));
     spec.zip = c == "zip";
   }
   const nlohmann::json options =
@@ -175,13 +278,12 @@ Spec spec_from_json(const nlohmann::json& doc) {
 Spec parse_spec(const std::string& text, bool is_json) {
   nlohmann::json doc;
   if (is_json) {
-    try {
-      doc = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError("spec", std::string("not valid JSON: ") + e.what());
-    }
+    doc = files::parse_json(text, "spec");
   } else {
     try {
+      if (toml_depth(text) > files::json_depth_limit)
+        throw InputError(
+            "spec", "nested deeper than " + std::to_string(files::json_depth_limit) + " levels");
       doc = from_toml(toml::parse(text), "");
     } catch (const toml::parse_error& e) {
       throw InputError("spec", "not valid TOML: line " + std::to_string(e.source().begin.line) +
@@ -192,11 +294,7 @@ Spec parse_spec(const std::string& text, bool is_json) {
 }
 
 Spec read_spec(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError("spec", "cannot read " + path);
-  std::stringstream text;
-  text << file.rdbuf();
-  const std::string body = text.str();
+  const std::string body = files::read_input(path, "spec", files::spec_limit);
   const std::size_t first = body.find_first_not_of(" \t\r\n");
   const bool is_json = (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) ||
                        (first != std::string::npos && body[first] == '{');

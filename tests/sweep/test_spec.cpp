@@ -108,5 +108,54 @@ TEST(Spec, TomlErrorSaysTheLine) {
   }
 }
 
+std::string error_message(const std::string& text, bool json = false) {
+  try {
+    parse_spec(text, json);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string repeated(const std::string& part, int times, const std::string& between = "") {
+  std::string out;
+  for (int i = 0; i < times; ++i) out += (i > 0 ? between : "") + part;
+  return out;
+}
+
+// toml++ recurses once per dotted part of a key (in parsing, not only in destroying): 10^5 parts
+// would overflow the stack, so the text is measured first. Inline nesting is bounded the same.
+TEST(Spec, DeepNestingIsRefusedBeforeParsing) {
+  const std::string deep = "nested deeper than 64 levels";
+  for (const std::string& text :
+       {"solver = \"hard\"\n[" + repeated("a", 100000, ".") + "]\nx = 1\n",
+        "solver = \"hard\"\n[[" + repeated("a", 100000, ".") + "]]\n",
+        "solver = \"hard\"\n" + repeated("a", 100000, ".") + " = 1\n",
+        "solver = \"hard\"\nx = {" + repeated("a", 100, ".") + " = 1}\n",
+        "solver = \"hard\"\ncombine = " + repeated("[", 200) + repeated("]", 200) + "\n",
+        "solver = \"hard\"\nx = " + repeated("{a = ", 100) + "1" + repeated("}", 100) + "\n"}) {
+    EXPECT_NE(error_message(text).find(deep), std::string::npos) << text.substr(0, 80);
+  }
+  EXPECT_NE(
+      error_message("{\"solver\": " + repeated("[", 100000) + repeated("]", 100000) + "}", true)
+          .find(deep),
+      std::string::npos);
+  // Shallow enough: the ordinary errors (and the quoted dots and the floats are no keys).
+  EXPECT_EQ(error_field("solver = \"hard\"\n[" + repeated("a", 60, ".") + "]\n"), "a");
+  EXPECT_EQ(error_field("solver = \"hard\"\n\"" + repeated("a", 100, ".") + "\" = 1\n"),
+            repeated("a", 100, "."));
+  EXPECT_EQ(parse_spec("solver = \"hard\" # a.b.c\n[options]\n'x.y' = [1.5, 2.5]\n"
+                       "spread = 0.25\n",
+                       false)
+                .axes.size(),
+            1u);
+}
+
+TEST(Spec, LongValuesAreCutInMessages) {
+  const std::string message = error_message(
+      "{\"solver\": \"hard\", \"combine\": \"" + std::string(100000, 'x') + "\"}", true);
+  EXPECT_LT(message.size(), 200u) << message.substr(0, 200);
+}
+
 }  // namespace
 }  // namespace restitution::sweep
