@@ -4,16 +4,49 @@
 #include <map>
 #include <set>
 
+#include "engine/files.hpp"
 #include "restitution/errors.hpp"
 
 namespace restitution::sweep {
 namespace {
 
+// A row's JSON column, parsed with the depth limit: a hostile store's text (not JSON, nested
+// deeper than any result) is an InputError naming the store and the row, never a dump or a
+// destructor recursing past the stack.
+nlohmann::json row_json(const Store& store, const Row& r, const char* column,
+                        const std::string& text) {
+  try {
+    return files::parse_json(text, "store");
+  } catch (const InputError& e) {
+    throw InputError(store.field(), files::shown(store.path()) + ": row " +
+                                        files::shown(r.hash.substr(0, 12)) + ": " + column + ": " +
+                                        e.message());
+  }
+}
+
+// A row's options: params must be {"options": {...}, ...}.
+nlohmann::json row_options(const Store& store, const Row& r) {
+  const nlohmann::json params = row_json(store, r, "params", r.params);
+  const auto it = params.is_object() ? params.find("options") : params.end();
+  if (!params.is_object() || it == params.end() || !it->is_object())
+    throw InputError(store.field(), files::shown(store.path()) + ": row " +
+                                        files::shown(r.hash.substr(0, 12)) +
+                                        ": params: not an object with options");
+  return *it;
+}
+
+// A value in a message: its JSON, cut short (a value may be megabytes).
+std::string brief(const nlohmann::json& v) {
+  std::string text = v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (text.size() > 60) text = text.substr(0, 60) + "...";
+  return text;
+}
+
 // A cell: numbers in their shortest round-trip form, strings quoted when they must be.
 std::string cell(const nlohmann::json& v) {
   if (v.is_null()) return "";
   if (v.is_number_float()) return format_number(v.get<double>());
-  if (!v.is_string()) return v.dump();
+  if (!v.is_string()) return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   const std::string s = v.get<std::string>();
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string quoted = "\"";
@@ -23,6 +56,10 @@ std::string cell(const nlohmann::json& v) {
 
 }  // namespace
 
+nlohmann::json stored_result(const Store& store, const Row& row) {
+  return row.result.empty() ? nlohmann::json() : row_json(store, row, "result", row.result);
+}
+
 std::vector<StoredPoint> stored_points(const Store& store) {
   std::vector<StoredPoint> points;
   store.for_each([&](const Row& r) {
@@ -30,9 +67,8 @@ std::vector<StoredPoint> stored_points(const Store& store) {
     p.hash = r.hash;
     p.status = r.status;
     p.error = r.error;
-    const nlohmann::json params = nlohmann::json::parse(r.params);
-    p.options = params.value("options", nlohmann::json::object());
-    p.result = r.result.empty() ? nlohmann::json() : nlohmann::json::parse(r.result);
+    p.options = row_options(store, r);
+    p.result = r.result.empty() ? nlohmann::json() : row_json(store, r, "result", r.result);
     points.push_back(std::move(p));
   });
   const std::vector<std::string> vary = varying_options(points);
@@ -103,7 +139,7 @@ void export_jsonl(const Store& store, const std::vector<std::string>& keys, std:
       line["result"] = cut;
     }
     if (p.status != "done") line["error"] = p.error;
-    out << line.dump() << '\n';
+    out << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   }
 }
 
@@ -113,8 +149,7 @@ std::vector<GroupSummary> summarize_store(const Store& store,
   std::map<nlohmann::json, std::vector<double>> groups;
   store.for_each(
       [&](const Row& r) {
-        const nlohmann::json options =
-            nlohmann::json::parse(r.params).value("options", nlohmann::json::object());
+        const nlohmann::json options = row_options(store, r);
         nlohmann::json group = nlohmann::json::array();
         for (const std::string& g : group_by) {
           if (!options.contains(g)) {
@@ -125,10 +160,11 @@ std::vector<GroupSummary> summarize_store(const Store& store,
           }
           group.push_back(options[g]);
         }
-        const nlohmann::json value = result_value(nlohmann::json::parse(r.result), key);
+        const nlohmann::json value = result_value(row_json(store, r, "result", r.result), key);
         if (!value.is_number())
           throw InputError("--key", "'" + key + "' is not a number in the results (row " +
-                                        r.hash.substr(0, 12) + " has " + value.dump() + ")");
+                                        files::shown(r.hash.substr(0, 12)) + " has " +
+                                        brief(value) + ")");
         groups[group].push_back(value.get<double>());
       },
       "done");

@@ -16,7 +16,11 @@ struct StoredPoint {
   std::string hash, status, error;
   nlohmann::json options, result;
 };
-// Every row, ordered by the options that vary across the store (then by hash).
+// A row's result, parsed (depth-limited): InputError naming the store and the row when it is not
+// JSON or nested too deeply (a hostile or damaged store); null for an empty result.
+nlohmann::json stored_result(const Store& store, const Row& row);
+
+// Every row (InputError as stored_result's for a hostile one), ordered by the options that vary across the store (then by hash).
 std::vector<StoredPoint> stored_points(const Store& store);
 // The option keys whose values differ between rows, in sorted order.
 std::vector<std::string> varying_options(const std::vector<StoredPoint>& points);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 #include "restitution/errors.hpp"
@@ -105,6 +106,40 @@ TEST_F(Report, JsonlCutsTheResultToTheKeys) {
   const auto j = nlohmann::json::parse(line);
   EXPECT_EQ(j["result"], nlohmann::json({{"eta", 1}}));
   EXPECT_EQ(j["options"]["n"], 10);
+}
+
+// A hostile store's rows: text that is not JSON, nesting past any result's, params without
+// options. Each is one InputError naming the store and the row, never a crash.
+TEST_F(Report, HostileRowsAreInputErrors) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  for (const auto& [params, result] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"options":{"n":10},"solver":"hard"})", "{\"eta\": " + deep + "}"},
+           {R"({"options":{"n":10},"solver":"hard"})", "{\"eta\": "},
+           {"{\"options\": " + deep + "}", "{\"eta\": 1}"},
+           {"[1]", "{\"eta\": 1}"}}) {
+    Store hostile((dir / "h.sqlite").string(), false, "store");
+    Row r;
+    r.hash = "hostile-row-hash";
+    r.params = params;
+    r.result = result;
+    r.status = "done";
+    hostile.insert({r});
+    std::ostringstream out;
+    for (const auto& report : std::vector<std::function<void()>>{
+             [&] { stored_points(hostile); }, [&] { summarize_store(hostile, {}, "eta"); },
+             [&] { export_jsonl(hostile, {}, out); }}) {
+      try {
+        report();
+        ADD_FAILURE() << params.substr(0, 40) << " " << result.substr(0, 40);
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "store");
+        EXPECT_NE(std::string(e.what()).find("row hostile-row"), std::string::npos) << e.what();
+      }
+    }
+    std::filesystem::remove(dir / "h.sqlite");
+    std::filesystem::remove(dir / "h.sqlite-wal");
+    std::filesystem::remove(dir / "h.sqlite-shm");
+  }
 }
 
 }  // namespace
