@@ -1,14 +1,23 @@
 #include "point.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <tuple>
 
 #include "app.hpp"
 #include "commands.hpp"
+#include "engine/files.hpp"
 #include "output.hpp"
 #include "provenance.hpp"
+#include "restitution/chain_file.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/threads.hpp"
+#include "sweep/canonical.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -47,12 +56,62 @@ std::string spec_field(const CLI::App& app, const std::string& field) {
   return "options";
 }
 
+// A chain file's identity: the SHA-256 of the canonical JSON of the chain it holds (masses,
+// springs, spacing, name), not of its bytes: editing the chain makes new state points, while
+// reformatting the file (whitespace, key order, 1.0 for 1) keeps them. Read once per version
+// of the file (its inode, size and modification time): a plan of 10^6 points on one file
+// parses it once. InputError naming the spec's key when the file is not a chain.
+std::string chain_digest(const std::string& key, const std::string& path) {
+  using Version = std::tuple<std::string, dev_t, ino_t, off_t, long long, long long>;
+  static std::mutex mutex;
+  static std::map<Version, std::string> known;
+  struct stat info {};
+  const bool seen = ::stat(path.c_str(), &info) == 0;
+  const Version version{path,
+                        info.st_dev,
+                        info.st_ino,
+                        info.st_size,
+                        info.st_mtim.tv_sec * 1'000'000'000LL + info.st_mtim.tv_nsec,
+                        info.st_ctim.tv_sec * 1'000'000'000LL + info.st_ctim.tv_nsec};
+  if (seen) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = known.find(version); it != known.end()) return it->second;
+  }
+  Chain chain;
+  try {
+    chain = chain_from_file(path);
+  } catch (const InputError& e) {  // (its field is a key of the file, or the file's name)
+    const bool named = e.field() == std::filesystem::path(path).filename().string();
+    throw InputError("options." + key,
+                     files::shown(path) + ": " + (named ? "" : e.field() + ": ") + e.message());
+  }
+  const std::string digest = sweep::sha256_hex(sweep::canonical_json({{"masses", chain.masses},
+                                                                      {"springs", chain.springs},
+                                                                      {"spacing", chain.spacing},
+                                                                      {"name", chain.name}}));
+  if (seen) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    known[version] = digest;
+  }
+  return digest;
+}
+
 nlohmann::json state_of(const std::string& solver, const CLI::App& app) {
   nlohmann::json options = params_json(app);
   for (auto it = options.begin(); it != options.end();) {
     it = is_run_option(it.key()) ? options.erase(it) : std::next(it);
   }
-  return {{"solver", solver}, {"options", options}};
+  nlohmann::json state = {{"solver", solver}, {"options", options}};
+  // The contents of the chain files the point reads, beside their paths (a point without one
+  // has no "chain_files" key: its identity is what it always was).
+  nlohmann::json digests = nlohmann::json::object();
+  for (const char* key : {"chain", "other-chain"}) {
+    const CLI::Option* option = app.get_option_no_throw(std::string("--") + key);
+    if (option != nullptr && option->count() > 0 && !option->results().empty())
+      digests[key] = chain_digest(key, option->results().front());
+  }
+  if (!digests.empty()) state["chain_files"] = digests;
+  return state;
 }
 
 }  // namespace
