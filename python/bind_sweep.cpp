@@ -2,6 +2,7 @@
 // local threads, and a store's rows as numpy structured arrays.
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "bind.hpp"
 #include "cli/sweep_runner.hpp"
@@ -175,7 +176,9 @@ PyStore run_sweep(const py::object& spec_arg, const py::object& store_arg,
   cli::SweepHooks hooks;
   hooks.progress_line = false;
   auto last = std::chrono::steady_clock::now();
-  hooks.should_stop = [&] {  // Ctrl-C: the running points finish and are stored, then it raises
+  // Ctrl-C: the plan stops, or the running points finish and are stored; then it raises.
+  // (Called on this thread only: Python sees signals on the main thread.)
+  hooks.should_stop = [&] {
     const auto now = std::chrono::steady_clock::now();
     if (raised || now - last < std::chrono::milliseconds(100)) return raised;
     last = now;
@@ -193,13 +196,17 @@ PyStore run_sweep(const py::object& spec_arg, const py::object& store_arg,
       raised = true;
     }
   };
-  {
+  try {
     py::gil_scoped_release release;
-    cli::SweepPlan plan = cli::plan_sweep(std::move(spec), workers);
-    sweep::Store store(store_path, false, "store");
-    cli::record_sweep_meta(store, plan);
-    const std::vector<cli::PlannedPoint> todo = cli::pending_points(plan, store, retry_failed);
-    cli::run_local(plan, todo, store, workers, hooks, plan.points.size() - todo.size());
+    // Locked before the plan when the store exists (a second sweep is refused at once).
+    std::unique_ptr<sweep::Store> store = cli::open_run_store(store_path, "store", false);
+    cli::SweepPlan plan = cli::plan_sweep(std::move(spec), workers, 0, 1, hooks.should_stop);
+    if (!store) store = cli::open_run_store(store_path, "store", true);
+    cli::record_sweep_meta(*store, plan);
+    const std::vector<cli::PlannedPoint> todo = cli::pending_points(plan, *store, retry_failed);
+    cli::run_local(plan, todo, *store, workers, hooks, plan.points.size() - todo.size());
+  } catch (const Interrupted&) {
+    if (!raised) throw;  // (the KeyboardInterrupt is set when raised)
   }
   if (raised) throw py::error_already_set();
   return PyStore(store_arg);

@@ -9,6 +9,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "engine/files.hpp"
 #include "restitution/errors.hpp"
 
 #if RESTITUTION_HAVE_MPI
@@ -72,6 +73,8 @@ nlohmann::json row_json(const sweep::Row& r) {
           {"version", r.version},   {"timing", r.timing}};
 }
 
+// (A message from another rank, checked as any JSON read: at() and get<> throw on a wrong
+// shape, which the loop below turns into an error rather than a crash.)
 sweep::Row json_row(const nlohmann::json& j) {
   sweep::Row r;
   r.hash = j.at("hash");
@@ -186,7 +189,8 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
       out.rank_error = true;
       return out;
     }
-    serve_as_worker(sweep::spec_from_json(nlohmann::json::parse(receive_text(0, tag_spec))));
+    serve_as_worker(
+        sweep::spec_from_json(files::parse_json(receive_text(0, tag_spec), "MPI message")));
     return out;
   }
 
@@ -195,8 +199,11 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
   std::unique_ptr<sweep::Store> store;
   std::vector<PlannedPoint> todo;
   try {
+    // Locked before the plan when the store exists (a second sweep is refused at once), else
+    // after it (a refused spec leaves no file).
+    store = open_run_store(request.store_path, request.store_field, false);
     plan = request.plan();
-    store = std::make_unique<sweep::Store>(request.store_path);
+    if (!store) store = open_run_store(request.store_path, request.store_field, true);
     record_sweep_meta(*store, plan);
     todo = pending_points(plan, *store, request.retry_failed);
   } catch (...) {
@@ -248,7 +255,7 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
       int source = 0;
       const std::string text = receive_text(status.MPI_SOURCE, tag_results, &source);
       try {
-        for (const nlohmann::json& j : nlohmann::json::parse(text)) {
+        for (const nlohmann::json& j : files::parse_json(text, "MPI message")) {
           if (j.contains("interrupted")) {
             collector.interrupted_point();
             continue;
@@ -256,8 +263,9 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
           sweep::Row row = json_row(j);
           const auto it = by_index.find(j.at("index").get<std::size_t>());
           if (it == by_index.end() || (!row.hash.empty() && row.hash != it->second->hash))
-            throw std::logic_error("rank " + std::to_string(source) +
-                                   " ran another state point than the one it was handed");
+            throw InputError("spec", "rank " + std::to_string(source) +
+                                         " ran another state point than the one it was handed: a "
+                                         "chain file it names changed during the sweep; rerun it");
           row.hash = it->second->hash;
           collector.add(std::move(row));
         }

@@ -19,7 +19,7 @@ struct MpiSweepRequest {
   // Rank 0 only: reads the spec, plans, opens the store (any InputError is reported by rank 0
   // and every rank exits 2).
   std::function<SweepPlan()> plan;
-  std::string store_path;
+  std::string store_path, store_field = "--store";
   bool retry_failed = false;
   SweepHooks hooks;
 };

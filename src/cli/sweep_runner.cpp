@@ -7,13 +7,18 @@
 #include <cstdio>
 #include <ctime>
 #include <exception>
+#include <filesystem>
+#include <functional>
+#include <system_error>
 #include <thread>
 #include <unordered_map>
 
+#include "engine/files.hpp"
 #include "git_hash.hpp"
 #include "provenance.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/version.hpp"
+#include "restitution/vocabulary.hpp"
 #include "sweep/canonical.hpp"
 
 namespace restitution::cli {
@@ -35,9 +40,34 @@ double point_cost(const nlohmann::json& state) {
   return n * n;
 }
 
-}  // namespace
+// Threads joined on every path: the destructor sets `stop` and joins, so neither an exception
+// on the owning thread nor a thread that could not start leaves a joinable std::thread behind
+// (std::terminate).
+class WorkerPool {
+ public:
+  explicit WorkerPool(std::atomic<bool>& stop) : stop_(stop) {}
+  ~WorkerPool() {
+    stop_ = true;
+    for (std::thread& t : threads_) t.join();
+  }
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+  // False when the system refuses another thread (the work goes on with the others).
+  template <class Work>
+  bool start(Work& work) {
+    try {
+      threads_.emplace_back(std::ref(work));
+      return true;
+    } catch (const std::system_error&) {
+      return false;
+    }
+  }
+  std::size_t size() const { return threads_.size(); }
 
-namespace {
+ private:
+  std::atomic<bool>& stop_;
+  std::vector<std::thread> threads_;
+};
 
 // ISO 8601, UTC, milliseconds.
 std::string utc_now_ms() {
@@ -55,7 +85,7 @@ std::string utc_now_ms() {
 }  // namespace
 
 SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
-                     std::size_t task_count) {
+                     std::size_t task_count, const std::function<bool()>& should_stop) {
   if (std::find(sweep_solvers().begin(), sweep_solvers().end(), spec.solver) ==
       sweep_solvers().end()) {
     resolve_point(spec.solver, nlohmann::json::object());  // the one line naming the solver
@@ -64,25 +94,42 @@ SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
   std::vector<PlannedPoint> all(size);
   std::vector<std::exception_ptr> errors(size);
   std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  const auto work = [&] {
-    for (std::size_t i; !failed && (i = next.fetch_add(1)) < size;) {
-      try {
-        const nlohmann::json state = resolve_point(spec.solver, spec.point(i));
-        all[i] = {i, sweep::sha256_hex(sweep::canonical_json(state)), point_cost(state)};
-      } catch (...) {
-        errors[i] = std::current_exception();
-        failed = true;
-      }
+  std::atomic<bool> failed{false}, stop{false};
+  bool asked_to_stop = false;
+  const auto plan_one = [&](std::size_t i) {
+    try {
+      const nlohmann::json state = resolve_point(spec.solver, spec.point(i));
+      all[i] = {i, sweep::sha256_hex(sweep::canonical_json(state)), point_cost(state)};
+    } catch (...) {
+      errors[i] = std::current_exception();
+      failed = true;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  const auto work = [&] {
+    for (std::size_t i; !failed && !stop && (i = next.fetch_add(1)) < size;) plan_one(i);
+  };
+  {
+    WorkerPool pool(stop);
+    const std::size_t most = std::max<std::size_t>(1, std::min<std::size_t>(threads, size));
+    for (std::size_t t = 1; t < most; ++t) pool.start(work);
+    // This thread plans too, and asks should_stop between points: only here, since Python
+    // sees signals on its main thread only.
+    const std::function<bool()> stopping =
+        should_stop ? should_stop : std::function<bool()>([] { return interrupted(); });
+    for (std::size_t i, done = 0; !failed && (i = next.fetch_add(1)) < size; ++done) {
+      if (done % 16 == 0 && stopping()) {
+        asked_to_stop = true;
+        stop = true;
+        break;
+      }
+      plan_one(i);
+    }
+    if (!failed && !asked_to_stop && stopping()) asked_to_stop = true;
+  }
   for (const std::exception_ptr& e : errors) {
     if (e) std::rethrow_exception(e);  // the first point in spec order that failed
   }
+  if (asked_to_stop) throw Interrupted("sweep planning");
   SweepPlan plan;
   plan.spec = std::move(spec);
   plan.task_index = task_index;
@@ -97,6 +144,16 @@ SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
     plan.points.push_back(std::move(p));
   }
   return plan;
+}
+
+std::unique_ptr<sweep::Store> open_run_store(const std::string& path, const std::string& field,
+                                             bool create) {
+  std::error_code ec;
+  if (!create && !std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
+    return nullptr;
+  auto store = std::make_unique<sweep::Store>(path, false, field);
+  store->lock();
+  return store;
 }
 
 std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const sweep::Store& store,
@@ -134,8 +191,11 @@ std::optional<sweep::Row> run_point(const sweep::Spec& spec, std::size_t index,
   row.hash = planned_hash;
   if (!outcome.state.is_null()) {
     const std::string hash = sweep::sha256_hex(row.params);
+    // (The only input that can change between the plan and the run is a chain file.)
     if (!planned_hash.empty() && hash != planned_hash)
-      throw std::logic_error("a point resolved to another state point when run");
+      throw InputError("spec", "point " + std::to_string(index) +
+                                   " is another state point now than when planned: a chain file "
+                                   "it names changed during the sweep; rerun it");
     row.hash = hash;
   }
   row.status = outcome.status == PointOutcome::Status::done ? "done" : "failed";
@@ -152,9 +212,23 @@ Collector::Collector(sweep::Store& store, SweepCounts counts, const SweepHooks& 
   if (!hooks.progress_line) line_.disable();
 }
 
+bool is_final_result(const std::string& result) {
+  try {
+    const nlohmann::json doc = files::parse_json(result, "result");
+    if (!doc.is_object()) return false;
+    const auto it = doc.find("stop_reason");
+    if (it == doc.end()) return true;  // (a solver whose every answer is final)
+    return it->is_string() && is_final(from_string<StopReason>(it->get<std::string>(), "result"));
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 void Collector::add(sweep::Row row) {
+  const bool not_final = row.status == "done" && !is_final_result(row.result);
   const std::lock_guard<std::mutex> lock(mutex_);
   (row.status == "done" ? counts_.done : counts_.failed) += 1;
+  counts_.not_final += not_final ? 1 : 0;
   point_seconds_ += row.seconds;
   ++finished_;
   rows_.push_back(std::move(row));
@@ -211,7 +285,7 @@ SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& to
   std::mutex error_mutex;
   const unsigned count = static_cast<unsigned>(
       std::min<std::size_t>(std::max(1u, workers), std::max<std::size_t>(1, todo.size())));
-  std::atomic<unsigned> running{count};
+  std::atomic<unsigned> running{0};
   const auto work = [&] {
     struct Leave {
       std::atomic<unsigned>& running;
@@ -231,19 +305,38 @@ SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& to
       stop = true;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < count; ++t) pool.emplace_back(work);
   bool stopped = false;
-  while (running.load() > 0) {  // this thread owns the store
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (!stopped && (interrupted() || (hooks.should_stop && hooks.should_stop()))) {
-      stopped = true;
-      stop = true;
+  {
+    WorkerPool pool(stop);
+    for (unsigned t = 0; t < count; ++t) {
+      ++running;
+      if (!pool.start(work)) {
+        --running;
+        break;
+      }
     }
-    collector.poll();
+    if (pool.size() == 0)
+      throw std::runtime_error("cannot start a worker thread (the system has no more threads)");
+    while (running.load() > 0) {  // this thread owns the store
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!stopped && (interrupted() || (hooks.should_stop && hooks.should_stop()))) {
+        stopped = true;
+        stop = true;
+      }
+      try {
+        collector.poll();
+      } catch (...) {  // (a failed commit: the workers stop, and are joined before it is thrown)
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        stop = true;
+      }
+    }
   }
-  for (std::thread& t : pool) t.join();
-  collector.poll(true);
+  try {
+    collector.poll(true);  // what finished, also when a worker failed
+  } catch (...) {
+    if (!error) throw;
+  }
   if (error) std::rethrow_exception(error);
   SweepCounts counts = collector.counts();
   counts.stopped = stopped || counts.interrupted > 0;

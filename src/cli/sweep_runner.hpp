@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -31,11 +32,18 @@ struct SweepPlan {
   std::size_t task_index = 0, task_count = 1;
 };
 
-// Resolves every point (on `threads` threads): InputError naming the key of the first point the
-// solver refuses, before anything runs. With task_count K > 1, keeps the points whose hash falls
-// to task_index (the hash's first 64 bits modulo K): a Slurm array task's share.
+// Resolves every point (on at most `threads` threads, never more than points): InputError
+// naming the key of the first point the solver refuses, before anything runs. With task_count
+// K > 1, keeps the points whose hash falls to task_index (the hash's first 64 bits modulo K): a
+// Slurm array task's share. should_stop (default: interrupted(), a SIGINT or SIGTERM) is polled
+// on the calling thread between points; true throws Interrupted within a few points.
 SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index = 0,
-                     std::size_t task_count = 1);
+                     std::size_t task_count = 1, const std::function<bool()>& should_stop = {});
+
+// The store a sweep writes, locked (Store::lock: a second sweep on it is refused) for as long as
+// it is open. With create false, nullptr when the file does not exist yet.
+std::unique_ptr<sweep::Store> open_run_store(const std::string& path, const std::string& field,
+                                             bool create);
 
 // The plan's points the store has no done row for (and no failed one, unless retry_failed),
 // largest first (ties in spec order): the long points start early, the short ones fill the end.
@@ -55,6 +63,7 @@ struct SweepCounts {
   std::size_t total = 0;    // this task's distinct points
   std::size_t skipped = 0;  // already in the store
   std::size_t done = 0, failed = 0;
+  std::size_t not_final = 0;    // done, but its stop_reason is not final (the end not proved)
   std::size_t interrupted = 0;  // stopped by a signal: not stored, still pending
   double seconds = 0;
   bool stopped = false;  // a signal or should_stop ended it early
@@ -92,7 +101,12 @@ class Collector {
   ProgressLine line_{"sweep"};
 };
 
-// Runs `todo` on `workers` threads and stores every finished point.
+// Whether a stored result is an answer: its stop_reason is final (an unreadable one is not).
+bool is_final_result(const std::string& result);
+
+// Runs `todo` on `workers` threads and stores every finished point. Every thread is joined on
+// every path: an error (a failed commit, a worker's exception) stops the workers and is thrown
+// once they have finished.
 SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& todo,
                       sweep::Store& store, unsigned workers, const SweepHooks& hooks,
                       std::size_t skipped);
