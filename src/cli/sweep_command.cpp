@@ -3,11 +3,13 @@
 #include <fmt/core.h>
 
 #include <cstdlib>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "commands.hpp"
+#include "engine/files.hpp"
 #include "output.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/threads.hpp"
@@ -81,8 +83,9 @@ class SweepCommand : public Command {
         "  restitution sweep disorder.toml --store disorder.sqlite --workers 2\n"
         "  mpirun -np 8 restitution sweep disorder.toml --store disorder.sqlite\n"
         "  restitution sweep summary disorder.sqlite --group-by n --key eta\n"
-        "Exit codes: 0 every point done, 2 bad input (nothing ran), 3 some points failed (their\n"
-        "messages are in the store: sweep status), 130 interrupted (rerun to resume).");
+        "Exit codes: 0 every point done and final, 2 bad input (nothing ran) or an unusable\n"
+        "store, 3 some points failed or stopped before their end was proved (sweep status\n"
+        "lists them), 130 interrupted (rerun to resume).");
     app_->add_option("spec", spec_, "The spec file (TOML, or JSON: .json or a leading '{')");
     store_opt_ = app_->add_option("--store", store_, "The SQLite file (created if absent)");
     workers_opt_ =
@@ -113,7 +116,10 @@ class SweepCommand : public Command {
     export_->add_option("--keys", keys_,
                         "Result keys (a/b for nested ones; default csv: eta,collisions,"
                         "stop_reason; jsonl: the whole result)");
-    export_->add_option("--output", output_, "Write to this file (default: stdout)");
+    export_->add_option("--output", output_,
+                        "Write to this file (default: stdout); never over the store, an "
+                        "existing file only with --force");
+    export_->add_flag("--force", force_, "Replace an existing --output file");
 
     summary_ = app_->add_subcommand(
         "summary", "count, mean, std, standard error, min, max, 5/50/95 % quantiles per group");
@@ -163,7 +169,7 @@ class SweepCommand : public Command {
               *count_opt_ = nullptr;
   std::string spec_, store_;
   unsigned workers_ = 1;
-  bool retry_failed_ = false, json_ = false;
+  bool retry_failed_ = false, json_ = false, force_ = false;
   std::size_t task_index_ = 0, task_count_ = 1;
   std::string status_store_, status_spec_, export_store_, format_ = "csv", keys_, output_;
   std::string summary_store_, group_by_, key_ = "eta", summary_format_ = "text";
@@ -192,6 +198,7 @@ class SweepCommand : public Command {
                           count);
       };
       request.store_path = store_;
+      request.store_field = "--store";
       request.retry_failed = retry_failed_;
       request.hooks = hooks;
       const MpiSweepResult r = run_mpi(request);
@@ -200,11 +207,14 @@ class SweepCommand : public Command {
       counts = r.counts;
       ranks = r.size;
     } else {
+      // An existing store is locked before the plan (a second sweep on it is refused at once);
+      // a new one only after it (a spec refused by the plan leaves no file behind).
+      std::unique_ptr<sweep::Store> store = open_run_store(store_, "--store", false);
       SweepPlan plan = plan_sweep(sweep::read_spec(spec_), workers, index, count);
-      sweep::Store store(store_);
-      record_sweep_meta(store, plan);
-      const std::vector<PlannedPoint> todo = pending_points(plan, store, retry_failed_);
-      counts = run_local(plan, todo, store, workers, hooks, plan.points.size() - todo.size());
+      if (!store) store = open_run_store(store_, "--store", true);
+      record_sweep_meta(*store, plan);
+      const std::vector<PlannedPoint> todo = pending_points(plan, *store, retry_failed_);
+      counts = run_local(plan, todo, *store, workers, hooks, plan.points.size() - todo.size());
     }
     const double seconds = clock.seconds();
     const std::size_t ran = counts.done + counts.failed;
@@ -217,6 +227,7 @@ class SweepCommand : public Command {
                   {"already_stored", counts.skipped},
                   {"done", counts.done},
                   {"failed", counts.failed},
+                  {"not_final", counts.not_final},
                   {"interrupted", counts.interrupted},
                   {"seconds", seconds},
                   {"points_per_s", seconds > 0 ? static_cast<double>(ran) / seconds : 0.0},
@@ -238,12 +249,16 @@ class SweepCommand : public Command {
                    "to resume\n");
       return 130;
     }
-    if (counts.failed > 0) {
+    // Like a single run that did not reach its proof: the store does not hold every answer.
+    if (counts.failed > 0)
       std::fprintf(stderr, "warning: %zu points failed (restitution sweep status %s)\n",
-                   counts.failed, store_.c_str());
-      return 3;
-    }
-    return 0;
+                   counts.failed, files::shown(store_).c_str());
+    if (counts.not_final > 0)
+      std::fprintf(stderr,
+                   "warning: %zu points stopped before their end was proved; their eta is not "
+                   "final (restitution sweep status %s)\n",
+                   counts.not_final, files::shown(store_).c_str());
+    return counts.failed > 0 || counts.not_final > 0 ? 3 : 0;
   }
 
   int run_status() {
@@ -276,8 +291,12 @@ class SweepCommand : public Command {
         return;
       }
       ++done;
-      const nlohmann::json result = nlohmann::json::parse(r.result);
-      if (!is_final(from_string<StopReason>(result.value("stop_reason", "receded"), "stop_reason")))
+      const nlohmann::json result = sweep::stored_result(store, r);
+      const auto reason = result.is_object() ? result.find("stop_reason") : result.end();
+      if (!result.is_object() ||
+          (reason != result.end() &&
+           !(reason->is_string() &&
+             is_final(from_string<StopReason>(reason->get<std::string>(), "stop_reason")))))
         ++not_final;
     });
     if (json_) {
@@ -313,21 +332,31 @@ class SweepCommand : public Command {
   }
 
   int run_export() {
+    // (The store is noted as an input when opened: --output can never name it.)
     const sweep::Store store(export_store_, true, "store");
     std::vector<std::string> keys = split(keys_);
     if (keys.empty() && format_ == "csv") keys = {"eta", "collisions", "stop_reason"};
-    std::ofstream file;
+    const auto write = [&](std::ostream& out) {
+      if (format_ == "csv") {
+        sweep::export_csv(store, keys, out);
+      } else {
+        sweep::export_jsonl(store, keys, out);
+      }
+    };
     if (!output_.empty()) {
-      file.open(output_);
-      if (!file) throw InputError("--output", "cannot write " + output_);
+      files::AtomicFile file(
+          output_, {"--output", format_ == "csv" ? "CSV export" : "JSONL export", force_, nullptr});
+      write(file.out());
+      file.commit();  // every write checked: a full disk is one line, the old file kept
+      return 0;
     }
-    std::ostream& out = file.is_open() ? static_cast<std::ostream&>(file) : std::cout;
-    if (format_ == "csv") {
-      sweep::export_csv(store, keys, out);
-    } else {
-      sweep::export_jsonl(store, keys, out);
+    write(std::cout);
+    std::cout.flush();
+    if (!std::cout) {
+      std::cout.clear();
+      throw files::OutputError("stdout", "cannot write the export");
     }
-    out.flush();
+    files::flush_stdout();
     return 0;
   }
 
@@ -399,7 +428,16 @@ class SweepCommand : public Command {
   }
 
   int run_merge() {
+    // Every part a store file (a FIFO or a device refused before SQLite opens it), none the
+    // output itself (by any name): merging a store into itself would wait on its own lock.
+    for (const std::string& part : merge_parts_) {
+      files::require_regular(part, "parts", true);
+      if (files::same_file(part, merge_out_))
+        throw InputError("parts", files::shown(part) + " is the merged store itself (" +
+                                      files::shown(merge_out_) + ")");
+    }
     sweep::Store out(merge_out_, false, "out");
+    out.lock();
     std::optional<std::string> spec;
     bool same_spec = true;
     std::size_t added = 0;
