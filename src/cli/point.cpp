@@ -11,11 +11,11 @@
 
 #include "app.hpp"
 #include "commands.hpp"
-#include "engine/files.hpp"
 #include "output.hpp"
 #include "provenance.hpp"
 #include "restitution/chain_file.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/threads.hpp"
 #include "sweep/canonical.hpp"
 

@@ -9,9 +9,9 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "engine/files.hpp"
 #include "output.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/threads.hpp"
 #include "restitution/vocabulary.hpp"
 #include "sweep/report.hpp"

@@ -9,8 +9,8 @@
 #include <thread>
 #include <unordered_map>
 
-#include "engine/files.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 
 #if RESTITUTION_HAVE_MPI
 #include <mpi.h>

@@ -13,10 +13,10 @@
 #include <thread>
 #include <unordered_map>
 
-#include "engine/files.hpp"
 #include "git_hash.hpp"
 #include "provenance.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 #include "restitution/version.hpp"
 #include "restitution/vocabulary.hpp"
 #include "sweep/canonical.hpp"

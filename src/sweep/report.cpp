@@ -4,8 +4,8 @@
 #include <map>
 #include <set>
 
-#include "engine/files.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 
 namespace restitution::sweep {
 namespace {

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/files.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 
 namespace restitution::sweep {
 namespace {

@@ -13,8 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/files.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 
 namespace restitution::sweep {
 namespace {
