@@ -18,12 +18,25 @@
 namespace restitution::files {
 namespace {
 
-// A file by its device, inode and change time: the inode alone would match a later file that
-// reuses the number of a deleted input (a long Python session reads many files).
+// A file by its device, inode and birth time: the inode alone would match a later file that
+// reuses the number of a deleted input (a long Python session reads many files), and the change
+// time would let an input that the run itself writes (a store) drop out. Where the file system
+// keeps no birth time, the inode alone.
 using FileKey = std::tuple<dev_t, ino_t, long long, long long>;
-FileKey key_of(const struct stat& info) {
-  return {info.st_dev, info.st_ino, static_cast<long long>(info.st_ctim.tv_sec),
-          static_cast<long long>(info.st_ctim.tv_nsec)};
+FileKey key_of(const struct stat& info, int dir, const char* path, int flags) {
+  struct statx x {};
+  long long sec = 0, nsec = 0;
+  if (::statx(dir, path, flags, STATX_BTIME, &x) == 0 && (x.stx_mask & STATX_BTIME) != 0) {
+    sec = x.stx_btime.tv_sec;
+    nsec = x.stx_btime.tv_nsec;
+  }
+  return {info.st_dev, info.st_ino, sec, nsec};
+}
+FileKey key_of(const struct stat& info, const std::filesystem::path& path) {
+  return key_of(info, AT_FDCWD, path.c_str(), 0);
+}
+FileKey key_of(const struct stat& info, int fd) {
+  return key_of(info, fd, "", AT_EMPTY_PATH);
 }
 
 std::mutex inputs_mutex;
@@ -32,9 +45,9 @@ std::set<FileKey>& inputs() {
   return noted;
 }
 
-void note(const struct stat& info) {
+void note(const FileKey& key) {
   const std::lock_guard<std::mutex> lock(inputs_mutex);
-  inputs().insert(key_of(info));
+  inputs().insert(key);
 }
 
 std::string errno_text(int error) {
@@ -92,7 +105,7 @@ std::string read_input(const std::filesystem::path& path, const std::string& fie
   if (size > limit)
     throw InputError(field, shown(path) + " holds " + size_text(size) + ", more than the " +
                                 size_text(limit) + " this file may have");
-  note(info);
+  note(key_of(info, fd));
   std::string text(static_cast<std::size_t>(size), '\0');
   std::size_t got = 0;
   while (got < text.size()) {
@@ -114,19 +127,19 @@ void require_regular(const std::filesystem::path& path, const std::string& field
   }
   if (!S_ISREG(info.st_mode))
     throw InputError(field, shown(path) + " is " + type_text(info.st_mode) + ", not a file");
-  note(info);
+  note(key_of(info, path));
 }
 
 void note_input(const std::filesystem::path& path) {
   struct stat info {};
-  if (::stat(path.c_str(), &info) == 0) note(info);
+  if (::stat(path.c_str(), &info) == 0) note(key_of(info, path));
 }
 
 bool is_input(const std::filesystem::path& path) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) return false;
   const std::lock_guard<std::mutex> lock(inputs_mutex);
-  return inputs().count(key_of(info)) > 0;
+  return inputs().count(key_of(info, path)) > 0;
 }
 
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
@@ -173,7 +186,7 @@ void check_output(const std::filesystem::path& path, const OutputRule& rule) {
                                      "; restitution writes only regular files");
   {
     const std::lock_guard<std::mutex> lock(inputs_mutex);
-    if (inputs().count(key_of(info)) > 0)
+    if (inputs().count(key_of(info, path)) > 0)
       throw InputError(rule.field, shown(path) + " is an input of this run; it is never replaced");
   }
   if (rule.same_kind && rule.same_kind(path)) return;
