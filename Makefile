@@ -2,8 +2,8 @@
 #   make run    the main job: reproduce the paper (claims table and figures) into out/
 #   make test   the release suite (ctest: C++ unit/physics tests, CLI, Python, README snippets,
 #               Slurm): what a newcomer runs to check an install
-#   make check  everything CI runs: make test, reproduce's verdicts (idle and loaded, ctest label
-#               "long"), test-sanitize and fuzz-smoke
+#   make check  everything CI runs: make test and the long suites (reproduce's verdicts idle and
+#               loaded, the pip build of the package: ctest label "long"), test-sanitize, fuzz-smoke
 #   make test-release   the release suite (the same as make test)
 #   make test-slurm     the sweep's job scripts under a real one-node Slurm (part of test-release)
 #   make test-sanitize  the unit tests and the CLI's bad-input, signal, checkpoint and sweep tests
@@ -49,12 +49,16 @@ build: deps $(BUILD_DIR)/build.ninja
 
 test: test-release
 
-check: test-release test-long test-sanitize fuzz-smoke
+# (One ctest run over both sets, so that its jobs balance the long suites with the rest.)
+check: build
+	ctest --preset $(PRESET)
+	$(MAKE) test-sanitize fuzz-smoke
 
 test-release: build
 	ctest --preset $(PRESET) -LE long
 
-# The suites too long for a newcomer's check (reproduce's verdicts, ~6 min on 2 cores).
+# The suites too long for a newcomer's check (reproduce's verdicts, the pip build of the Python
+# package: ~6 and ~4 min on 2 cores).
 test-long: build
 	ctest --preset $(PRESET) -L long
 
@@ -73,7 +77,8 @@ test-sanitize: deps
 	  --gtest_filter=-$(SANITIZE_SKIP)
 	$(SANITIZE_ENV) RESTITUTION_EXE=build-sanitize/restitution RESTITUTION_NO_MPI_TESTS=1 \
 	  $(PYTHON) -m pytest -q -p no:cacheprovider tests/cli/test_bad_inputs.py \
-	  tests/cli/test_safety.py tests/cli/test_checkpoint.py tests/cli/test_sweep.py
+	  tests/cli/test_safety.py tests/cli/test_checkpoint.py tests/cli/test_sweep.py \
+	  tests/cli/test_files.py tests/cli/test_sweep_safety.py
 
 fuzz-deps:
 	@scripts/install-deps.sh $(FUZZ_DEPS)
