@@ -113,6 +113,17 @@ endif()
 target_compile_options(restitution_core PRIVATE ${RESTITUTION_ARCH_FLAGS})
 set_source_files_properties(src/engine/mode_sums_simd.cpp PROPERTIES COMPILE_OPTIONS "${RESTITUTION_SIMD_FLAGS}")
 
+# The front ends (the command line, reproduce's tables, sweeps, the Python bindings, the tests of
+# the public face) spend their time in the library, not in their own code: they are compiled at
+# -O1, which takes a third less time than -O3 for these template-heavy files (CLI11, nlohmann,
+# pybind11) and gives the same numbers (ISO C++ mode: no contraction, no reassociation at any
+# level). The library, its kernels and their tests keep -O3. (Not for the sanitizer's or the
+# fuzzers' builds, which pick their own levels.)
+set(RESTITUTION_FRONT_END_OPT "")
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT RESTITUTION_SANITIZE AND NOT RESTITUTION_FUZZ)
+  set(RESTITUTION_FRONT_END_OPT -O1)
+endif()
+
 # ---- `restitution reproduce`'s module: the paper's claims, one file per section ----
 add_library(restitution_reproduce STATIC
   src/reproduce/claims.cpp
@@ -128,7 +139,7 @@ add_library(restitution_reproduce STATIC
   src/reproduce/section6_remarks.cpp
   src/reproduce/reproduce.cpp
 )
-target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS})
+target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
 target_include_directories(restitution_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(restitution_reproduce PUBLIC restitution::core fmt::fmt)
 
@@ -144,7 +155,7 @@ add_library(restitution_sweep STATIC
   src/sweep/report.cpp
 )
 set_target_properties(restitution_sweep PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(restitution_sweep PRIVATE ${RESTITUTION_WARNINGS})
+target_compile_options(restitution_sweep PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
 target_include_directories(restitution_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(restitution_sweep PUBLIC restitution::core SQLite::SQLite3
                       PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto)
@@ -188,7 +199,7 @@ add_library(restitution_cli STATIC
   src/cli/sweep_mpi.cpp
   src/cli/sweep_command.cpp
 )
-target_compile_options(restitution_cli PRIVATE ${RESTITUTION_WARNINGS})
+target_compile_options(restitution_cli PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
 target_include_directories(restitution_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
 add_dependencies(restitution_cli restitution_git_hash)
 target_link_libraries(restitution_cli PUBLIC restitution::core restitution_reproduce
@@ -209,7 +220,9 @@ set_target_properties(restitution PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 # ---- the Python module `restitution` (pybind11), in build/python ----
 # pybind11 uses the Python3 found above (Debian's /usr/bin/python3 with numpy).
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(restitution_python
+# NO_EXTRAS: no link-time optimisation, whose one serial code generation at the link was the
+# longest step of a fresh build; the bindings are not hot (the work is in the library).
+pybind11_add_module(restitution_python NO_EXTRAS
   python/module.cpp
   python/bind_chain.cpp
   python/bind_spectrum.cpp
@@ -242,8 +255,7 @@ else()
   message(WARNING "stubgen (Debian package mypy) not found: no .pyi stubs")
 endif()
 target_link_libraries(restitution_python PRIVATE restitution::core restitution_cli)
-# pybind11 links with -flto; -flto=auto lets the LTO stage run in parallel (and stay quiet).
-target_link_options(restitution_python PRIVATE -flto=auto)
+target_compile_options(restitution_python PRIVATE ${RESTITUTION_FRONT_END_OPT})
 set(RESTITUTION_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the Python module, relative to the prefix")

@@ -50,7 +50,12 @@ add_executable(restitution_tests
   sweep/test_store.cpp
   sweep/test_report.cpp
 )
-target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS})
+target_compile_options(restitution_tests PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
+# The engine room's tests instantiate its kernels in their own files: those keep the library's -O3.
+file(GLOB engine_tests ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_*.cpp)
+if(RESTITUTION_FRONT_END_OPT)
+  set_source_files_properties(${engine_tests} PROPERTIES COMPILE_OPTIONS -O3)
+endif()
 target_include_directories(restitution_tests PRIVATE ${PROJECT_SOURCE_DIR}/src
                            ${CMAKE_CURRENT_SOURCE_DIR})
 # quadmath (gcc's own, libgcc-12-dev): quad-precision references for the anchor phases.
