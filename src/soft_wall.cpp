@@ -123,7 +123,37 @@ class PiecewiseState {
   // What changes during a run, for a checkpoint (the wall's modes and the mode arrays are
   // recomputed from the chain, deterministically).
   void save(CheckpointWriter& w) const { transfer(w, *this); }
-  void load(CheckpointReader& r) { transfer(r, *this); }
+  void load(CheckpointReader& r) {
+    const double energy0 = energy0_;  // as the constructor found it from the options
+    transfer(r, *this);
+    // Every field against the chain and the others before any is used: the arrays as long as
+    // the basis the phase names (the wall's n modes in contact, the n - 1 internal free ones),
+    // values finite, every amplitude within the run's energy, phases on the unit circle.
+    const std::size_t size = modes().size();
+    for (const auto* v : {&amp_.re, &amp_.im, &phases_.cos, &phases_.sin})
+      r.require_size(*v, size, "the saved state's per-mode array");
+    r.require(std::abs(energy0_ - energy0) <= 1e-12 * energy0,
+              "the saved initial energy is not the one its options give");
+    const double amplitude = std::sqrt(2 * energy0) * 1.001;
+    for (const auto* v : {&amp_.re, &amp_.im})
+      r.require_within(*v, amplitude, "the saved amplitudes");
+    for (const auto* v : {&phases_.cos, &phases_.sin})
+      r.require_within(*v, 1.5, "the saved phases");
+    r.require(!std::isinf(phases_.tau), "the saved phases' time is infinite");  // NaN: stale
+    r.require_finite(cm_position_, "the saved c.m. position");
+    r.require_finite(cm_velocity_, "the saved c.m. velocity");
+    r.require(energy() <= energy0 * 1.001, "the saved state holds more energy than the run had");
+    r.require_finite(bound_, "the saved bounds");
+    for (const double b : bound_) r.require(b >= 0, "a saved bound is negative");
+    const Jet<double>& j = flight_.start;
+    r.require_finite(std::array<double, 9>{j.y, j.dy, j.d2y, j.scale0, j.scale1, j.scale2, j.err0,
+                                           j.err1, j.err2},
+                     "the saved flight");
+    r.require(flight_.bounds.third >= 0 && std::isfinite(flight_.bounds.third) &&
+                  !std::isnan(flight_.bounds.tau_end) &&
+                  flight_.bounds.tau_end != -std::numeric_limits<double>::infinity(),
+              "the saved flight's bounds are not finite");
+  }
 
  private:
   template <class Io, class Self>
@@ -281,7 +311,20 @@ SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
   if (resume != nullptr) {
     state.load(*resume);
     transfer_run(*resume);
-    if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
+    if (!resume->done()) resume->invalid("the checkpoint has bytes left over");
+    // The impacts against the phase: in contact the last contact has not ended yet; the clock at
+    // the last switch (a contact's start or end).
+    const CheckpointReader& c = *resume;
+    check_impacts(c, r.impact_times, r.impact_speeds, max_impacts);
+    c.require(!r.impact_times.empty() &&
+                  r.contact_ends.size() + (state.in_contact() ? 1 : 0) == r.impact_times.size(),
+              "the saved contacts do not match the saved impacts");
+    for (std::size_t p = 0; p < r.contact_ends.size(); ++p)
+      c.require(std::isfinite(r.contact_ends[p]) && r.contact_ends[p] >= r.impact_times[p] &&
+                    (p + 1 == r.impact_times.size() || r.contact_ends[p] <= r.impact_times[p + 1]),
+                "the saved contact ends are not between the impacts");
+    const double last = state.in_contact() ? r.impact_times.back() : r.contact_ends.back();
+    c.require(static_cast<double>(time) == last, "the saved clock is not at the last switch");
   } else if (thermal) {
     if (observer) observer->on_start(view);
   } else {

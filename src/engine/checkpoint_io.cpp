@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "engine/files.hpp"
@@ -91,8 +92,9 @@ bool is_checkpoint_or_empty(const std::filesystem::path& path) {
   const std::size_t got =
       regular ? read_some(fd, reinterpret_cast<unsigned char*>(magic), sizeof magic) : 0;
   ::close(fd);
-  return regular && (info.st_size == 0 || (got == sizeof magic && std::memcmp(magic, checkpoint_magic,
-                                                                             sizeof magic) == 0));
+  return regular &&
+         (info.st_size == 0 ||
+          (got == sizeof magic && std::memcmp(magic, checkpoint_magic, sizeof magic) == 0));
 }
 
 files::OutputRule checkpoint_rule() {
@@ -249,7 +251,12 @@ void CheckpointReader::take(void* out, std::size_t size) {
 }
 
 void CheckpointReader::corrupt() const {
-  throw InputError("--resume", source_ + " is damaged (its checksum or length does not match)");
+  throw InputError("--resume",
+                   files::shown(source_) + " is damaged (its checksum or length does not match)");
+}
+
+void CheckpointReader::invalid(const std::string& what) const {
+  throw InputError("--resume", files::shown(source_) + ": " + what);
 }
 
 void CheckpointReader::get(std::string& text) {
@@ -299,6 +306,126 @@ void write_header(CheckpointWriter& w, const CheckpointHeader& h) {
   transfer_options(w, h.hard, h.soft);
 }
 
+namespace {
+
+// Valid UTF-8 (results print these strings as JSON); `plain`: no control characters either.
+bool readable(const std::string& text, bool plain) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      if (plain && (c < 0x20 || c == 0x7f)) return false;
+      ++i;
+      continue;
+    }
+    const std::size_t extra = c >= 0xf0 ? 3 : c >= 0xe0 ? 2 : c >= 0xc2 ? 1 : 0;
+    if (extra == 0 || c > 0xf4) return false;
+    std::uint32_t code = c & (0x3fu >> extra);
+    for (std::size_t k = 1; k <= extra; ++k) {
+      if (i + k >= n || (p[i + k] & 0xc0) != 0x80) return false;
+      code = (code << 6) | (p[i + k] & 0x3fu);
+    }
+    // Overlong forms, surrogates and beyond U+10FFFF.
+    if ((extra == 2 && code < 0x800) || (extra == 3 && (code < 0x10000 || code > 0x10ffff)) ||
+        (code >= 0xd800 && code <= 0xdfff))
+      return false;
+    i += extra + 1;
+  }
+  return true;
+}
+
+// Relative agreement of two sums of positive terms, to rounding over many terms.
+bool agrees(long double a, long double b) {
+  return std::abs(a - b) <= 1e-8L * std::max(std::abs(a), std::abs(b));
+}
+
+// The spectrum against its chain in O(n): the lengths, omega_1 = 0 <= omega_2 <= ..., g_j >= 0,
+// and three identities of D = M^-1/2 K M^-1/2 that every omega_j or g_j enters:
+//   sum_j omega_j^2 = trace D = sum_i (k_{i-1} + k_i) / m_i  (k_0 = k_n = 0),
+//   sum_j g_j^2 = 1 (e_j orthonormal),  sum_j g_j^2 omega_j^2 = D_11 = k_1 / m_1.
+// (A soft wall's checkpoint holds the free chain's spectrum too: its wall modes are recomputed.)
+void check_spectrum(const CheckpointReader& r, const Chain& chain, const Spectrum& s) {
+  const std::size_t n = chain.size();
+  r.require_size(s.omega, n, "the spectrum's omega");
+  r.require_size(s.g, n, "the spectrum's g");
+  r.require(s.long_double_weights <= n && s.twisted_weights <= n,
+            "the spectrum counts more special weights than it has modes");
+  r.require_finite(s.completeness_error, "the spectrum's completeness error");
+  r.require(readable(s.solver, true), "the spectrum's solver name is not plain text");
+  r.require(s.omega[0] == 0.0, "the spectrum's first frequency (the c.m. mode) is not 0");
+  long double trace = 0, sum_omega2 = 0, sum_g2 = 0, sum_g2_omega2 = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double w = s.omega[j], g = s.g[j];
+    if (j > 0)
+      r.require(w >= s.omega[j - 1] && w > 0 && w < std::numeric_limits<double>::infinity(),
+                "the spectrum's omega is not positive, finite and ascending");
+    r.require(g >= 0 && g < std::numeric_limits<double>::infinity(),
+              "the spectrum's g holds a negative or non-finite value");
+    const long double left = j > 0 ? chain.springs[j - 1] : 0.0;
+    const long double right = j + 1 < n ? chain.springs[j] : 0.0;
+    trace += (left + right) / chain.masses[j];
+    const long double w2 = static_cast<long double>(w) * w, g2 = static_cast<long double>(g) * g;
+    sum_omega2 += w2;
+    sum_g2 += g2;
+    sum_g2_omega2 += g2 * w2;
+  }
+  r.require(agrees(sum_omega2, trace),
+            "the spectrum does not belong to the chain (sum of omega_j^2 is not trace(M^-1 K))");
+  r.require(agrees(sum_g2, 1.0L), "the spectrum's g is not normalised (sum of g_j^2 is not 1)");
+  r.require(agrees(sum_g2_omega2, static_cast<long double>(chain.springs[0]) / chain.masses[0]),
+            "the spectrum's g does not belong to the chain (sum of g_j^2 omega_j^2 is not "
+            "k_1 / m_1)");
+}
+
+void require_positive_finite(const CheckpointReader& r, double x, const char* what) {
+  r.require(x > 0 && x < std::numeric_limits<double>::infinity(),
+            std::string(what) + " is not positive and finite");
+}
+
+// The options against the solver and the chain; the scaling recomputed from them.
+void check_options(const CheckpointReader& r, const LoadedCheckpoint& c) {
+  const CheckpointHeader& h = c.header;
+  double velocity = 0, zeta = 0;
+  if (h.solver == "hard") {
+    const HardWallOptions& o = h.hard;
+    require_positive_finite(r, o.velocity, "the velocity");
+    require_positive_finite(r, o.checkpoint_every, "checkpoint_every");
+    // Written resolved (hard_wall.cpp's resolved()): no automatic values left.
+    r.require(o.max_impacts >= 1 && o.max_passes >= 1, "max_impacts or max_passes is 0");
+    r.require(o.engine != HardWallEngine::automatic, "the engine is not resolved");
+    r.require(o.engine != HardWallEngine::convolution ||
+                  (o.precision == Precision::standard && !o.reference),
+              "the convolution engine runs in double precision on the fast search only");
+    velocity = o.velocity;
+  } else {
+    const SoftWallOptions& o = h.soft;
+    require_positive_finite(r, o.zeta, "zeta");
+    require_positive_finite(r, o.velocity, "the velocity");
+    require_positive_finite(r, o.checkpoint_every, "checkpoint_every");
+    try {
+      check_wall_stiffness(c.chain, o.zeta);
+    } catch (const InputError& e) {
+      r.invalid(e.what());
+    }
+    velocity = o.velocity;
+    zeta = o.zeta;
+  }
+  // The scaling is a function of the chain, the velocity and zeta.
+  Scaling expected;
+  try {
+    expected = scaling_for(c.chain, velocity, zeta);
+  } catch (const InputError& e) {
+    r.invalid(e.what());
+  }
+  r.require(expected.spring_exp == h.scaling.spring_exp &&
+                expected.mass_exp == h.scaling.mass_exp &&
+                expected.velocity_exp == h.scaling.velocity_exp,
+            "the stored scaling is not the one its chain and options give");
+}
+
+}  // namespace
+
 void read_header(CheckpointReader& r, LoadedCheckpoint& out) {
   CheckpointHeader& h = out.header;
   r.get(h.solver);
@@ -310,11 +437,31 @@ void read_header(CheckpointReader& r, LoadedCheckpoint& out) {
   h.spectrum = &out.spectrum;
   r.get(h.scaling);
   transfer_options(r, h.hard, h.soft);
+  // Everything checked against everything else before any of it is used.
   if (h.solver != "hard" && h.solver != "soft")
-    throw InputError("--resume", "the checkpoint names an unknown solver '" + h.solver + "'");
-  validate(out.chain);
-  if (out.spectrum.size() != out.chain.size())
-    throw InputError("--resume", "the checkpoint's spectrum does not match its chain");
+    r.invalid("names an unknown solver" +
+              (readable(h.solver, true) ? " '" + h.solver + "'" : std::string()));
+  r.require(readable(out.version, true) && readable(out.isa, true),
+            "its version or instruction set is not plain text");
+  r.require(readable(out.chain.name, false), "its chain's name is not valid UTF-8");
+  try {
+    validate(out.chain);
+  } catch (const InputError& e) {
+    r.invalid(std::string("its chain: ") + e.what());
+  }
+  check_spectrum(r, out.chain, out.spectrum);
+  check_options(r, out);
+}
+
+void check_impacts(const CheckpointReader& r, const std::vector<double>& times,
+                   const std::vector<double>& speeds, std::size_t max_impacts) {
+  r.require(times.size() == speeds.size(), "the saved impact times and speeds differ in number");
+  r.require(times.size() <= max_impacts, "the saved run has more impacts than its max_impacts");
+  r.require_finite(speeds, "the saved impact speeds");
+  r.require(times.empty() || times.front() == 0.0, "the saved first impact is not at t = 0");
+  for (std::size_t p = 0; p < times.size(); ++p)
+    r.require(std::isfinite(times[p]) && (p == 0 || times[p] >= times[p - 1]),
+              "the saved impact times are not finite and ascending");
 }
 
 }  // namespace restitution::engine

@@ -5,6 +5,7 @@
 // before it. Written to a new temporary file beside the target, fsync'ed, renamed over it and
 // the directory fsync'ed, so that the file on disk is always a whole checkpoint, old or new; the
 // target must be new, empty or a checkpoint (files.hpp's output-safety rule).
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "restitution/hard_wall.hpp"
 #include "restitution/soft_wall.hpp"
 #include "restitution/spectrum.hpp"
+#include "restitution/vocabulary.hpp"
 
 namespace restitution::engine {
 
@@ -101,7 +103,23 @@ class CheckpointReader {
   template <class T>
   void get(T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
-    take(&value, sizeof(T));
+    if constexpr (std::is_same_v<T, bool>) {
+      // A byte other than 0 or 1 read as a bool would be undefined behaviour.
+      unsigned char byte = 0;
+      take(&byte, 1);
+      if (byte > 1) invalid("a flag holds " + std::to_string(byte) + ", neither 0 nor 1");
+      value = byte == 1;
+    } else if constexpr (NamedEnum<T>) {
+      std::underlying_type_t<T> raw{};
+      take(&raw, sizeof raw);
+      bool known = false;
+      for (const auto& entry : EnumNames<T>::table)
+        known = known || static_cast<std::underlying_type_t<T>>(entry.first) == raw;
+      if (!known) invalid("an option holds " + std::to_string(raw) + ", not one of its values");
+      value = static_cast<T>(raw);
+    } else {
+      take(&value, sizeof(T));
+    }
   }
   template <class T, class A>
   void get(std::vector<T, A>& values) {
@@ -125,6 +143,37 @@ class CheckpointReader {
     return value;
   }
   bool done() const noexcept { return left_ == 0; }
+  const std::string& source() const noexcept { return source_; }
+
+  // What was read, checked against the rest of the checkpoint before any of it is used: each
+  // failure is InputError("--resume", "<file>: <what>").
+  [[noreturn]] void invalid(const std::string& what) const;
+  void require(bool ok, const std::string& what) const {
+    if (!ok) invalid(what);
+  }
+  template <class V>
+  void require_size(const V& values, std::size_t size, const char* what) const {
+    if (values.size() != size)
+      invalid(std::string(what) + " has " + std::to_string(values.size()) + " entries, expected " +
+              std::to_string(size));
+  }
+  // Every value finite (a scalar, or each element of an array).
+  template <class V>
+  void require_finite(const V& values, const char* what) const {
+    if constexpr (std::is_arithmetic_v<V>) {
+      if (!std::isfinite(values)) invalid(std::string(what) + " is not finite");
+    } else {
+      for (const auto& x : values)
+        if (!std::isfinite(x)) invalid(std::string(what) + " holds a value that is not finite");
+    }
+  }
+  // Every value finite with |x| <= limit (NaN fails).
+  template <class V, class T>
+  void require_within(const V& values, T limit, const char* what) const {
+    for (const auto& x : values)
+      if (!(std::abs(x) <= limit))
+        invalid(std::string(what) + " holds a value beyond what the run's energy allows");
+  }
 
  private:
   FileDescriptor fd_;
@@ -159,6 +208,13 @@ struct LoadedCheckpoint {
   LoadedCheckpoint(const LoadedCheckpoint&) = delete;
   LoadedCheckpoint& operator=(const LoadedCheckpoint&) = delete;
 };
+// Reads the header and checks every field against the others (lengths, finite values, enums,
+// the options, the spectrum against the chain): InputError("--resume") naming what is wrong.
 void read_header(CheckpointReader& r, LoadedCheckpoint& out);
+
+// A resumed run's impact list: times and speeds as long as each other, at most `max_impacts`,
+// finite, the times ascending from t_1 = 0.
+void check_impacts(const CheckpointReader& r, const std::vector<double>& times,
+                   const std::vector<double>& speeds, std::size_t max_impacts);
 
 }  // namespace restitution::engine

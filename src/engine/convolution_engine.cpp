@@ -203,8 +203,16 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     if (moved) invalidate();
   };
   std::vector<double> w0(psi.count()), w1(psi.count());
+  // A state the engine's invariants do not hold for (grid times beyond the grid, impulses
+  // behind cells already final): in a fresh run a logic error; in a resumed one the
+  // checkpoint's, which read_header and the checks below cannot all foresee.
+  const auto inconsistent = [&](const char* what) {
+    if (resume != nullptr) resume->invalid(std::string("the saved state leads to ") + what);
+    throw std::logic_error(std::string("convolution engine: ") + what);
+  };
   const auto split = [&](double t_after_ref, long long& cell, double& frac) {
     const double x = ref_frac + t_after_ref / h;
+    if (!(std::abs(x) < 0x1p50)) inconsistent("a time off the grid");
     const double whole = std::floor(x);
     cell = ref_cell + static_cast<long long>(whole);
     frac = x - whole;
@@ -296,18 +304,62 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
   if (resume != nullptr) {
     const auto marker = resume->get<std::uint32_t>();
     if (marker == 0xC0DEu)
-      throw InputError("--resume", "the checkpoint is of an older convolution engine's layout");
-    if (marker != state_marker)
-      throw InputError("--resume", "the checkpoint is not of the convolution engine");
+      resume->invalid("the checkpoint is of an older convolution engine's layout");
+    if (marker != state_marker) resume->invalid("the checkpoint is not of the convolution engine");
     std::vector<double> inputs, outputs0, outputs1, cells;
     resume->get(inputs);
     resume->get(outputs0);
     resume->get(outputs1);
     resume->get(cells);
+    const CheckpointReader& r = *resume;
+    for (const auto* v : {&inputs, &outputs0, &outputs1, &cells})
+      r.require_finite(*v, "the saved grid");
+    r.require(cells.size() + 2 * static_cast<std::size_t>(W) <= short_lags,
+              "the saved grid has more open cells than the engine keeps");
     conv.restore(inputs, outputs0, outputs1);
     open = std::move(cells);
+    const double fresh_energy = energy_start;
     transfer_run(*resume);
-    if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
+    if (!resume->done()) resume->invalid("the checkpoint has bytes left over");
+    check_impacts(r, result.impact_times, result.impact_speeds, opt.max_impacts);
+    r.require(result.impact_times.empty() ? time == 0
+                                          : static_cast<double>(time) == result.impact_times.back(),
+              "the saved clock is not at the last impact");
+    r.require(std::abs(energy_start - fresh_energy) <= 1e-12 * fresh_energy,
+              "the saved initial energy is not the one its options give");
+    // Impulses and the c.m.: S_J is the impulse (the same sums), V = -v_c + S_J / M within
+    // rounding, |V| <= v_c by the energy, Y within v_c t of the start.
+    r.require(std::isfinite(sum_j) && sum_j >= 0 && sum_j == impulse,
+              "the saved impulses do not agree");
+    const long double vcl = vc, span = vcl * (1 + 1e-9L);
+    r.require(std::abs(V) <= span &&
+                  std::abs(V - (-vcl + static_cast<long double>(sum_j) / M)) <= 1e-6L * vcl,
+              "the saved c.m. velocity is not the one its impulses give");
+    r.require(std::abs(Y) <= span * time + 1e-9L, "the saved c.m. position is out of reach");
+    r.require(std::isfinite(internal) && internal >= 0 && internal <= energy_start * (1 + 1e-9),
+              "the saved internal energy exceeds the run's");
+    r.require(std::isfinite(tau) && tau >= 0 && std::isfinite(speed),
+              "the saved next impact is not ahead");
+    r.require(evaluations >= result.impact_times.size() || result.impact_times.empty(),
+              "the saved evaluation count is below the impacts");
+    // The grid: the reference cell at the clock (sigma = origin + t / h, to rounding), the open
+    // cells from K = pushed() on, the next impulse's cells not yet final.
+    const long double sigma = static_cast<long double>(ref_cell) + ref_frac;
+    const long double expected = origin_cells + time / static_cast<long double>(h);
+    r.require(ref_frac >= 0 && ref_frac < 1 && ref_cell >= origin_cells && ref_cell < (1LL << 50) &&
+                  std::abs(sigma - expected) <= 1 + 1e-6L * expected,
+              "the saved reference cell is not at the clock");
+    r.require(tau / h < 0x1p40, "the saved next impact is off the grid");
+    long long next_cell;
+    double next_frac;
+    split(tau, next_cell, next_frac);
+    // (The last impact made its cells before ref_cell - W + 1 final; the next one's first cell
+    // is still open. The cells pushed before it are the flight's, at most twice the run so far:
+    // a longer claim is a hang, not a flight.)
+    const long long K = static_cast<long long>(conv.pushed()), next_first = next_cell - W + 1;
+    r.require(K <= next_first && (result.impact_times.empty() ? K == 0 : K >= ref_cell - W + 1) &&
+                  next_first - K <= std::max(2 * K, 1LL << 20),
+              "the saved grid's final cells do not match the impacts");
   } else if (observer) {
     observer->on_start(view);
   }
@@ -335,6 +387,9 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
       const double J = 2 * m1 * speed;
       psi.weights(frac, w0.data(), nullptr, nullptr);
       const long long first = cell - W + 1, K = static_cast<long long>(conv.pushed());
+      if (first < K ||
+          first - K + static_cast<long long>(w0.size()) > static_cast<long long>(short_lags))
+        inconsistent("an impulse outside the open cells");
       const std::size_t need = static_cast<std::size_t>(first - K) + w0.size();
       if (open.size() < need) open.resize(need, 0.0);
       for (std::size_t i = 0; i < w0.size(); ++i)

@@ -553,7 +553,76 @@ void ModalState<Real>::save(CheckpointWriter& w) const {
 
 template <class Real>
 void ModalState<Real>::load(CheckpointReader& r) {
+  // As this chain and these options construct the state: the file's fields must match it.
+  const std::size_t internal = modes_.size(), head = head_.size, padded = head_.dd.re_hi.size();
+  const bool fast = fast_.on;
+  const Wide velocity = -cm_velocity_;
   transfer(r, *this);
+
+  r.require(fast_.on == fast, "the saved state's search is not the one its options name");
+  for (const auto* v : {&amp_.re, &amp_.im, &phases_.cos, &phases_.sin})
+    r.require_size(*v, internal, "the saved state's per-mode array");
+  for (const auto* v : {&head_.amp.re, &head_.amp.im, &head_.phases.cos, &head_.phases.sin})
+    r.require_size(*v, head, "the saved state's head array");
+  for (const auto* v : {&head_.dd.re_hi, &head_.dd.re_lo, &head_.dd.im_hi, &head_.dd.im_lo})
+    r.require_size(*v, padded, "the saved state's double-double head");
+  // Anchors are empty until the first is taken, then cover their modes; an anchored state has
+  // them (the head's only where it is not carried in double-double).
+  const auto check_anchor = [&](const auto& a, std::size_t size, bool needed) {
+    const std::size_t have = a.b_cos.size();
+    r.require(have == a.b_sin.size() && have == a.b_cos_lo.size() && have == a.b_sin_lo.size() &&
+                  (have == size || (have == 0 && !needed)),
+              "the saved state's anchor does not cover its modes");
+    for (const auto* v : {&a.b_cos, &a.b_sin}) r.require_within(*v, 1.5, "the saved anchor");
+    for (const auto* v : {&a.b_cos_lo, &a.b_sin_lo}) r.require_within(*v, 1.5, "the saved anchor");
+    r.require(a.tau_b >= 0 && std::isfinite(a.tau_b), "the saved anchor's time is not finite");
+  };
+  check_anchor(fast_.anchor, internal, fast_.anchored);
+  check_anchor(head_.anchor, head, fast_.anchored && !double_double_head<Real>);
+
+  // Magnitudes: every amplitude within the energy the run started with (|C_j|^2 / 2 <= E_0),
+  // phases on the unit circle, bounds and model coefficients finite.
+  const Wide energy0 = total_mass_ * velocity * velocity / 2;
+  const Wide amplitude = std::sqrt(2 * energy0) * Wide(1.001);
+  for (const auto* v : {&amp_.re, &amp_.im})
+    r.require_within(*v, amplitude, "the saved amplitudes");
+  for (const auto* v : {&head_.amp.re, &head_.amp.im})
+    r.require_within(*v, amplitude, "the saved head amplitudes");
+  for (const auto* v : {&head_.dd.re_hi, &head_.dd.re_lo, &head_.dd.im_hi, &head_.dd.im_lo})
+    r.require_within(*v, static_cast<double>(amplitude), "the saved head amplitudes");
+  for (const auto* v : {&phases_.cos, &phases_.sin}) r.require_within(*v, 1.5, "the saved phases");
+  for (const auto* v : {&head_.phases.cos, &head_.phases.sin})
+    r.require_within(*v, 1.5, "the saved phases");
+  // (A phase time is NaN where the phases are stale.)
+  r.require(!std::isinf(phases_.tau) && !std::isinf(head_.phases.tau),
+            "the saved phases' time is infinite");
+  r.require_finite(cm_position_, "the saved c.m. position");
+  r.require_finite(cm_velocity_, "the saved c.m. velocity");
+  Wide energy = total_mass_ * cm_velocity_ * cm_velocity_ / 2;
+  for (std::size_t j = 0; j < internal; ++j)
+    energy +=
+        (static_cast<Wide>(amp_.re[j]) * amp_.re[j] + static_cast<Wide>(amp_.im[j]) * amp_.im[j]) /
+        2;
+  r.require(energy <= energy0 * Wide(1.001), "the saved state holds more energy than the run had");
+  const auto non_negative = [&](const auto& values, const char* what) {
+    for (const auto x : values)
+      r.require(x >= 0 && !std::isnan(x), std::string(what) + " is negative");
+  };
+  r.require_finite(bound_, "the saved bounds");
+  non_negative(bound_, "a saved bound");
+  for (const Model* m : {&fast_.model_0, &fast_.model_b}) {
+    r.require_finite(m->center, "a saved model's centre");
+    r.require_finite(m->coeff, "a saved model");
+    r.require_finite(m->fast, "a saved model");
+  }
+  r.require_finite(fast_.top_bound, "the saved model bound");
+  r.require_finite(fast_.tail_bound, "the saved model bound");
+  non_negative(std::array<Wide, 5>{fast_.top_bound, fast_.tail_bound[0], fast_.tail_bound[1],
+                                   fast_.reach_pow[0], fast_.reach_pow[1]},
+               "a saved model bound");
+  // (Reach limits are infinite where the amplitudes vanish.)
+  r.require(fast_.reach_limit >= 0 && !std::isnan(fast_.reach_limit),
+            "the saved reach is negative");
 }
 
 template class ModalState<double>;

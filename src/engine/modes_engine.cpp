@@ -2,6 +2,7 @@
 // impact, ... until a bound proves the chain has left.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <complex>
 #include <limits>
 
@@ -78,10 +79,22 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
   };
   if (resume != nullptr) {
     if (resume->get<std::uint32_t>() != sizeof(Real))
-      throw InputError("--resume", "the checkpoint was written in another precision");
+      resume->invalid("the checkpoint was written in another precision");
+    const double fresh_energy = energy_start;
     state.load(*resume);
     transfer_run(*resume);
-    if (!resume->done()) throw InputError("--resume", "the checkpoint has bytes left over");
+    if (!resume->done()) resume->invalid("the checkpoint has bytes left over");
+    const CheckpointReader& r = *resume;
+    check_impacts(r, result.impact_times, result.impact_speeds, opt.max_impacts);
+    // The clock is the last impact's (in extended precision); the next impact is ahead of it.
+    r.require(result.impact_times.empty() ? time == 0
+                                          : static_cast<double>(time) == result.impact_times.back(),
+              "the saved clock is not at the last impact");
+    r.require(tau >= 0 && std::isfinite(tau) && speed > 0 && std::isfinite(speed),
+              "the saved next impact is not ahead with a positive speed");
+    r.require(impulse >= 0 && std::isfinite(impulse), "the saved impulse is not finite");
+    r.require(std::abs(energy_start - fresh_energy) <= 1e-12 * fresh_energy,
+              "the saved initial energy is not the one its options give");
   } else if (observer) {
     observer->on_start(view);
   }
