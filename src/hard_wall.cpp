@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "engine/hard_wall_engines.hpp"
 #include "engine/scaling.hpp"
+#include "restitution/checkpoint.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/stats.hpp"
 
@@ -63,6 +65,9 @@ namespace {
 HardWallResult run(const engine::CheckpointHeader& h, Observer* observer,
                    engine::CheckpointReader* resume) {
   const HardWallOptions& opt = h.hard;
+  // One run at a time on a checkpoint file, for the whole run (checkpoint.hpp).
+  std::optional<CheckpointLock> lock;
+  if (!opt.checkpoint.empty()) lock.emplace(opt.checkpoint);
   const auto dispatch = [&](const Chain& c, const Spectrum& s, const HardWallOptions& o,
                             Observer* obs) {
     if (o.engine == HardWallEngine::convolution)

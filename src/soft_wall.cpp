@@ -6,6 +6,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <span>
 
 #include "engine/checkpoint_io.hpp"
@@ -14,6 +15,7 @@
 #include "engine/scaling.hpp"
 #include "engine/thermal_draw.hpp"
 #include "engine/wall_modes.hpp"
+#include "restitution/checkpoint.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
 
@@ -399,6 +401,9 @@ SoftWallResult piecewise_run(const Chain& chain, const Spectrum& free,
 
 // The run the header describes, fresh or resumed, in the engine's units.
 SoftWallResult run(const CheckpointHeader& h, Observer* observer, CheckpointReader* resume) {
+  // One run at a time on a checkpoint file, for the whole run (checkpoint.hpp).
+  std::optional<CheckpointLock> lock;
+  if (!h.soft.checkpoint.empty()) lock.emplace(h.soft.checkpoint);
   const Scaling& scale = h.scaling;
   if (scale.identity()) return piecewise_run(*h.chain, *h.spectrum, h.soft, observer, h, resume);
   // Extreme units: the same run where they are ordinary.

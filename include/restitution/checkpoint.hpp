@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "restitution/chain.hpp"
 #include "restitution/vocabulary.hpp"
@@ -24,8 +25,42 @@ struct CheckpointInfo {
   Precision precision = Precision::standard;      // hard wall
   bool reference = false;                         // hard wall: the reference search
   HardWallEngine engine = HardWallEngine::modes;  // hard wall: the engine (resolved)
+  std::size_t max_impacts = 0;  // the run's impact limit (0 for the soft wall: its default)
 };
-// Throws InputError("--resume") for a file that is not a whole checkpoint.
+// Throws InputError("--resume") for a file that is not a whole checkpoint, or whose fields do
+// not agree with each other (lengths, values, options, the spectrum against the chain).
 CheckpointInfo read_checkpoint(const std::filesystem::path& file);
+
+// Held for the whole of a run that writes checkpoints to `checkpoint`: an exclusive flock on an
+// empty lock file beside it, ".<name>.restitution-lock", removed on release (the kernel drops the
+// lock of a killed run). A second run on the same checkpoint then refuses at its start,
+// InputError("--checkpoint", "<file> is being written by another run"), instead of the two
+// replacing each other's file in turn. hard_wall(), soft_wall() and the resumes take it; a
+// caller that takes it first (the CLI, before the spectrum) shares it with the runs on its own
+// thread, while any other thread or process is refused.
+class CheckpointLock {
+ public:
+  explicit CheckpointLock(const std::filesystem::path& checkpoint);
+  ~CheckpointLock();
+  CheckpointLock(const CheckpointLock&) = delete;
+  CheckpointLock& operator=(const CheckpointLock&) = delete;
+  // Whether a run elsewhere holds the lock on `checkpoint` now; creates nothing.
+  static bool held(const std::filesystem::path& checkpoint);
+
+ private:
+  std::filesystem::path path_;
+  unsigned long long device_ = 0, inode_ = 0;
+};
+
+// Whether `file` may be a run's checkpoint, checked before the run so that no work is lost:
+// InputError("--checkpoint") when it is one of the run's `inputs` (its chain file), not a
+// regular file (a FIFO, a directory), an existing file that is neither a checkpoint nor empty
+// (unless `force`), or being written by another run now (a run holds a lock on its checkpoint
+// while it runs). Creates and changes nothing.
+void check_checkpoint_target(const std::filesystem::path& file, bool force,
+                             const std::vector<std::filesystem::path>& inputs = {});
+// Removes a regular file at `file` that is not a checkpoint (the caller's --force, after
+// check_checkpoint_target): a run's checkpoint replaces only checkpoints.
+void clear_checkpoint_target(const std::filesystem::path& file);
 
 }  // namespace restitution

@@ -98,7 +98,8 @@ class HardCommand : public Command {
                       ->check(CLI::IsMember({"impacts", "modes", "trajectory"}));
     out_opt_ = app_->add_option("--out", out_, "Directory for --record files (default out/)");
     app_->add_flag("--force", force_,
-                   "Write into --out even if it holds files (they are overwritten)");
+                   "Write into --out even if it holds files (they are overwritten); let "
+                   "--checkpoint replace a file that is not a checkpoint");
     modes_opt_ = app_->add_option("--modes", modes_, help("modes"));
     dt_opt_ =
         app_->add_option("--record-dt", record_dt_, help("record-dt"))->check(positive_finite());
@@ -181,13 +182,20 @@ class HardCommand : public Command {
           throw InputError(name, "comes from the checkpoint with --resume");
         }
       }
+      check_checkpoint();
       return;
     }
     chain_.check();
+    check_checkpoint();
   }
 
   int run() override {
     check();
+    // Held from here on, before the spectrum: a second run on the same file refuses at once.
+    std::optional<CheckpointLock> lock;
+    if (checkpoint_opt_->count() > 0 || resume_opt_->count() > 0)
+      lock.emplace(checkpoint_opt_->count() > 0 ? checkpoint_ : resume_);
+    if (force_ && checkpoint_opt_->count() > 0) clear_checkpoint_target(checkpoint_);
     if (resume_opt_->count() > 0) return run_resumed();
     const bool want_modes = wants("modes"), want_traj = wants("trajectory");
     HardWallOptions options;
@@ -280,6 +288,15 @@ class HardCommand : public Command {
     return std::find(record_.begin(), record_.end(), name) != record_.end();
   }
 
+  // The file the run will write checkpoints to (--checkpoint, or the --resume file it continues),
+  // refused now rather than at the run's first checkpoint: never the chain file, a FIFO or
+  // another kind's file (without --force), nor one another run is writing.
+  void check_checkpoint() const {
+    if (checkpoint_opt_->count() == 0 && resume_opt_->count() == 0) return;
+    check_checkpoint_target(checkpoint_opt_->count() > 0 ? checkpoint_ : resume_, force_,
+                            {chain_.chain_file});
+  }
+
   struct Report {  // what the output says about the run besides its result
     const Chain& chain;
     double velocity;
@@ -288,6 +305,7 @@ class HardCommand : public Command {
     double spectrum_s, dynamics_s;
     HardWallEngine engine;            // the engine that ran (auto resolved)
     nlohmann::json digits = nullptr;  // --check-digits
+    nlohmann::json params = nullptr;  // --resume: the resumed run's options, over the CLI's
   };
 
   // --check-digits: the same run in long double on the reference search, and the digits of eta
@@ -334,6 +352,7 @@ class HardCommand : public Command {
       const double impacts = static_cast<double>(result.collisions);
       nlohmann::json doc = to_json(result);
       doc.update(metadata(chain, r.velocity, *app_));
+      if (!r.params.is_null()) doc["params"].update(r.params);
       doc["spectrum_solver"] = r.spectrum_solver;
       doc["precision"] = r.precision;
       doc["search"] = r.reference ? "reference" : "fast";
@@ -417,8 +436,13 @@ class HardCommand : public Command {
     const HardWallResult result = resume_hard_wall(
         resume_, checkpoint_, every_opt_->count() > 0 ? checkpoint_every_ : 0.0, &progress);
     write_records(result, info.chain, info.velocity, nullptr, nullptr, nullptr, nullptr);
-    print(result, Report{info.chain, info.velocity, info.spectrum_solver, to_string(info.precision),
-                         info.reference, 0.0, clock.seconds(), info.engine});
+    Report report{info.chain,     info.velocity, info.spectrum_solver, to_string(info.precision),
+                  info.reference, 0.0,           clock.seconds(),      info.engine};
+    report.params = resumed_params(info);
+    report.params["precision"] = to_string(info.precision);
+    report.params["reference"] = info.reference;
+    report.params["engine"] = to_string(info.engine);
+    print(result, report);
     return exit_code(result.stop_reason);
   }
 };

@@ -110,6 +110,16 @@ nlohmann::json params_json(const CLI::App& app) {
   return params;
 }
 
+nlohmann::json resumed_params(const CheckpointInfo& info) {
+  nlohmann::json params = {{"n", info.chain.size()},
+                           {"velocity", info.velocity},
+                           {"solver", info.spectrum_solver},
+                           {"max-impacts", info.max_impacts}};
+  for (const char* unknown : {"preset", "k", "ratio", "seed", "spread", "mass-spread", "chain"})
+    params[unknown] = nullptr;
+  return params;
+}
+
 std::string provenance_comment() {
   std::string text;
   const nlohmann::json p = provenance_json();  // (items() of a temporary would dangle)

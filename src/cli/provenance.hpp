@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "restitution/checkpoint.hpp"
+
 namespace restitution::cli {
 
 // The JSON layout's version: 1 is the first with schema_version, params and provenance.
@@ -24,6 +26,12 @@ nlohmann::json provenance_json();
 // null when it has neither), numbers as numbers, flags as booleans, lists as arrays; the output
 // format flags (--json, --jsonl, --help) are left out.
 nlohmann::json params_json(const CLI::App& app);
+
+// A resumed run's `params` from its checkpoint, over params_json()'s (which would show the
+// command line's defaults): n, velocity, the spectrum solver, max-impacts; the chain's other
+// options (preset, k, ratio, seed, spread, mass-spread, chain) are null, the checkpoint holds the
+// chain itself (the result's `chain` names it). The caller adds its solver's own options.
+nlohmann::json resumed_params(const CheckpointInfo& info);
 
 // The provenance as "# key: value" lines for the head of a CSV file.
 std::string provenance_comment();

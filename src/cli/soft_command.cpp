@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "chain_options.hpp"
@@ -76,7 +77,8 @@ class SoftCommand : public Command {
                          "Eq. 20, Eq. 21) on stdout or into --out/zeta_scan.csv");
     out_opt_ = app_->add_option("--out", out_, "Directory for zeta_scan.csv (with --zeta-scan)");
     app_->add_flag("--force", force_,
-                   "Write into --out even if it holds files (they are overwritten)");
+                   "Write into --out even if it holds files (they are overwritten); let "
+                   "--checkpoint replace a file that is not a checkpoint");
     thermal_.add_to(*app_);
   }
 
@@ -98,6 +100,7 @@ class SoftCommand : public Command {
           throw InputError(name, "comes from the checkpoint with --resume");
         }
       }
+      check_checkpoint();
       return;
     }
     thermal_.check();
@@ -122,10 +125,23 @@ class SoftCommand : public Command {
     if (scanning) parse_scan(scan_, "--zeta-scan");
     from_string<SoftModel>(model_, "--model");
     chain_.check();
+    check_checkpoint();
+  }
+
+  // As `hard`'s: the checkpoint's file refused before the run rather than at its first write.
+  void check_checkpoint() const {
+    if (checkpoint_opt_->count() == 0 && resume_opt_->count() == 0) return;
+    check_checkpoint_target(checkpoint_opt_->count() > 0 ? checkpoint_ : resume_, force_,
+                            {chain_.chain_file});
   }
 
   int run() override {
     check();
+    // Held from here on, before the spectrum: a second run on the same file refuses at once.
+    std::optional<CheckpointLock> lock;
+    if (checkpoint_opt_->count() > 0 || resume_opt_->count() > 0)
+      lock.emplace(checkpoint_opt_->count() > 0 ? checkpoint_ : resume_);
+    if (force_ && checkpoint_opt_->count() > 0) clear_checkpoint_target(checkpoint_);
     if (resume_opt_->count() > 0) return run_resumed();
     const bool scanning = scan_opt_->count() > 0;
     const Chain chain = chain_.chain();
@@ -176,6 +192,7 @@ class SoftCommand : public Command {
     return report(chain, free.solver, row, false, clock.seconds());
   }
   nlohmann::json thermal_json_ = nullptr;
+  nlohmann::json resumed_params_ = nullptr;  // --resume: the resumed run's options in `params`
 
   Row solve(const Chain& chain, const Spectrum& free, double zeta, bool one_sided,
             bool well) const {
@@ -211,6 +228,7 @@ class SoftCommand : public Command {
       nlohmann::json doc = well ? to_json(row.well) : to_json(row.one_sided);
       doc.update(to_json(row.theory));
       doc.update(metadata(chain, velocity_, *app_));
+      if (!resumed_params_.is_null()) doc["params"].update(resumed_params_);
       doc["model"] = model_;
       doc["zeta"] = row.zeta;
       doc["spectrum_solver"] = solver;
@@ -236,6 +254,9 @@ class SoftCommand : public Command {
     if (info.solver != "soft")
       throw InputError("--resume", resume_ + " is a checkpoint of `" + info.solver + "`");
     velocity_ = info.velocity;
+    resumed_params_ = resumed_params(info);
+    resumed_params_["zeta"] = info.zeta;
+    resumed_params_["model"] = to_string(SoftModel::one_sided);
     const Stopwatch clock;
     RunProgress progress("soft wall (resumed)", info.velocity);
     Row row;

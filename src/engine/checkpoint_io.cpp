@@ -81,8 +81,6 @@ void FileDescriptor::close() noexcept {
   fd_ = -1;
 }
 
-namespace {
-
 bool is_checkpoint_or_empty(const std::filesystem::path& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return false;
@@ -96,6 +94,8 @@ bool is_checkpoint_or_empty(const std::filesystem::path& path) {
          (info.st_size == 0 ||
           (got == sizeof magic && std::memcmp(magic, checkpoint_magic, sizeof magic) == 0));
 }
+
+namespace {
 
 files::OutputRule checkpoint_rule() {
   return {"--checkpoint", "restitution checkpoint", false, is_checkpoint_or_empty};

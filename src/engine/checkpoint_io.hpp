@@ -48,6 +48,10 @@ class FileDescriptor {
   int fd_ = -1;
 };
 
+// Whether `path` is a regular file that is empty or begins as a checkpoint: what a checkpoint
+// may replace without --force.
+bool is_checkpoint_or_empty(const std::filesystem::path& path);
+
 // Streams to `path`.tmp as it goes (a checkpoint of 10^8 particles is ~10 GB: never held in
 // memory twice), with the checksum kept running; commit() makes it the file at `path`.
 class CheckpointWriter {
