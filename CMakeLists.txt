@@ -301,7 +301,8 @@ if(RESTITUTION_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# ---- fuzzers (make fuzz): the chain-file parser and the command line's option checks ----
+# ---- fuzzers (make fuzz): the chain-file parser, the command line's option checks, checkpoint
+# files and sweep specs ----
 if(RESTITUTION_FUZZ)
   add_executable(fuzz_chain_file tests/fuzz/fuzz_chain_file.cpp)
   target_link_libraries(fuzz_chain_file PRIVATE restitution::core)
@@ -310,6 +311,12 @@ if(RESTITUTION_FUZZ)
   target_include_directories(fuzz_options PRIVATE src/cli)
   target_link_libraries(fuzz_options PRIVATE restitution_cli)
   target_link_options(fuzz_options PRIVATE -fsanitize=fuzzer)
-  set_target_properties(fuzz_chain_file fuzz_options PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-                                                                ${CMAKE_BINARY_DIR})
+  add_executable(fuzz_checkpoint tests/fuzz/fuzz_checkpoint.cpp)
+  target_link_libraries(fuzz_checkpoint PRIVATE restitution::core)
+  target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
+  add_executable(fuzz_spec tests/fuzz/fuzz_spec.cpp)
+  target_link_libraries(fuzz_spec PRIVATE restitution_sweep)
+  target_link_options(fuzz_spec PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_chain_file fuzz_options fuzz_checkpoint fuzz_spec PROPERTIES
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()

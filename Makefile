@@ -74,7 +74,7 @@ build-fuzz/build.ninja: | fuzz-deps
 	cmake --preset fuzz
 
 fuzz-build: deps fuzz-deps build-fuzz/build.ninja
-	cmake --build --preset fuzz --target fuzz_chain_file fuzz_options
+	cmake --build --preset fuzz --target fuzz_chain_file fuzz_options fuzz_checkpoint fuzz_spec
 
 # Each harness reads its seed corpus and grows a scratch one; a finding is written to
 # build-fuzz/findings/ (crash-*, timeout-*, oom-*, leak-*) and fails the target.

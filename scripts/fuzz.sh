@@ -9,14 +9,17 @@ seconds=${1:-300}
 findings=build-fuzz/findings
 mkdir -p "$findings"
 status=0
-for name in chain_file options; do
+# -max_len: a checkpoint seed of a small chain is a few KB (the others need far less).
+for name in chain_file options checkpoint spec; do
+  max_len=4096
+  [ "$name" = checkpoint ] && max_len=16384
   work=$(mktemp -d)
   trap 'rm -rf "$work"' EXIT
   log=build-fuzz/fuzz_$name.log
   echo "fuzz_$name: $seconds s (log: $log)"
   # -timeout: any one input taking over 10 s is a hang; -rss_limit_mb: a runaway allocation.
   if ! build-fuzz/fuzz_$name -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-       -max_len=4096 -artifact_prefix="$findings/" -print_final_stats=1 \
+       -max_len="$max_len" -artifact_prefix="$findings/" -print_final_stats=1 \
        "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
     echo "fuzz_$name: FINDING, see $log and $findings/" >&2
     grep -a -E "ERROR|SUMMARY|Test unit written" "$log" >&2 || true

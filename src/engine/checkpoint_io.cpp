@@ -121,7 +121,8 @@ CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
   fd_ = FileDescriptor(::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
   if (!fd_.open())
     throw InputError("--checkpoint", "cannot write " + temporary_ + ": " + std::strerror(errno));
-  buffer_.reserve(io_block);
+  // Grown as written, up to io_block: a small checkpoint touches few pages.
+  buffer_.reserve(std::size_t{1} << 16);
   append(checkpoint_magic, sizeof checkpoint_magic);
   put(checkpoint_format);
 }
@@ -201,7 +202,8 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& path) : source_(
     throw InputError("--resume", source_ + " is not a regular file");
   }
   const auto size = static_cast<std::size_t>(info.st_size);
-  buffer_.resize(io_block);
+  // No larger than the file: a small checkpoint touches few pages.
+  buffer_.resize(std::clamp<std::size_t>(size, 1, io_block));
   // First pass: the magic and the checksum over everything before the last 8 bytes.
   char magic[sizeof checkpoint_magic] = {};
   std::uint64_t sum = fnv_basis, stored = 0;
@@ -209,7 +211,7 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& path) : source_(
   if (whole) {
     const std::size_t payload = size - sizeof stored;
     for (std::size_t done = 0; done < payload;) {
-      const std::size_t want = std::min(io_block, payload - done);
+      const std::size_t want = std::min(buffer_.size(), payload - done);
       if (read_some(fd_.get(), buffer_.data(), want) != want) {
         whole = false;
         break;
@@ -237,7 +239,7 @@ void CheckpointReader::take(void* out, std::size_t size) {
   auto* p = static_cast<unsigned char*>(out);
   while (size > 0) {
     if (at_ == buffered_) {
-      buffered_ = read_some(fd_.get(), buffer_.data(), std::min(io_block, left_));
+      buffered_ = read_some(fd_.get(), buffer_.data(), std::min(buffer_.size(), left_));
       at_ = 0;
       if (buffered_ == 0) corrupt();  // the file shrank since the checksum's pass
     }

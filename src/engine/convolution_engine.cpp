@@ -147,6 +147,13 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
   double energy_start = 0.5 * M * vc * vc;
   std::size_t evaluations = 0;
 
+  // A state the engine's invariants do not hold for (grid times beyond the grid, impulses
+  // behind cells already final): in a fresh run a logic error; in a resumed one the
+  // checkpoint's, which read_header and the checks below cannot all foresee.
+  const auto inconsistent = [&](const char* what) {
+    if (resume != nullptr) resume->invalid(std::string("the saved state leads to ") + what);
+    throw std::logic_error(std::string("convolution engine: ") + what);
+  };
   // Open cells' contributions to F_m and F'_m, cached until the open cells change.
   struct Cached {
     double value = 0, slope = 0;
@@ -162,6 +169,9 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     double value, slope;
   };
   const auto far_field = [&](std::size_t m) {
+    // (cache_base = K: a cell before it is final, one at short_lags past it beyond the sums.)
+    if (m < cache_base || m - cache_base + 1 >= short_lags)
+      inconsistent("a grid time outside the open cells");
     const std::size_t at = m - cache_base;
     if (at >= cache.size()) cache.resize(at + 1);
     Cached& c = cache[at];
@@ -203,13 +213,6 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     if (moved) invalidate();
   };
   std::vector<double> w0(psi.count()), w1(psi.count());
-  // A state the engine's invariants do not hold for (grid times beyond the grid, impulses
-  // behind cells already final): in a fresh run a logic error; in a resumed one the
-  // checkpoint's, which read_header and the checks below cannot all foresee.
-  const auto inconsistent = [&](const char* what) {
-    if (resume != nullptr) resume->invalid(std::string("the saved state leads to ") + what);
-    throw std::logic_error(std::string("convolution engine: ") + what);
-  };
   const auto split = [&](double t_after_ref, long long& cell, double& frac) {
     const double x = ref_frac + t_after_ref / h;
     if (!(std::abs(x) < 0x1p50)) inconsistent("a time off the grid");

@@ -138,7 +138,7 @@ nlohmann::json parse_json(std::string_view text, const std::string& field) {
   };
   try {
     return nlohmann::json::parse(text, limit);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range (1e999)
     std::string what = e.what();
     const auto tag = what.find("] ");  // drop nlohmann's "[json.exception.parse_error.101] "
     what = tag == std::string::npos ? what : what.substr(tag + 2);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "engine/files.hpp"
 #include "restitution/errors.hpp"
 
 namespace restitution::sweep {
@@ -175,11 +176,7 @@ Spec spec_from_json(const nlohmann::json& doc) {
 Spec parse_spec(const std::string& text, bool is_json) {
   nlohmann::json doc;
   if (is_json) {
-    try {
-      doc = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError("spec", std::string("not valid JSON: ") + e.what());
-    }
+    doc = files::parse_json(text, "spec");  // (with the nesting limit)
   } else {
     try {
       doc = from_toml(toml::parse(text), "");
