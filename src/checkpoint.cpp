@@ -127,6 +127,10 @@ void check_checkpoint_target(const std::filesystem::path& file, bool force,
   }
   files::check_output(
       file, {"--checkpoint", "restitution checkpoint", force, engine::is_checkpoint_or_empty});
+  check_checkpoint_free(file);
+}
+
+void check_checkpoint_free(const std::filesystem::path& file) {
   if (CheckpointLock::held(file))
     throw InputError("--checkpoint", files::shown(file) + " is being written by another run");
 }

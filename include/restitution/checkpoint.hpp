@@ -59,6 +59,10 @@ class CheckpointLock {
 // while it runs). Creates and changes nothing.
 void check_checkpoint_target(const std::filesystem::path& file, bool force,
                              const std::vector<std::filesystem::path>& inputs = {});
+// InputError("--checkpoint", "<file> is being written by another run") when another run holds
+// the lock on `file` now (check_checkpoint_target's last check, alone: a --resume file that is
+// written on).
+void check_checkpoint_free(const std::filesystem::path& file);
 // Removes a regular file at `file` that is not a checkpoint (the caller's --force, after
 // check_checkpoint_target): a run's checkpoint replaces only checkpoints.
 void clear_checkpoint_target(const std::filesystem::path& file);

@@ -292,9 +292,11 @@ class HardCommand : public Command {
   // refused now rather than at the run's first checkpoint: never the chain file, a FIFO or
   // another kind's file (without --force), nor one another run is writing.
   void check_checkpoint() const {
-    if (checkpoint_opt_->count() == 0 && resume_opt_->count() == 0) return;
-    check_checkpoint_target(checkpoint_opt_->count() > 0 ? checkpoint_ : resume_, force_,
-                            {chain_.chain_file});
+    if (checkpoint_opt_->count() > 0) {
+      check_checkpoint_target(checkpoint_, force_, {chain_.chain_file});
+    } else if (resume_opt_->count() > 0) {
+      check_checkpoint_free(resume_);  // (whether it is a checkpoint, reading it tells)
+    }
   }
 
   struct Report {  // what the output says about the run besides its result

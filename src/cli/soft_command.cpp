@@ -130,9 +130,11 @@ class SoftCommand : public Command {
 
   // As `hard`'s: the checkpoint's file refused before the run rather than at its first write.
   void check_checkpoint() const {
-    if (checkpoint_opt_->count() == 0 && resume_opt_->count() == 0) return;
-    check_checkpoint_target(checkpoint_opt_->count() > 0 ? checkpoint_ : resume_, force_,
-                            {chain_.chain_file});
+    if (checkpoint_opt_->count() > 0) {
+      check_checkpoint_target(checkpoint_, force_, {chain_.chain_file});
+    } else if (resume_opt_->count() > 0) {
+      check_checkpoint_free(resume_);  // (whether it is a checkpoint, reading it tells)
+    }
   }
 
   int run() override {
