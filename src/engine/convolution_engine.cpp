@@ -169,8 +169,8 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     double value, slope;
   };
   const auto far_field = [&](std::size_t m) {
-    // (cache_base = K: a cell before it is final, one at short_lags past it beyond the sums.)
-    if (m < cache_base || m - cache_base + 1 >= short_lags)
+    // (cache_base = K: a cell before it is final, one a lookahead past it not yet complete.)
+    if (m < cache_base || m - cache_base >= lookahead)
       inconsistent("a grid time outside the open cells");
     const std::size_t at = m - cache_base;
     if (at >= cache.size()) cache.resize(at + 1);
