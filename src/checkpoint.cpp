@@ -37,8 +37,12 @@ CheckpointInfo read_checkpoint(const std::filesystem::path& file) {
 namespace {
 
 std::filesystem::path lock_path(const std::filesystem::path& checkpoint) {
+  // (Appended, not "." + name: GCC 12 warns falsely on the operator+ form, -Wrestrict.)
+  std::string name = ".";
+  name += checkpoint.filename().string();
+  name += ".restitution-lock";
   return (checkpoint.has_parent_path() ? checkpoint.parent_path() : std::filesystem::path(".")) /
-         ("." + checkpoint.filename().string() + ".restitution-lock");
+         name;
 }
 
 [[noreturn]] void lock_failed(const std::filesystem::path& lock, const std::string& why) {
