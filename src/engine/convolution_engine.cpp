@@ -319,11 +319,21 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
       r.require_finite(*v, "the saved grid");
     r.require(cells.size() + 2 * static_cast<std::size_t>(W) <= short_lags,
               "the saved grid has more open cells than the engine keeps");
-    conv.restore(inputs, outputs0, outputs1);
-    open = std::move(cells);
     const double fresh_energy = energy_start;
     transfer_run(*resume);
     if (!resume->done()) resume->invalid("the checkpoint has bytes left over");
+    // Magnitudes: a cell holds impulses spread by psi, so |a_k| <= S_J sum |psi|, and an output
+    // F_m = sum_k a_k b_{m-k} is at most sum |a_k| times the kernel's bound, C_0 for G and C_1
+    // for G' (twice that, for the transforms' rounding). Larger values are not a run's: they
+    // would send the search to a return far away, through as many cells.
+    r.require(std::isfinite(sum_j) && sum_j >= 0, "the saved impulses are not finite");
+    const double cell_bound = sum_j * psi_spread * (1 + 1e-9);
+    r.require_within(inputs, cell_bound, "the saved grid's cells");
+    r.require_within(cells, cell_bound, "the saved grid's open cells");
+    r.require_within(outputs0, 2 * cell_bound * C[0], "the saved outputs");
+    r.require_within(outputs1, 2 * cell_bound * C[1], "the saved outputs");
+    conv.restore(inputs, outputs0, outputs1);
+    open = std::move(cells);
     check_impacts(r, result.impact_times, result.impact_speeds, opt.max_impacts);
     r.require(result.impact_times.empty() ? time == 0
                                           : static_cast<double>(time) == result.impact_times.back(),
