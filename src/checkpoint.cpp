@@ -9,8 +9,8 @@
 #include <cstring>
 
 #include "engine/checkpoint_io.hpp"
-#include "restitution/files.hpp"
 #include "restitution/errors.hpp"
+#include "restitution/files.hpp"
 
 namespace restitution {
 
