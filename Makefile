@@ -78,7 +78,7 @@ test-sanitize: deps
 	$(SANITIZE_ENV) RESTITUTION_EXE=build-sanitize/restitution RESTITUTION_NO_MPI_TESTS=1 \
 	  $(PYTHON) -m pytest -q -p no:cacheprovider tests/cli/test_bad_inputs.py \
 	  tests/cli/test_safety.py tests/cli/test_checkpoint.py tests/cli/test_sweep.py \
-	  tests/cli/test_files.py tests/cli/test_sweep_safety.py
+	  tests/cli/test_files.py tests/cli/test_sweep_safety.py tests/cli/test_checkpoint_safety.py
 
 fuzz-deps:
 	@scripts/install-deps.sh $(FUZZ_DEPS)
