@@ -58,9 +58,7 @@ Spectrum chosen_spectrum(const Chain& chain, const py::object& given, SpectrumSo
     throw py::type_error("spectrum: a restitution.Spectrum (restitution.spectrum(chain)), not " +
                          py::str(given.get_type().attr("__name__")).cast<std::string>());
   Spectrum s = given.cast<Spectrum>();
-  if (s.size() != chain.size())
-    throw InputError("spectrum", "has " + std::to_string(s.size()) + " modes; the chain has " +
-                                     std::to_string(chain.size()) + " particles");
+  check_spectrum(chain, s);
   return s;
 }
 

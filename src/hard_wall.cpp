@@ -95,11 +95,7 @@ HardWallResult run(const engine::CheckpointHeader& h, Observer* observer,
 HardWallResult hard_wall(const Chain& chain, const Spectrum& spectrum,
                          const HardWallOptions& options, Observer* observer) {
   validate(chain);
-  if (spectrum.size() != chain.size() || spectrum.g.size() != chain.size()) {
-    throw InputError("spectrum", "has " + std::to_string(spectrum.size()) +
-                                     " modes for a chain of " + std::to_string(chain.size()) +
-                                     " particles");
-  }
+  check_spectrum(chain, spectrum);
   require_positive(options.velocity, "velocity");
   if (options.engine == HardWallEngine::convolution) {
     if (options.precision == Precision::extended)

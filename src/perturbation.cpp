@@ -10,7 +10,7 @@ namespace restitution {
 namespace {
 void check(const Chain& chain, const Spectrum& free, double zeta) {
   validate(chain);
-  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
+  check_spectrum(chain, free);
   require_positive(zeta, "zeta");
 }
 }  // namespace

@@ -379,7 +379,7 @@ SoftWallResult run(const CheckpointHeader& h, Observer* observer, CheckpointRead
 SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
                          Observer* observer) {
   validate(chain);
-  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
+  check_spectrum(chain, free);
   require_positive(options.zeta, "zeta");
   require_positive(options.velocity, "velocity");
   check_wall_stiffness(chain, options.zeta);
@@ -397,7 +397,7 @@ SoftWallResult soft_wall_thermal(const Chain& chain, const Spectrum& free, doubl
                                  double velocity, double temperature, std::uint64_t seed,
                                  Observer* observer) {
   validate(chain);
-  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
+  check_spectrum(chain, free);
   require_positive(zeta, "zeta");
   require_positive(velocity, "velocity");
   check_wall_stiffness(chain, zeta);
@@ -445,6 +445,7 @@ SoftWallResult resume_soft_wall(const std::filesystem::path& file,
 
 WellResult harmonic_well(const Chain& chain, const Spectrum& free, double zeta) {
   validate(chain);
+  check_spectrum(chain, free);
   require_positive(zeta, "zeta");
   check_wall_stiffness(chain, zeta);
   if (const Scaling scale = scaling_for(chain, 1.0, zeta); !scale.identity()) {

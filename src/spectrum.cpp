@@ -428,6 +428,78 @@ Spectrum wall_spectrum(const Chain& chain, double zeta, SpectrumSolver solver,
   return out;
 }
 
+namespace {
+
+// The identities of check_spectrum() hold to 4e-13 relative at worst (measured over the three
+// solvers, n up to 3 10^4, homogeneous, cushioned down to ratio 1e-6, disordered and extreme-unit
+// chains): sums of positive terms carry their terms' relative errors (omega_j: 1e-15; g_j:
+// docs/accuracy.md), not more. 1e-9 leaves rounding far below it, and another chain far above.
+constexpr long double spectrum_tolerance = 1e-9L;
+
+struct Identity {
+  const char* what;
+  long double from_spectrum, from_chain;
+};
+
+}  // namespace
+
+void check_spectrum(const Chain& chain, const Spectrum& spectrum) {
+  validate(chain);
+  const std::size_t n = chain.size();
+  const auto reject = [](const std::string& why) {
+    throw InputError("spectrum", "does not belong to this chain: " + why);
+  };
+  if (spectrum.omega.size() != n || spectrum.g.size() != n)
+    reject(std::to_string(spectrum.omega.size()) + " frequencies and " +
+           std::to_string(spectrum.g.size()) + " weights for " + std::to_string(n) + " particles");
+  if (spectrum.omega[0] != 0.0) reject("omega_1 is not 0 (the c.m. mode)");
+  for (std::size_t j = 0; j < n; ++j) {
+    const double w = spectrum.omega[j], g = spectrum.g[j];
+    if (!(std::isfinite(w) && (j == 0 || w >= spectrum.omega[j - 1])))
+      reject("omega is not finite and ascending at j = " + std::to_string(j + 1));
+    if (!(std::isfinite(g) && g >= 0.0))
+      reject("g is not finite and >= 0 at j = " + std::to_string(j + 1));
+  }
+  // Long double: omega_j^2 and k / m of extreme units (k and m each up to 1e60 apart, anywhere
+  // in double's range) neither overflow nor underflow.
+  using W = long double;
+  W trace = 0, total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const W left = i > 0 ? chain.springs[i - 1] : 0.0, right = i + 1 < n ? chain.springs[i] : 0.0;
+    trace += (left + right) / chain.masses[i];
+    total += chain.masses[i];
+  }
+  W compliance = 0, suffix = 0;  // summed from the far end: S_{i+1} without cancellation
+  for (std::size_t i = n - 1; i-- > 0;) {
+    suffix += chain.masses[i + 1];
+    const W tail = suffix / total;
+    compliance += tail * tail / chain.springs[i];
+  }
+  compliance *= chain.masses[0];
+  W sum_lambda = 0, first_moment = 0, inverse_moment = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const W w = spectrum.omega[j], g2 = static_cast<W>(spectrum.g[j]) * spectrum.g[j];
+    sum_lambda += w * w;
+    first_moment += g2 * w * w;
+    if (j > 0) inverse_moment += g2 / (w * w);
+  }
+  const W g1 = spectrum.g[0];
+  const Identity identities[] = {
+      {"sum omega_j^2 (trace of M^-1 K)", sum_lambda, trace},
+      {"sum g_j^2 omega_j^2 (k_1 / m_1)", first_moment,
+       static_cast<W>(chain.springs[0]) / chain.masses[0]},
+      {"sum g_j^2 / omega_j^2 (the compliance of particle 1)", inverse_moment, compliance},
+      {"g_1^2 (m_1 / M)", g1 * g1, chain.masses[0] / total},
+  };
+  for (const Identity& id : identities) {
+    const W gap = std::fabs(id.from_spectrum - id.from_chain);
+    if (!(gap <= spectrum_tolerance * id.from_chain)) {
+      reject(std::string(id.what) + " is " + format_number(static_cast<double>(id.from_spectrum)) +
+             " where the chain gives " + format_number(static_cast<double>(id.from_chain)));
+    }
+  }
+}
+
 NormalModes normal_modes(const Chain& chain) {
   validate(chain);
   const engine::Scaling s = engine::scaling_for(chain, 1.0);

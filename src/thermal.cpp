@@ -38,7 +38,7 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
   require_positive(velocity, "velocity");
   if (!(std::isfinite(temperature) && temperature >= 0.0))
     throw InputError("temperature", "must be >= 0 and finite");
-  if (spectrum.size() != chain.size()) throw InputError("spectrum", "is not this chain's");
+  check_spectrum(chain, spectrum);
   if (!engine::scaling_for(chain, velocity).identity()) {
     throw InputError("velocity",
                      "thermal runs are in the units given: keep every k, m and v_c within "

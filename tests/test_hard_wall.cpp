@@ -2,13 +2,19 @@
 // extended-precision run of the same mapping.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
 #include <vector>
 
+#include "restitution/collide.hpp"
+#include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
+#include "restitution/perturbation.hpp"
 #include "restitution/recorders.hpp"
+#include "restitution/soft_wall.hpp"
+#include "restitution/thermal.hpp"
 #include "support.hpp"
 
 using namespace restitution;
@@ -154,6 +160,60 @@ TEST(HardWall, GeneralSpectrumGivesTheSameEta) {
   const HardWallResult b = hard_wall(c, general_spectrum(c));
   EXPECT_EQ(a.collisions, b.collisions);
   EXPECT_TRUE(near_absolute(a.eta, b.eta, 2e-12));
+}
+
+// A spectrum of another chain of the same size gave a wrong eta without a word: every entry point
+// that takes a spectrum checks it (check_spectrum(), O(n)), whatever solver made it.
+TEST(HardWall, RefusesTheSpectrumOfAnotherChain) {
+  const auto refusal = [](const auto& call) {
+    try {
+      call();
+    } catch (const InputError& e) {
+      return e.field() + ": " + e.message().substr(0, 29);
+    }
+    return std::string("accepted");
+  };
+  const std::string refused = "spectrum: does not belong to this chain";
+  for (const Chain& c : {cushioned(33, 0.2), random_chain(40, 5, 0.5, 0.3), homogeneous(30)}) {
+    Chain heavier_end = c, stiffer = c;
+    heavier_end.masses.back() *= 1.01;
+    for (double& k : stiffer.springs) k *= 1.0 + 1e-7;
+    std::vector<Chain> others{reversed(c), heavier_end, stiffer};
+    if (!c.homogeneous()) others.push_back(random_chain(c.size(), 99, 0.5, 0.3));
+    for (const Chain& other : others) {
+      for (SpectrumSolver solver : {SpectrumSolver::automatic, SpectrumSolver::lapack}) {
+        const Spectrum wrong = spectrum(other, solver);
+        if (other.masses == c.masses && other.springs == c.springs) continue;  // a symmetric c
+        EXPECT_EQ(refusal([&] { hard_wall(c, wrong); }), refused) << c.name << " " << other.name;
+        EXPECT_EQ(refusal([&] { hard_wall_thermal(c, wrong, 1.0, 0.1, 1); }), refused);
+        SoftWallOptions soft;
+        soft.zeta = 1.0;
+        EXPECT_EQ(refusal([&] { soft_wall(c, wrong, soft); }), refused);
+        EXPECT_EQ(refusal([&] { soft_wall_thermal(c, wrong, 1.0, 1.0, 0.1, 1); }), refused);
+        EXPECT_EQ(refusal([&] { harmonic_well(c, wrong, 1e-3); }), refused);
+        EXPECT_EQ(refusal([&] { perturbation_theory(c, wrong, 1e-3); }), refused);
+      }
+    }
+    // The chain's own, from every solver, in any units.
+    for (SpectrumSolver solver :
+         {SpectrumSolver::automatic, SpectrumSolver::general, SpectrumSolver::lapack}) {
+      EXPECT_NO_THROW(check_spectrum(c, spectrum(c, solver))) << c.name;
+    }
+    Chain extreme = c;
+    for (double& k : extreme.springs) k *= 1e280;
+    for (double& m : extreme.masses) m *= 1e-20;
+    EXPECT_NO_THROW(check_spectrum(extreme, spectrum(extreme))) << c.name;
+    EXPECT_EQ(refusal([&] { check_spectrum(extreme, spectrum(c)); }), refused);
+  }
+  // Sizes, and a spectrum that is no spectrum.
+  const Chain c = homogeneous(10);
+  EXPECT_EQ(refusal([&] { hard_wall(c, spectrum(homogeneous(11))); }), refused);
+  Spectrum swapped = spectrum(c);
+  std::swap(swapped.g[0], swapped.g[1]);
+  EXPECT_EQ(refusal([&] { check_spectrum(c, swapped); }), refused);
+  Spectrum unsorted = spectrum(c);
+  std::reverse(unsorted.omega.begin(), unsorted.omega.end());
+  EXPECT_EQ(refusal([&] { check_spectrum(c, unsorted); }), refused);
 }
 
 TEST(HardWall, DeterministicRunToRun) {

@@ -52,6 +52,22 @@ Spectrum lapack_spectrum(const Chain& chain);
 Spectrum spectrum(const Chain& chain, SpectrumSolver solver = SpectrumSolver::automatic,
                   const SpectrumProgress& progress = {});
 
+// Throws InputError("spectrum", "does not belong to this chain: ...") unless `spectrum` is the
+// free spectrum of `chain` (any solver), in O(n): the sizes, omega ascending from omega_1 = 0,
+// g_j >= 0, and four identities of D = M^-1/2 K M^-1/2 (k_0 = k_n = 0, S_i = m_i + ... + m_n):
+//
+//   sum_j omega_j^2             = trace D   = sum_i (k_{i-1} + k_i) / m_i
+//   sum_j g_j^2 omega_j^2       = D_11      = k_1 / m_1
+//   sum_{j>=2} g_j^2 / omega_j^2 = (D^+)_11 = m_1 sum_i (S_{i+1} / M)^2 / k_i
+//   g_1^2                       = m_1 / M
+//
+// Each side is a sum of positive terms, so rounding moves it by a few ulp of the terms' relative
+// accuracy (1e-15 in omega_j; 1e-12 in the g_j that carry the sums), far below the tolerance,
+// while another chain's spectrum of the same size misses at least one of them: the trace sees
+// every spring and mass, the first moment the contact end, the compliance the whole mass
+// distribution (a chain's mirror image has the same omega_j but not the same g_j).
+void check_spectrum(const Chain& chain, const Spectrum& spectrum);
+
 // The chain with particle 1 in a harmonic well H_I = zeta x_1^2 / 2 (paper Sec. V: K' is K with
 // k_0 = zeta): D' = M^-1/2 K' M^-1/2 = L'^T L', L' the n x n lower bidiagonal with the wall
 // spring as its first row. No zero mode; omega'_j ascending, g'_j = e'_j[1] >= 0. Same solvers

@@ -1,0 +1,79 @@
+"""The Python module under misuse: a spectrum of another chain is refused, thermal_samples is
+bounded and stops on Ctrl-C, chains pickle (a process pool can take them), and collide's default
+chain b is a's mirror image, so that the symmetric collision is a hard wall for any chain."""
+import multiprocessing as mp
+import os
+import pickle
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import restitution as rs
+
+ROOT = Path(__file__).resolve().parents[2]
+BUILD = Path(os.environ.get("RESTITUTION_BUILD_DIR", ROOT / "build"))
+
+
+def mirror(c):
+    return rs.Chain(springs=list(c.springs[::-1]), masses=list(c.masses[::-1]),
+                    spacing=c.spacing)
+
+
+# ---- a spectrum must be the chain's own ----
+
+def other_chains(c):
+    """Chains of c's size that are not c: its mirror image, other springs, other masses."""
+    n = len(c)
+    return [mirror(c), rs.random_chain(n, seed=99, spread=0.5, mass_spread=0.3),
+            rs.Chain(springs=list(c.springs * (1 + 1e-6)), masses=list(c.masses)),
+            rs.Chain(springs=list(c.springs), masses=[*c.masses[:-1], c.masses[-1] * 1.01])]
+
+
+@pytest.mark.parametrize("chain", [rs.cushioned(33, 0.2), rs.random_chain(24, 5, 0.5, 0.3)],
+                         ids=["cushioned", "random"])
+@pytest.mark.parametrize("solver", ["auto", "general", "lapack"])
+def test_a_spectrum_of_another_chain_is_refused(chain, solver):
+    for other in other_chains(chain):
+        wrong = rs.spectrum(other, solver=solver)
+        assert wrong.size() == len(chain)
+        for call in (lambda: rs.hard_wall(chain, spectrum=wrong),
+                     lambda: rs.soft_wall(chain, zeta=1.0, spectrum=wrong)):
+            with pytest.raises(ValueError, match=r"^spectrum: does not belong to this chain: "):
+                call()
+
+
+def test_the_chains_own_spectrum_from_any_solver_is_accepted():
+    for chain in (rs.cushioned(33, 0.2), rs.random_chain(300, 7, 0.9, 0.9), rs.homogeneous(50),
+                  rs.Chain(springs=[1e30] * 20, masses=[1e-20] * 21)):
+        plain = rs.hard_wall(chain)
+        for solver in ("auto", "general", "lapack"):
+            s = rs.spectrum(chain, solver=solver)
+            r = rs.hard_wall(chain, spectrum=s)
+            assert r.stop_reason == "receded"
+            if solver == "auto":
+                assert r.eta == plain.eta
+        rs.soft_wall(chain, zeta=1.0 * chain.springs[0], spectrum=rs.spectrum(chain))
+
+
+def test_a_tampered_spectrum_is_refused():
+    chain = rs.random_chain(20, 3, 0.5, 0.3)
+    state = list(rs.spectrum(chain).__getstate__())
+    for field, change in ((0, lambda w: np.r_[w[:-1], w[-1] * (1 + 1e-7)]),   # one omega_j
+                          (1, lambda g: np.r_[g[1], g[0], g[2:]]),            # two g_j swapped
+                          (0, lambda w: w[::-1])):                            # not ascending
+        bad = list(state)
+        bad[field] = list(change(np.array(state[field])))
+        s = rs.Spectrum.__new__(rs.Spectrum)
+        s.__setstate__(tuple(bad))
+        with pytest.raises(ValueError, match=r"^spectrum: does not belong to this chain: "):
+            rs.hard_wall(chain, spectrum=s)
+
+
+def test_a_spectrum_of_another_size_is_refused():
+    with pytest.raises(ValueError, match=r"^spectrum: does not belong to this chain: "):
+        rs.hard_wall(rs.homogeneous(10), spectrum=rs.spectrum(rs.homogeneous(11)))
