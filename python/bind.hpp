@@ -210,6 +210,9 @@ class PythonInterrupt : public Observer {
   explicit PythonInterrupt(py::object progress = py::none()) : progress_(std::move(progress)) {}
   void on_impact(const ImpactEvent&, const State&) override { ++impacts_; }
   bool keep_going(const State& state) override { return poll(state.time()); }
+  // Between the runs of a loop of short runs (the caller has released the GIL): false once a
+  // signal handler raised, as keep_going.
+  bool between_runs() { return poll(0.0); }
   SpectrumProgress spectrum_callback() {
     return [this](const char*, std::size_t, std::size_t) { return poll(0.0); };
   }

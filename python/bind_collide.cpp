@@ -6,6 +6,8 @@
 
 namespace restitution::python {
 
+static_assert(max_thermal_samples == 1'000'000, "thermal_samples' docstring names the bound");
+
 void bind_collide(py::module_& m) {
   py::class_<CollideResult> cls(m, "CollideResult", R"(Two chains colliding: the outcome.
 
@@ -49,35 +51,48 @@ True
 )");
   m.def(
       "thermal_samples",
-      [](const Chain& chain, double temperature, std::size_t samples, std::uint64_t seed,
+      [](const Chain& chain, double temperature, const py::int_& samples_given, std::uint64_t seed,
          const std::string& wall, double zeta, double velocity, const std::string& solver) {
         const WallKind w = parse<WallKind>(wall, "wall");
         if (w == WallKind::well) throw InputError("wall", "thermal runs: hard or soft");
-        if (samples == 0) throw InputError("samples", "must be at least 1");
-        const Spectrum s = spectrum(chain, parse<SpectrumSolver>(solver, "solver"));
+        // Compared as Python ints, so that -1 and 10**30 are the same ValueError as 0 and 10**12.
+        if (samples_given < py::int_(1) || samples_given > py::int_(max_thermal_samples))
+          throw InputError("samples", "must be from 1 to " + std::to_string(max_thermal_samples) +
+                                          ", got " + py::repr(samples_given).cast<std::string>());
+        const auto samples = samples_given.cast<std::size_t>();
+        validate(chain);
+        const SpectrumSolver solver_kind = parse<SpectrumSolver>(solver, "solver");
+        PythonInterrupt interrupt;
+        const Spectrum s = chosen_spectrum(chain, py::none(), solver_kind, interrupt);
+        interrupt.raise_if_interrupted();
         std::vector<double> eta, e;
         std::vector<std::size_t> collisions;
         std::size_t not_final = 0;
         {
           py::gil_scoped_release release;
-          for (std::size_t i = 0; i < samples; ++i) {
+          // Ctrl-C: each run polls the observer, and the loop between runs (short runs may
+          // never reach a poll); an interrupted draw is not counted.
+          for (std::size_t i = 0; i < samples && interrupt.between_runs(); ++i) {
             double x = 0, r = 0;
             std::size_t f = 0;
             StopReason stop;
             if (w == WallKind::hard) {
-              const HardWallResult h = hard_wall_thermal(chain, s, velocity, temperature, seed + i);
+              const HardWallResult h =
+                  hard_wall_thermal(chain, s, velocity, temperature, seed + i, &interrupt);
               x = h.eta, r = h.velocity_ratio, f = h.collisions, stop = h.stop_reason;
             } else {
               const SoftWallResult h =
-                  soft_wall_thermal(chain, s, zeta, velocity, temperature, seed + i);
+                  soft_wall_thermal(chain, s, zeta, velocity, temperature, seed + i, &interrupt);
               x = h.eta, r = h.velocity_ratio, f = h.collisions, stop = h.stop_reason;
             }
+            if (stop == StopReason::interrupted) break;
             not_final += !is_final(stop);
             eta.push_back(x);
             e.push_back(r);
             collisions.push_back(f);
           }
         }
+        interrupt.raise_if_interrupted();
         const ThermalSummary sum =
             summarize_thermal(eta, e, temperature, chain.total_mass(), velocity);
         py::dict d;
@@ -98,7 +113,8 @@ True
       py::arg("chain"), py::arg("temperature"), py::arg("samples") = 100, py::arg("seed") = 1,
       py::arg("wall") = "hard", py::arg("zeta") = 0.0, py::arg("velocity") = 1.0,
       py::arg("solver") = "auto",
-      R"(Thermal draws (seeds seed .. seed + samples - 1) of a chain hitting a hard or soft wall:
+      R"(Thermal draws (seeds seed .. seed + samples - 1, samples from 1 to 10**6) of a chain
+hitting a hard or soft wall, interruptible by Ctrl-C (KeyboardInterrupt):
 a dict of the summary (eta_mean, eta_std, eta_quantiles at 5/25/50/75/95 %, velocity_ratio_mean,
 p_eta_above_1, tasaki_ratio) and the draws (eta, e, collisions).
 

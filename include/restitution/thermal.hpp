@@ -27,6 +27,11 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
                                  double temperature, std::uint64_t seed,
                                  Observer* observer = nullptr);
 
+// The most draws one call of the CLI (--samples) or of Python's thermal_samples() takes: every
+// draw is kept in memory until the summary, and a mistyped count (10^12) should be refused at
+// once rather than run for days.
+inline constexpr std::size_t max_thermal_samples = 1'000'000;
+
 // What N draws (seeds S .. S + N - 1) give.
 struct ThermalSummary {
   std::size_t samples = 0;

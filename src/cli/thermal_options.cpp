@@ -37,8 +37,8 @@ void ThermalCli::add_to(CLI::App& app) {
   samples_opt = app.add_option("--samples", samples,
                                "Independent draws, seeds S .. S + N - 1: their eta statistics "
                                "(with --out: thermal_samples.csv and a histogram)")
-                    ->check(unsigned_integer(1'000'000))
-                    ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}))
+                    ->check(unsigned_integer(max_thermal_samples))
+                    ->check(CLI::Range(std::size_t{1}, max_thermal_samples))
                     ->group(group);
 }
 

@@ -77,3 +77,53 @@ def test_a_tampered_spectrum_is_refused():
 def test_a_spectrum_of_another_size_is_refused():
     with pytest.raises(ValueError, match=r"^spectrum: does not belong to this chain: "):
         rs.hard_wall(rs.homogeneous(10), spectrum=rs.spectrum(rs.homogeneous(11)))
+
+
+# ---- thermal_samples: bounded and interruptible ----
+
+@pytest.mark.parametrize("samples", [0, -1, 10**6 + 1, 10**12, 10**30])
+def test_thermal_samples_refuses_a_count_out_of_range(samples):
+    # The count is checked before anything else (here a bad solver, which would otherwise end
+    # the call at once instead of a run of 10**12 draws).
+    with pytest.raises(ValueError, match=r"^samples: must be from 1 to 1000000, got "):
+        rs.thermal_samples(rs.homogeneous(10), temperature=1.0, samples=samples, solver="none")
+    assert rs.thermal_samples(rs.homogeneous(3), temperature=1.0, samples=1)["samples"] == 1
+
+
+def test_thermal_samples_still_gives_the_same_draws():
+    d = rs.thermal_samples(rs.homogeneous(10), temperature=0.5, samples=5, seed=3)
+    assert d["samples"] == 5 and d["eta"].shape == (5,)
+    one = rs.thermal_samples(rs.homogeneous(10), temperature=0.5, samples=1, seed=5)
+    assert one["eta"][0] == d["eta"][2]
+
+
+def run_script(code):
+    env = {**os.environ, "PYTHONPATH": str(BUILD / "python")}
+    return subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+
+
+# Short draws (each far below the 0.1 s poll of one run: only the loop's own check can see the
+# signal) and long ones (n = 3000: the run's observer), either way hours of work in all.
+@pytest.mark.parametrize("call", [
+    "rs.thermal_samples(rs.homogeneous(8), temperature=1.0, samples=10**6)",
+    "rs.thermal_samples(rs.homogeneous(3000), temperature=1.0, samples=10**6)",
+    "rs.thermal_samples(rs.homogeneous(8), temperature=1.0, samples=10**6, wall='soft', "
+    "zeta=1.0)"])
+def test_ctrl_c_stops_thermal_samples(call):
+    p = run_script("import restitution as rs\n"
+                   "print('ready', flush=True)\n"
+                   f"try:\n    {call}\n    print('finished')\nexcept KeyboardInterrupt:\n"
+                   "    print('KeyboardInterrupt')\n")
+    try:
+        assert p.stdout.readline().strip() == "ready"
+        time.sleep(1.0)
+        sent = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=10)
+        assert out.strip() == "KeyboardInterrupt", (out, err)
+        assert time.monotonic() - sent < 2.0
+    finally:
+        p.kill()
+        p.wait()
