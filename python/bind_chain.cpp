@@ -2,16 +2,19 @@
 #include "bind.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/chain_file.hpp"
+#include "restitution/collide.hpp"
 
 namespace restitution::python {
 
 void bind_chain(py::module_& m) {
-  py::class_<Chain>(m, "Chain", R"(A harmonic chain: masses m_i (wall side first), springs k_i.
+  py::class_<Chain> chain(m, "Chain",
+                          R"(A harmonic chain: masses m_i (wall side first), springs k_i.
 
 >>> c = restitution.Chain(springs=[1.0, 2.0], masses=[1.0, 1.0, 2.0])
 >>> c.size(), c.total_mass()
 (3, 4.0)
-)")
+)");
+  chain
       .def(py::init([](std::vector<double> springs, std::optional<std::vector<double>> masses,
                        double spacing) {
              Chain c;
@@ -41,8 +44,35 @@ void bind_chain(py::module_& m) {
       .def("size", &Chain::size, "Number of particles n.")
       .def("total_mass", &Chain::total_mass, "M = sum m_i.")
       .def("homogeneous", &Chain::homogeneous, "Equal masses and springs (closed-form spectrum).")
+      .def("reversed", &reversed,
+           "The mirror image: the last particle first (masses and springs reversed), the chain "
+           "seen from its other end; collide's default chain b.")
       .def("__len__", &Chain::size)
-      .def("__repr__", [](const Chain& c) { return "<Chain " + c.name + ">"; });
+      .def("__repr__", [](const Chain& c) { return "<Chain " + c.name + ">"; })
+      // A value: equal when every field is (bit for bit), so unhashable, and picklable, so that
+      // a process pool can take chains (the state is validated on the way back in).
+      .def(
+          "__eq__",
+          [](const Chain& a, const py::object& b) {
+            if (!py::isinstance<Chain>(b)) return false;
+            const Chain& c = b.cast<const Chain&>();
+            return a.masses == c.masses && a.springs == c.springs && a.spacing == c.spacing &&
+                   a.name == c.name;
+          },
+          py::is_operator())
+      .def(py::pickle(
+          [](const Chain& c) { return py::make_tuple(c.masses, c.springs, c.spacing, c.name); },
+          [](const py::tuple& t) {
+            if (t.size() != 4) throw InputError("pickle", "a Chain's state has 4 fields");
+            Chain c;
+            c.masses = t[0].cast<std::vector<double>>();
+            c.springs = t[1].cast<std::vector<double>>();
+            c.spacing = t[2].cast<double>();
+            c.name = t[3].cast<std::string>();
+            validate(c);
+            return c;
+          }));
+  chain.attr("__hash__") = py::none();
   m.def("homogeneous", &homogeneous, py::arg("n"), py::arg("k") = 1.0,
         R"(The homogeneous chain: n unit masses, springs k.
 

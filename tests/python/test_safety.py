@@ -127,3 +127,49 @@ def test_ctrl_c_stops_thermal_samples(call):
     finally:
         p.kill()
         p.wait()
+
+
+# ---- pickling: chains and what a pool of workers passes ----
+
+def test_chain_pickles_with_every_field():
+    for c in (rs.homogeneous(9, k=8.0), rs.cushioned(33, 0.2),
+              rs.Chain(springs=[1.0, 2.5], masses=[1.0, 3.0, 0.5], spacing=0.25),
+              rs.random_chain(40, seed=3, spread=0.5, mass_spread=0.4).reversed()):
+        back = pickle.loads(pickle.dumps(c))
+        assert back == c and back is not c
+        assert back.name == c.name and back.spacing == c.spacing
+        assert np.array_equal(back.masses, c.masses) and np.array_equal(back.springs, c.springs)
+    assert rs.homogeneous(9) != rs.homogeneous(10) and rs.homogeneous(9) != "homogeneous(9)"
+
+
+def test_an_unpickled_chain_is_validated():
+    state = rs.homogeneous(4).__getstate__()
+    c = rs.Chain.__new__(rs.Chain)
+    with pytest.raises(ValueError, match="masses"):
+        c.__setstate__((state[0][:-1], *state[1:]))  # 3 masses for 3 springs
+    with pytest.raises(ValueError, match="pickle"):
+        c.__setstate__(state[:3])
+
+
+def eta_of(chain):
+    return rs.hard_wall(chain).eta
+
+
+def test_a_process_pool_maps_hard_wall_over_chains():
+    chains = [rs.homogeneous(9, k=8.0), rs.cushioned(33, 0.2), rs.random_chain(50, 4, 0.5, 0.3),
+              rs.random_chain(30, 8).reversed()]
+    here = [eta_of(c) for c in chains]
+    # spawn: the workers get the chains by pickle alone (fork would copy the parent's memory).
+    with mp.get_context("spawn").Pool(2) as pool:
+        there = pool.map(eta_of, chains)
+    assert there == here  # bit for bit
+
+
+def test_spectra_and_results_pickle_for_a_pool():
+    c = rs.random_chain(30, 2, 0.5, 0.3)
+    s = rs.spectrum(c)
+    back = pickle.loads(pickle.dumps(s))
+    assert np.array_equal(back.omega, s.omega) and np.array_equal(back.g, s.g)
+    assert rs.hard_wall(c, spectrum=back) == rs.hard_wall(c)
+    r = rs.collide(c, c)
+    assert pickle.loads(pickle.dumps(r)) == r
