@@ -1,4 +1,6 @@
 // Two chains colliding (collide.hpp) and thermal samples (thermal.hpp).
+#include <optional>
+
 #include "bind.hpp"
 #include "restitution/collide.hpp"
 #include "restitution/soft_wall.hpp"
@@ -18,9 +20,12 @@ void bind_collide(py::module_& m) {
   bind_fields<CollideResult>(cls, [](const CollideResult& r) -> const CollideResult& { return r; });
   m.def(
       "collide",
-      [](const Chain& a, const Chain& b, double velocity, double other_velocity,
-         std::size_t max_impacts, const std::string& solver, double temperature,
-         std::uint64_t seed) {
+      [](const Chain& a, const std::optional<Chain>& given_b, double velocity,
+         double other_velocity, std::size_t max_impacts, const std::string& solver,
+         double temperature, std::uint64_t seed) {
+        // The default b makes the collision symmetric about the contact (a's last mass, b's
+        // first): a's mirror image, so that a cold run is a's last mass on a hard wall.
+        const Chain b = given_b ? *given_b : reversed(a);
         CollideOptions o;
         o.velocity = velocity;
         o.other_velocity = other_velocity;
@@ -38,15 +43,18 @@ void bind_collide(py::module_& m) {
         warn_if_not_final(r.stop_reason, "collide");
         return r;
       },
-      py::arg("a"), py::arg("b"), py::arg("velocity") = 1.0, py::arg("other_velocity") = 0.0,
-      py::arg("max_impacts") = 0, py::arg("solver") = "auto", py::arg("temperature") = 0.0,
-      py::arg("seed") = 1,
+      py::arg("a"), py::arg("b") = py::none(), py::arg("velocity") = 1.0,
+      py::arg("other_velocity") = 0.0, py::arg("max_impacts") = 0, py::arg("solver") = "auto",
+      py::arg("temperature") = 0.0, py::arg("seed") = 1,
       R"(Chain a (left, moving right at velocity) hits chain b (right, moving left at
 other_velocity), solved exactly in both chains' normal modes (conventions.md, "Beyond the
-paper"). temperature > 0: both chains start thermal (seed: a's draws, b's from a second stream).
+paper"): a's last mass touches b's first. b=None: a's mirror image, a.reversed(), so that the
+collision is symmetric and a cold one has the eta of hard_wall(a.reversed()) at any speeds.
+temperature > 0: both chains start thermal (seed: a's draws, b's from a second stream).
 
->>> r = restitution.collide(restitution.homogeneous(9), restitution.homogeneous(9))
->>> round(r.eta, 9) == round(restitution.hard_wall(restitution.homogeneous(9)).eta, 9)
+>>> r = restitution.collide(restitution.cushioned(33, 0.2))
+>>> wall = restitution.hard_wall(restitution.cushioned(33, 0.2).reversed())
+>>> round(r.eta, 9) == round(wall.eta, 9)
 True
 )");
   m.def(

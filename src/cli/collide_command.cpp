@@ -26,14 +26,20 @@ class CollideCommand : public Command {
     app_ = parent.add_subcommand(
         "collide",
         "Two chains colliding head-on, solved exactly (conventions.md, \"Beyond the paper\"):\n"
-        "chain A (the chain options) moving right at --velocity, chain B (--other-*, default:\n"
-        "equal to A) moving left at --other-velocity, each evolving in its own normal modes; "
-        "every\n"
-        "contact is an elastic collision of A's last and B's first mass. Reports the coefficient\n"
-        "of restitution e of the c.m. velocities and eta = e^2.");
+        "chain A (the chain options) moving right at --velocity, chain B moving left at\n"
+        "--other-velocity, each evolving in its own normal modes; every contact is an elastic\n"
+        "collision of A's last and B's first mass. Reports the coefficient of restitution e of\n"
+        "the c.m. velocities and eta = e^2.\n"
+        "Chain B: with no --other-* option, A's mirror image (A's masses and springs in reverse\n"
+        "order, so B's first mass is A's last): the collision is then symmetric, and a cold one\n"
+        "gives at any speeds the eta of A's last mass hitting a hard wall (`hard` on A reversed;\n"
+        "for a symmetric chain, on A). With --other-chain, that file's chain, its first mass at\n"
+        "the contact; with other --other-* options, the preset they and A's other options make,\n"
+        "its first mass at the contact.");
     app_->footer(
         "Examples:\n"
-        "  restitution collide --n 100                        two equal chains (= a hard wall)\n"
+        "  restitution collide --n 100                        A and its mirror image (= a hard "
+        "wall)\n"
         "  restitution collide --n 100 --other-n 200 --json   St Venant: e -> n_A / n_B\n"
         "Units: m = a = 1; times in t0. Exit codes as for `hard`.");
     const auto help = [](const char* name) { return option_help(OptionGroup::collide, name); };
@@ -176,12 +182,14 @@ class CollideCommand : public Command {
     return std::find(record_.begin(), record_.end(), name) != record_.end();
   }
 
-  // B: its file; else A's preset and parameters with the --other-* given in their place; else A.
+  // B: its file; else A's preset and parameters with the --other-* given in their place; else
+  // A's mirror image, the one chain B that makes the collision symmetric about the contact
+  // (B's first mass touches, A's last: conventions.md), so equal to a hard wall for any A.
   Chain other_chain(const Chain& a) const {
     if (other_chain_->count()) return chain_from_file(file_);
     const bool any = other_preset_->count() || other_n_->count() || other_k_->count() ||
                      other_ratio_->count() || other_seed_->count();
-    if (!any) return a;
+    if (!any) return reversed(a);
     const std::string preset = other_preset_->count() ? preset_ : chain_.preset;
     const std::size_t n = other_n_->count() ? n_ : chain_.n;
     try {

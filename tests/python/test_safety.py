@@ -173,3 +173,25 @@ def test_spectra_and_results_pickle_for_a_pool():
     assert rs.hard_wall(c, spectrum=back) == rs.hard_wall(c)
     r = rs.collide(c, c)
     assert pickle.loads(pickle.dumps(r)) == r
+
+
+# ---- collide's default chain b ----
+
+@pytest.mark.parametrize("chain", [rs.cushioned(33, 0.2), rs.random_chain(40, 11, 0.5, 0.5),
+                                   rs.homogeneous(30)], ids=["cushioned", "random", "homogeneous"])
+def test_collide_default_b_is_the_mirror_image_and_a_hard_wall(chain):
+    # Equal and opposite speeds: the symmetric collision, each chain at half the closing speed.
+    r = rs.collide(chain, velocity=0.5, other_velocity=0.5)
+    assert r == rs.collide(chain, chain.reversed(), velocity=0.5, other_velocity=0.5)
+    # a's last mass meets the wall: the hard wall of a seen from that end. (The cushioned chain's
+    # stiff end: the two solvers agree to 7e-12 there, to 1e-14 on its soft end.)
+    wall = rs.hard_wall(chain.reversed())
+    assert abs(r.eta - wall.eta) < 2e-11
+    assert r.collisions == wall.collisions
+    # Only the closing speed matters.
+    assert abs(rs.collide(chain).eta - r.eta) < 1e-12
+
+
+def test_collide_default_b_makes_the_soft_end_hit_for_the_reversed_cushion():
+    c = rs.cushioned(33, 0.2)
+    assert abs(rs.collide(c.reversed()).eta - rs.hard_wall(c).eta) < 1e-12
