@@ -72,13 +72,10 @@ CollideResult collide(const Chain& a, const Chain& b, const CollideOptions& opti
     throw InputError("other_velocity", "must be >= 0 and finite");
   if (!(va + vb > 0.0)) throw InputError("velocity", "the chains must approach: v_A + v_B > 0");
   const double closing = va + vb;
-  for (const Chain* c : {&a, &b}) {
-    if (!engine::scaling_for(*c, closing).identity()) {
-      throw InputError(c == &a ? "velocity" : "other_velocity",
-                       "collide runs in the units given: keep every k, m and speed within "
-                       "[2^-40, 2^40] (~1e-12 .. 1e12)");
-    }
-  }
+  // The closing speed is out of range through the larger of the two speeds.
+  const std::string speed_field = va >= vb ? "velocity" : "other_velocity";
+  engine::require_unscaled(a, closing, 0.0, "two chains", speed_field);
+  engine::require_unscaled(b, closing, 0.0, "two chains", speed_field, "other_");
   const Chain a_from_contact = reversed(a);
   const Spectrum sa = spectrum(a_from_contact, solver), sb = spectrum(b, solver);
   ContactModes A(a_from_contact, sa, va), B(b, sb, -vb);

@@ -238,11 +238,7 @@ bool nonlinear(const MdOptions& o) {
 }
 
 void check_units(const Chain& linear, const MdOptions& o) {
-  if (!engine::scaling_for(linear, o.velocity).identity()) {
-    throw InputError("velocity",
-                     "nonlinear bonds run in the units given: keep every k, m and v_c within "
-                     "[2^-40, 2^40] (~1e-12 .. 1e12)");
-  }
+  engine::require_unscaled(linear, o.velocity, 0.0, "nonlinear bonds");
 }
 
 }  // namespace

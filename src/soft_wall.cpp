@@ -403,11 +403,7 @@ SoftWallResult soft_wall_thermal(const Chain& chain, const Spectrum& free, doubl
   check_wall_stiffness(chain, zeta);
   if (!(std::isfinite(temperature) && temperature >= 0.0))
     throw InputError("temperature", "must be >= 0 and finite");
-  if (!scaling_for(chain, velocity, zeta).identity()) {
-    throw InputError("velocity",
-                     "thermal runs are in the units given: keep every k, m, zeta and v_c within "
-                     "[2^-40, 2^40] (~1e-12 .. 1e12)");
-  }
+  require_unscaled(chain, velocity, zeta, "thermal states");
   const std::size_t n = chain.size();
   const ThermalDraw d = draw_thermal(n - 1, temperature, seed);
   const double period = 2.0 * std::numbers::pi / free.omega[1];

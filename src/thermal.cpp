@@ -39,11 +39,7 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
   if (!(std::isfinite(temperature) && temperature >= 0.0))
     throw InputError("temperature", "must be >= 0 and finite");
   check_spectrum(chain, spectrum);
-  if (!engine::scaling_for(chain, velocity).identity()) {
-    throw InputError("velocity",
-                     "thermal runs are in the units given: keep every k, m and v_c within "
-                     "[2^-40, 2^40] (~1e-12 .. 1e12)");
-  }
+  engine::require_unscaled(chain, velocity, 0.0, "thermal states");
   ContactModes c(chain, spectrum, -velocity);
   c.thermalize(temperature, seed);
   const double period = 2.0 * std::numbers::pi / spectrum.omega[1];

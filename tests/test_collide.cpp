@@ -176,3 +176,33 @@ TEST(Collide, BadInputNamesTheField) {
   o.other_velocity = std::nan("");
   EXPECT_EQ(field_of(o), "other_velocity");
 }
+
+// A refusal of the units names the quantity out of range, not one derived from it: extreme
+// springs or masses of either chain, and of the two speeds the one that makes the closing speed.
+TEST(Collide, RangeErrorsNameWhatWasGiven) {
+  const auto field_of = [](const Chain& a, const Chain& b, double va, double vb) {
+    CollideOptions o;
+    o.velocity = va;
+    o.other_velocity = vb;
+    try {
+      collide(a, b, o);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  const Chain c = homogeneous(6);
+  Chain light = random_chain(6, 2, 0.5, 0.3);
+  light.masses[2] = 1e-300;
+  EXPECT_EQ(field_of(c, homogeneous(6, 1e300), 1.0, 0.0), "other_springs");
+  EXPECT_EQ(field_of(c, homogeneous(6, 1e-300), 1.0, 0.0), "other_springs");
+  EXPECT_EQ(field_of(homogeneous(6, 1e300), c, 1.0, 0.0), "springs");
+  EXPECT_EQ(field_of(c, light, 1.0, 0.0), "other_masses");
+  EXPECT_EQ(field_of(light, c, 1.0, 0.0), "masses");
+  EXPECT_EQ(field_of(c, c, 1e300, 0.0), "velocity");
+  EXPECT_EQ(field_of(c, c, 1e-300, 0.0), "velocity");
+  EXPECT_EQ(field_of(c, c, 1.0, 1e300), "other_velocity");
+  EXPECT_EQ(field_of(c, c, 0.0, 1e-300), "other_velocity");
+  // A tiny speed beside an ordinary one leaves an ordinary closing speed.
+  EXPECT_EQ(field_of(c, c, 1.0, 1e-300), "no error");
+}

@@ -159,3 +159,27 @@ TEST(Thermal, MdFromTheSameDrawAgrees) {
     EXPECT_EQ(md_soft.collisions, soft.collisions) << seed;
   }
 }
+
+// Thermal states run in the units given; a refusal names the quantity out of range.
+TEST(Thermal, RangeErrorsNameWhatWasGiven) {
+  const auto field_of = [](const Chain& c, double velocity, double zeta) {
+    try {
+      if (zeta > 0)
+        soft_wall_thermal(c, spectrum(c), zeta, velocity, 0.1, 1);
+      else
+        hard_wall_thermal(c, spectrum(c), velocity, 0.1, 1);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  Chain light = homogeneous(6);
+  light.masses[0] = 1e-20;
+  for (double zeta : {0.0, 1.0}) {
+    EXPECT_EQ(field_of(homogeneous(6, 1e300), 1.0, zeta * 1e300), "springs");
+    EXPECT_EQ(field_of(homogeneous(6, 1e-30), 1.0, zeta * 1e-30), "springs");
+    EXPECT_EQ(field_of(light, 1.0, zeta), "masses");
+    EXPECT_EQ(field_of(homogeneous(6), 1e300, zeta), "velocity");
+    EXPECT_EQ(field_of(homogeneous(6), 1.0, zeta), "no error");
+  }
+}

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "chain_options.hpp"
 #include "commands.hpp"
 #include "git_hash.hpp"
 #include "progress.hpp"
@@ -34,6 +35,7 @@ namespace {
 // The library names its parameters ("zeta", "mass_spread"); where the command has the option
 // of that name, the message names the flag. ("chain" is the chain as a whole, however given.)
 std::string field_as_flag(const CLI::App& command, const std::string& field) {
+  if (std::string flag = preset_flag(command, field); !flag.empty()) return flag;
   if (field.empty() || field == "chain" ||
       field.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
     return field;

@@ -15,7 +15,7 @@ CLI::Validator number_in(double lo, double hi, bool lo_closed, bool hi_closed) {
   std::string range = std::string(lo_closed ? "[" : "(") + CLI::detail::to_string(lo) + ", " +
                       (std::isinf(hi) ? std::string("inf") : CLI::detail::to_string(hi)) +
                       (hi_closed ? "]" : ")");
-  if (lo == 0.0 && std::isinf(hi)) range = "positive and finite";
+  if (lo == 0.0 && std::isinf(hi)) range = lo_closed ? "finite, >= 0" : "positive and finite";
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         double x = 0.0;
@@ -28,8 +28,9 @@ CLI::Validator number_in(double lo, double hi, bool lo_closed, bool hi_closed) {
         if (text.size() > 40) text = text.substr(0, 40) + "...";  // (the message, not the value)
         const bool ok = used == text.size() && std::isfinite(x) && (lo_closed ? x >= lo : x > lo) &&
                         (hi_closed ? x <= hi : x < hi);
-        const std::string want =
-            range.front() == 'p' ? "a positive finite number" : "a number in " + range;
+        const std::string want = range.front() == 'p'   ? "a positive finite number"
+                                 : range.front() == 'f' ? "a finite number >= 0"
+                                                        : "a number in " + range;
         const std::string shown = text.size() > 40 ? text.substr(0, 40) + "..." : text;
         return ok ? std::string() : "must be " + want + ", got '" + shown + "'";
       },
@@ -48,6 +49,34 @@ CLI::Validator unsigned_integer(std::uint64_t max) {
         return "must be a whole number from 0 to " + std::to_string(max) + ", got '" + shown + "'";
       },
       "", "INT");
+}
+
+std::string preset_flag(const CLI::App& command, const std::string& field) {
+  const bool other = field.rfind("other_", 0) == 0;
+  const std::string what = other ? field.substr(6) : field;
+  if (what != "springs" && what != "masses") return {};
+  const auto given = [&](const char* flag) {
+    const CLI::Option* o = command.get_option_no_throw(flag);
+    return o != nullptr && o->count() > 0;
+  };
+  std::string preset = "homogeneous";
+  if (given("--preset")) preset = command.get_option("--preset")->as<std::string>();
+  // Chain B is A's mirror image unless an --other-* option builds it (collide_command.cpp).
+  bool built = false;
+  if (other) {
+    if (given("--other-chain")) return {};
+    built = given("--other-preset") || given("--other-n") || given("--other-k") ||
+            given("--other-ratio") || given("--other-seed");
+    if (given("--other-preset")) preset = command.get_option("--other-preset")->as<std::string>();
+  }
+  if (given("--chain") && !built) return {};
+  const auto own = [&](const char* flag, const char* other_flag) {
+    return std::string(built && given(other_flag) ? other_flag : flag);
+  };
+  if (what == "masses") return preset == "random" ? "--mass-spread" : "";
+  if (preset == "cushioned") return own("--ratio", "--other-ratio");
+  if (preset == "random") return "--spread";
+  return own("--k", "--other-k");
 }
 
 void ChainOptions::add_to(CLI::App& app) {

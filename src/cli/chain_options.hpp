@@ -19,6 +19,13 @@ inline CLI::Validator positive_finite() {
   return number_in(0.0, std::numeric_limits<double>::infinity(), false, false);
 }
 
+// The preset parameter that made a chain's springs or masses, for an error the library reports on
+// the chain as a whole ("springs", "masses"; "other_springs", "other_masses" for collide's chain
+// B), read from the command's parsed options: "--k", "--ratio", "--spread", "--mass-spread" or
+// their --other-* forms. Empty for any other field, and for a chain from a file, where the
+// field is the file's own key.
+std::string preset_flag(const CLI::App& command, const std::string& field);
+
 struct ChainOptions {
   std::string preset = "homogeneous";  // homogeneous | cushioned | random
   std::size_t n = 100;

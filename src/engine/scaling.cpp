@@ -105,6 +105,27 @@ Scaling scaling_for(const Chain& chain, double velocity, double zeta) {
   return s;
 }
 
+void require_unscaled(const Chain& chain, double velocity, double zeta, const std::string& what,
+                      const std::string& velocity_field, const std::string& prefix) {
+  const auto [k_lo, k_hi] = std::minmax_element(chain.springs.begin(), chain.springs.end());
+  const auto [m_lo, m_hi] = std::minmax_element(chain.masses.begin(), chain.masses.end());
+  const auto refuse = [&](const std::string& field, const std::string& got) {
+    throw InputError(prefix + field, what +
+                                         " run in the units given: keep every k, m, zeta and "
+                                         "speed within [2^-40, 2^40] (~1e-12 .. 1e12), got " +
+                                         got);
+  };
+  const auto span = [](double lo, double hi) {
+    return lo == hi ? format_number(lo) : format_number(lo) + " .. " + format_number(hi);
+  };
+  if (!(inside(*k_lo, window) && inside(*k_hi, window)))
+    refuse("springs", "k " + span(*k_lo, *k_hi));
+  if (!(inside(*m_lo, window) && inside(*m_hi, window)))
+    refuse("masses", "m " + span(*m_lo, *m_hi));
+  if (zeta != 0.0 && !inside(zeta, window)) refuse("zeta", format_number(zeta));
+  if (!inside(velocity, window)) refuse(velocity_field, format_number(velocity));
+}
+
 Chain scaled(const Chain& chain, const Scaling& s) {
   Chain out = chain;
   for (double& k : out.springs) k = std::ldexp(k, s.spring_exp);

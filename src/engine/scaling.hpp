@@ -11,6 +11,7 @@
 // [2^-40, 2^40]) nothing is scaled, so ordinary runs are untouched.
 #include <complex>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "restitution/chain.hpp"
@@ -38,6 +39,15 @@ struct Scaling {
 // the chain's own spread (k_max / k_min, m_max / m_min) or the wall's ratio to the springs is
 // beyond what any scaling can bring into range.
 Scaling scaling_for(const Chain& chain, double velocity, double zeta = 0.0);
+
+// For the solvers that run in the units given (thermal states, two chains, nonlinear bonds):
+// throws InputError unless every k, m, zeta (0: none) and the speed lie in the window where
+// nothing is scaled, naming the first quantity outside it ("springs", "masses", "zeta" or
+// `velocity_field`, each after `prefix`), so that a refusal names what the caller gave, not a
+// quantity derived from it. `what` begins the message ("thermal runs").
+void require_unscaled(const Chain& chain, double velocity, double zeta, const std::string& what,
+                      const std::string& velocity_field = "velocity",
+                      const std::string& prefix = "");
 
 // The chain, spectrum and speed in the scaled units.
 Chain scaled(const Chain& chain, const Scaling& s);

@@ -1,8 +1,12 @@
-"""`collide`'s chain B by default: A's mirror image, so that the symmetric collision is the
-hard wall of A's contact end for any chain."""
+"""`collide` under extreme values: every numeric option, given 1e300, 1e-300, -1, nan or inf,
+either runs (where the value is usable) or exits 2 with one line naming that very option, never
+an option derived from it; the same for the thermal options and the units checks of the solvers
+that run in the units given. And chain B's default is A's mirror image, so that the symmetric
+collision is the hard wall of A's contact end for any chain."""
 import json
 import os
 import random
+import re
 import subprocess
 from pathlib import Path
 
@@ -11,8 +15,72 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 EXE = os.environ.get("RESTITUTION_EXE", str(ROOT / "build" / "restitution"))
 
+EXTREMES = ["1e300", "1e-300", "-1", "nan", "inf"]
+# Each numeric option of collide, with what it needs beside it.
+OPTIONS = {
+    "--n": [], "--k": [], "--ratio": ["--preset", "cushioned"],
+    "--seed": ["--preset", "random"], "--spread": ["--preset", "random"],
+    "--mass-spread": ["--preset", "random"],
+    "--other-n": [], "--other-k": [], "--other-ratio": ["--other-preset", "cushioned"],
+    "--other-seed": ["--other-preset", "random"],
+    "--velocity": [], "--other-velocity": [], "--max-impacts": [],
+    "--temperature": ["--initial", "thermal"],
+    "--thermal-seed": ["--initial", "thermal", "--temperature", "0.01"],
+    "--samples": ["--initial", "thermal", "--temperature", "0.01"],
+    "--threads": [],
+}
+# The values that are usable: a run, exit 0.
+USABLE = {("--other-velocity", "1e-300"),  # beside v_A = 1: the closing speed is ordinary
+          ("--spread", "1e-300"), ("--mass-spread", "1e-300"),  # nearly homogeneous
+          ("--temperature", "1e-300")}  # nearly cold
+
+
 def run(*args):
     return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=120)
+
+
+def test_every_numeric_option_is_covered():
+    help_text = run("collide", "--help").stdout
+    numeric = set(re.findall(r"^\s+(--[\w-]+) (?:FLOAT|UINT|INT)\b", help_text, re.M))
+    assert numeric == set(OPTIONS), numeric ^ set(OPTIONS)
+
+
+@pytest.mark.parametrize("value", EXTREMES)
+@pytest.mark.parametrize("option", list(OPTIONS))
+def test_an_extreme_value_names_its_own_option(option, value):
+    r = run("collide", "--n", "10", *OPTIONS[option], f"{option}={value}")
+    if (option, value) in USABLE:
+        assert r.returncode == 0, r.stderr
+        return
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert lines[0].startswith(f"error: {option}: "), lines[0]
+
+
+# The solvers that run in the units given (thermal states, nonlinear bonds) name the chain's
+# parameter or the speed that is out of range, not the speed by default.
+@pytest.mark.parametrize("args,option", [
+    (["hard", "--initial", "thermal", "--temperature", "1", "--k", "1e300"], "--k"),
+    (["hard", "--initial", "thermal", "--temperature", "1", "--k", "1e-300"], "--k"),
+    (["hard", "--initial", "thermal", "--temperature", "1", "--preset", "cushioned", "--ratio",
+      "1e-300"], "--ratio"),
+    (["hard", "--initial", "thermal", "--temperature", "1", "--velocity", "1e300"], "--velocity"),
+    (["soft", "--zeta", "1e200", "--initial", "thermal", "--temperature", "1", "--k", "1e200"],
+     "--k"),
+    (["md", "--bond", "fpu-beta", "--beta", "1", "--k", "1e300"], "--k"),
+    (["collide", "--preset", "cushioned", "--n", "11", "--ratio", "1e-300", "--other-preset",
+      "homogeneous"], "--ratio"),
+    (["collide", "--n", "10", "--other-preset", "cushioned", "--other-ratio", "1e-30"],
+     "--other-ratio"),
+    (["collide", "--n", "10", "--velocity", "0", "--other-velocity", "1e-300"],
+     "--other-velocity"),
+])
+def test_units_refusals_name_the_option_given(args, option):
+    r = run(*args)
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: {option}: "), r.stderr
 
 
 def json_of(*args):
