@@ -427,7 +427,7 @@ SoftWallResult run(const CheckpointHeader& h, Observer* observer, CheckpointRead
 SoftWallResult soft_wall(const Chain& chain, const Spectrum& free, const SoftWallOptions& options,
                          Observer* observer) {
   validate(chain);
-  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
+  check_spectrum(chain, free);
   require_positive(options.zeta, "zeta");
   require_positive(options.velocity, "velocity");
   check_wall_stiffness(chain, options.zeta);
@@ -445,17 +445,13 @@ SoftWallResult soft_wall_thermal(const Chain& chain, const Spectrum& free, doubl
                                  double velocity, double temperature, std::uint64_t seed,
                                  Observer* observer) {
   validate(chain);
-  if (free.size() != chain.size()) throw InputError("spectrum", "does not match the chain");
+  check_spectrum(chain, free);
   require_positive(zeta, "zeta");
   require_positive(velocity, "velocity");
   check_wall_stiffness(chain, zeta);
   if (!(std::isfinite(temperature) && temperature >= 0.0))
     throw InputError("temperature", "must be >= 0 and finite");
-  if (!scaling_for(chain, velocity, zeta).identity()) {
-    throw InputError("velocity",
-                     "thermal runs are in the units given: keep every k, m, zeta and v_c within "
-                     "[2^-40, 2^40] (~1e-12 .. 1e12)");
-  }
+  require_unscaled(chain, velocity, zeta, "thermal states");
   const std::size_t n = chain.size();
   const ThermalDraw d = draw_thermal(n - 1, temperature, seed);
   const double period = 2.0 * std::numbers::pi / free.omega[1];
@@ -493,6 +489,7 @@ SoftWallResult resume_soft_wall(const std::filesystem::path& file,
 
 WellResult harmonic_well(const Chain& chain, const Spectrum& free, double zeta) {
   validate(chain);
+  check_spectrum(chain, free);
   require_positive(zeta, "zeta");
   check_wall_stiffness(chain, zeta);
   if (const Scaling scale = scaling_for(chain, 1.0, zeta); !scale.identity()) {
