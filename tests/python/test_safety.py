@@ -1,7 +1,6 @@
 """The Python module under misuse: a spectrum of another chain is refused, thermal_samples is
 bounded and stops on Ctrl-C, chains pickle (a process pool can take them), and collide's default
 chain b is a's mirror image, so that the symmetric collision is a hard wall for any chain."""
-import multiprocessing as mp
 import os
 import pickle
 import signal
@@ -151,18 +150,34 @@ def test_an_unpickled_chain_is_validated():
         c.__setstate__(state[:3])
 
 
+POOL_SCRIPT = """
+import multiprocessing as mp
+import restitution as rs
+
 def eta_of(chain):
     return rs.hard_wall(chain).eta
 
-
-def test_a_process_pool_maps_hard_wall_over_chains():
+if __name__ == "__main__":
     chains = [rs.homogeneous(9, k=8.0), rs.cushioned(33, 0.2), rs.random_chain(50, 4, 0.5, 0.3),
               rs.random_chain(30, 8).reversed()]
     here = [eta_of(c) for c in chains]
     # spawn: the workers get the chains by pickle alone (fork would copy the parent's memory).
     with mp.get_context("spawn").Pool(2) as pool:
         there = pool.map(eta_of, chains)
-    assert there == here  # bit for bit
+    print(there == here, [x.hex() for x in there], [x.hex() for x in here])
+"""
+
+
+def test_a_process_pool_maps_hard_wall_over_chains(tmp_path):
+    # A script of its own: spawned workers import the main module by its path, which a test
+    # module is not (tests/cli has a test_safety.py too).
+    script = tmp_path / "pool.py"
+    script.write_text(POOL_SCRIPT)
+    env = {**os.environ, "PYTHONPATH": str(BUILD / "python")}
+    r = subprocess.run([sys.executable, str(script)], env=env, capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split()[0] == "True", r.stdout  # bit for bit
 
 
 def test_spectra_and_results_pickle_for_a_pool():
