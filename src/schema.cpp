@@ -236,7 +236,9 @@ constexpr OptionDoc md_docs[] = {
 };
 
 constexpr OptionDoc collide_docs[] = {
-    {"other-preset", "", "chain B's preset (default: A's); B's options not given are A's"},
+    {"other-preset", "",
+     "chain B's preset (default: A's); B's options not given are A's (no --other-* option: B is "
+     "A's mirror image)"},
     {"other-n", "", "particles of chain B"},
     {"other-k", "m/t0^2", "chain B's spring constant (homogeneous)"},
     {"other-ratio", "", "chain B's cushion ratio (cushioned)"},

@@ -170,7 +170,7 @@ if __name__ == "__main__":
 
 def test_a_process_pool_maps_hard_wall_over_chains(tmp_path):
     # A script of its own: spawned workers import the main module by its path, which a test
-    # module is not (tests/cli has a test_safety.py too).
+    # module is not (pytest imports it under names of its own).
     script = tmp_path / "pool.py"
     script.write_text(POOL_SCRIPT)
     env = {**os.environ, "PYTHONPATH": str(BUILD / "python")}
