@@ -11,6 +11,7 @@ in a/v_c, energies in m v_c^2, spring and wall stiffnesses in m v_c^2/a^2.
 import json
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -54,13 +55,26 @@ def save_figure(fig, path):
     if path.exists() and not path.is_file():
         raise SystemExit(f"error: --out: {path} is not a regular file; restitution writes only "
                          "regular files")
-    temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    temporary = Path(name)
     try:
-        fig.savefig(temporary, format=path.suffix[1:])
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format=path.suffix[1:])
+        if path.exists():  # a replaced file keeps its permissions
+            os.chmod(temporary, path.stat().st_mode & 0o7777)
+        else:
+            os.chmod(temporary, 0o666 & ~current_umask())
         os.replace(temporary, path)
     except OSError as e:
-        temporary.unlink(missing_ok=True)
         raise SystemExit(f"error: --out: cannot write {path}: {e.strerror or e}")
+    finally:
+        temporary.unlink(missing_ok=True)
+
+
+def current_umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def save(fig, out, name):

@@ -139,14 +139,8 @@ void check_checkpoint_free(const std::filesystem::path& file) {
     throw InputError("--checkpoint", files::shown(file) + " is being written by another run");
 }
 
-void clear_checkpoint_target(const std::filesystem::path& file) {
-  struct stat info {};
-  if (::lstat(file.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return;
-  if (engine::is_checkpoint_or_empty(file)) return;
-  std::error_code error;
-  if (!std::filesystem::remove(file, error) && error)
-    throw InputError("--checkpoint",
-                     "cannot replace " + files::shown(file) + ": " + error.message());
+void allow_replacing_checkpoint_target(const std::filesystem::path& file) {
+  files::allow_replace(file);
 }
 
 }  // namespace restitution

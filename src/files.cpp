@@ -19,7 +19,7 @@ namespace restitution::files {
 namespace {
 
 // A file by its device, inode and birth time: the inode alone would match a later file that
-// reuses the number of a deleted input (a long Python session reads many files), and the change
+// reuses the number of a deleted input (a long-lived Python process reads many files), and the change
 // time would let an input that the run itself writes (a store) drop out. Where the file system
 // keeps no birth time, the inode alone.
 using FileKey = std::tuple<dev_t, ino_t, long long, long long>;
@@ -43,6 +43,10 @@ std::mutex inputs_mutex;
 std::set<FileKey>& inputs() {
   static std::set<FileKey> noted;
   return noted;
+}
+std::set<FileKey>& replaceable() {  // allow_replace()'s files (under inputs_mutex)
+  static std::set<FileKey> allowed;
+  return allowed;
 }
 
 void note(const FileKey& key) {
@@ -71,7 +75,10 @@ std::string type_text(mode_t mode) {
 }  // namespace
 
 std::string shown(const std::filesystem::path& path) {
-  const std::string text = path.string();
+  return printable(path.string());
+}
+
+std::string printable(std::string_view text) {
   std::string out;
   for (const char c : text.substr(0, 200)) {
     const auto u = static_cast<unsigned char>(c);
@@ -142,6 +149,13 @@ bool is_input(const std::filesystem::path& path) {
   return inputs().count(key_of(info, path)) > 0;
 }
 
+void allow_replace(const std::filesystem::path& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return;
+  const std::lock_guard<std::mutex> lock(inputs_mutex);
+  replaceable().insert(key_of(info, path));
+}
+
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
   struct stat x {
   }, y{};
@@ -186,8 +200,10 @@ void check_output(const std::filesystem::path& path, const OutputRule& rule) {
                                      "; restitution writes only regular files");
   {
     const std::lock_guard<std::mutex> lock(inputs_mutex);
-    if (inputs().count(key_of(info, path)) > 0)
+    const FileKey key = key_of(info, path);
+    if (inputs().count(key) > 0)
       throw InputError(rule.field, shown(path) + " is an input of this run; it is never replaced");
+    if (replaceable().count(key) > 0) return;
   }
   if (rule.same_kind && rule.same_kind(path)) return;
   if (rule.force) return;
@@ -242,6 +258,9 @@ AtomicFile::AtomicFile(const std::filesystem::path& path, OutputRule rule)
     : path_(path), rule_(std::move(rule)) {
   check_output(path_, rule_);
   const int fd = create_temporary(path_, rule_.field, temporary_);
+  // A replaced file keeps its permissions (an export kept private stays private).
+  struct stat old {};
+  if (::stat(path_.c_str(), &old) == 0) ::fchmod(fd, old.st_mode & 07777);
   stream_ = std::make_unique<Stream>(fd);
 }
 
@@ -270,7 +289,7 @@ void AtomicFile::commit() {
   // The filebuf owns the descriptor: close it through the filebuf and check.
   if (stream_->buffer.close() == nullptr) fail("close failed", errno);
   stream_.reset();
-  // The target again, now: it may have been replaced by something else while we wrote.
+  // The target again, now: it may have been replaced by something else while this was written.
   try {
     check_output(path_, rule_);
   } catch (...) {

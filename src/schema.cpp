@@ -237,8 +237,9 @@ constexpr OptionDoc md_docs[] = {
 
 constexpr OptionDoc collide_docs[] = {
     {"other-preset", "",
-     "chain B's preset (default: A's); B's options not given are A's (no --other-* option: B is "
-     "A's mirror image)"},
+     "chain B's preset (default: A's); B's options not given are A's (none of "
+     "--other-preset/n/k/ratio/seed/chain: "
+     "B is A's mirror image)"},
     {"other-n", "", "particles of chain B"},
     {"other-k", "m/t0^2", "chain B's spring constant (homogeneous)"},
     {"other-ratio", "", "chain B's cushion ratio (cushioned)"},

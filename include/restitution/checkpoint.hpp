@@ -63,8 +63,9 @@ void check_checkpoint_target(const std::filesystem::path& file, bool force,
 // the lock on `file` now (check_checkpoint_target's last check, alone: a --resume file that is
 // written on).
 void check_checkpoint_free(const std::filesystem::path& file);
-// Removes a regular file at `file` that is not a checkpoint (the caller's --force, after
-// check_checkpoint_target): a run's checkpoint replaces only checkpoints.
-void clear_checkpoint_target(const std::filesystem::path& file);
+// Lets the run's first checkpoint replace the regular file at `file` though it is not a checkpoint
+// (the caller's --force, after check_checkpoint_target); the file stays until that first write, so
+// a run that ends before it leaves the file as it was.
+void allow_replacing_checkpoint_target(const std::filesystem::path& file);
 
 }  // namespace restitution

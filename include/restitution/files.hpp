@@ -27,7 +27,7 @@
 
 namespace restitution::files {
 
-// A file could not be written (a full disk, a write error, a closed pipe): names the option that
+// A file could not be written (a full disk, a write error, a closed descriptor): names the option that
 // named it (or "stdout"). An InputError, so the CLI prints one line and exits with 2.
 class OutputError : public InputError {
  public:
@@ -40,7 +40,9 @@ inline constexpr std::uintmax_t claims_limit = std::uintmax_t{64} << 20;  // rep
 // The deepest JSON nesting accepted anywhere (a chain file needs 2, a result 4).
 inline constexpr int json_depth_limit = 64;
 
-// `path` printable in one line: control characters escaped, at most 200 characters.
+// `text` printable in one line: control characters escaped (\x0a), at most 200 characters.
+std::string printable(std::string_view text);
+// The same of a path.
 std::string shown(const std::filesystem::path& path);
 
 // The whole of a regular file of at most `limit` bytes; InputError naming `field` otherwise.
@@ -54,6 +56,10 @@ void require_regular(const std::filesystem::path& path, const std::string& field
 void note_input(const std::filesystem::path& path);
 // Whether `path` is (the same inode as) a file noted as an input.
 bool is_input(const std::filesystem::path& path);
+// Lets check_output() replace this existing regular file without force, for the rest of the
+// process (never when it is an input): a command's --force for a file that a library writes later
+// (a checkpoint is written first minutes into a run, and must not be removed before then).
+void allow_replace(const std::filesystem::path& path);
 // Whether two paths name the same existing file.
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
 
@@ -120,7 +126,7 @@ class StreamFile {
 void write_file(const std::filesystem::path& path, std::string_view text, const OutputRule& rule);
 
 // Flushes stdout: OutputError("stdout") when anything written to it was lost (a full device, a
-// closed pipe).
+// closed descriptor; a pipe closed by its reader ends the process by SIGPIPE, as for any tool).
 void flush_stdout();
 
 // fsync of the directory holding `path`, so that a rename into it is durable.

@@ -31,12 +31,12 @@ class CollideCommand : public Command {
         "--other-velocity, each evolving in its own normal modes; every contact is an elastic\n"
         "collision of A's last and B's first mass. Reports the coefficient of restitution e of\n"
         "the c.m. velocities and eta = e^2.\n"
-        "Chain B: with no --other-* option, A's mirror image (A's masses and springs in reverse\n"
-        "order, so B's first mass is A's last): the collision is then symmetric, and a cold one\n"
-        "gives at any speeds the eta of A's last mass hitting a hard wall (`hard` on A reversed;\n"
-        "for a symmetric chain, on A). With --other-chain, that file's chain, its first mass at\n"
-        "the contact; with other --other-* options, the preset they and A's other options make,\n"
-        "its first mass at the contact.");
+        "Chain B: without --other-preset, -n, -k, -ratio, -seed and -chain, A's mirror image (A's\n"
+        "masses and springs in reverse order, so B's first mass is A's last): the collision is\n"
+        "then symmetric, and a cold one gives at any speeds the eta of A's last mass hitting a\n"
+        "hard wall (`hard` on A reversed; for a symmetric chain, on A). With --other-chain, that\n"
+        "file's chain, its first mass at the contact; with the other options above, the preset\n"
+        "they and A's other options make, its first mass at the contact.");
     app_->footer(
         "Examples:\n"
         "  restitution collide --n 100                        A and its mirror image (= a hard "

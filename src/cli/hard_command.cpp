@@ -195,7 +195,7 @@ class HardCommand : public Command {
     std::optional<CheckpointLock> lock;
     if (checkpoint_opt_->count() > 0 || resume_opt_->count() > 0)
       lock.emplace(checkpoint_opt_->count() > 0 ? checkpoint_ : resume_);
-    if (force_ && checkpoint_opt_->count() > 0) clear_checkpoint_target(checkpoint_);
+    if (force_ && checkpoint_opt_->count() > 0) allow_replacing_checkpoint_target(checkpoint_);
     if (resume_opt_->count() > 0) return run_resumed();
     const bool want_modes = wants("modes"), want_traj = wants("trajectory");
     HardWallOptions options;

@@ -275,11 +275,7 @@ class MdCommand : public Command {
   // eta(v) at log-spaced speeds: one CSV row per speed, flushed (a killed scan keeps its rows),
   // then the figure; --json prints the rows as one object as well.
   int run_scan(const Chain& chain, MdOptions options, const Scan& scan) const {
-    const std::filesystem::path dir = record_directory(out_, force_);
-    const std::filesystem::path path = dir / "velocity_scan.csv";
-    files::StreamFile file(path, {"--out", "CSV file", true, nullptr});
-    std::ostream& out = file.out();
-    for (const double v : {scan.from, scan.to}) {  // refused before any row is written
+    for (const double v : {scan.from, scan.to}) {  // refused before any file is touched
       options.velocity = v;
       try {
         check_md_options(chain, options);
@@ -288,6 +284,10 @@ class MdCommand : public Command {
                          e.message() + " (at --velocity-scan v = " + format_number(v) + ")");
       }
     }
+    const std::filesystem::path dir = record_directory(out_, force_);
+    const std::filesystem::path path = dir / "velocity_scan.csv";
+    files::StreamFile file(path, {"--out", "CSV file", true, nullptr});
+    std::ostream& out = file.out();
     out << provenance_comment();
     out << "velocity[a/"
            "t0],eta,velocity_ratio,collisions,contact_time[t0],energy_drift,steps,dt[t0],"

@@ -144,7 +144,7 @@ class SoftCommand : public Command {
     std::optional<CheckpointLock> lock;
     if (checkpoint_opt_->count() > 0 || resume_opt_->count() > 0)
       lock.emplace(checkpoint_opt_->count() > 0 ? checkpoint_ : resume_);
-    if (force_ && checkpoint_opt_->count() > 0) clear_checkpoint_target(checkpoint_);
+    if (force_ && checkpoint_opt_->count() > 0) allow_replacing_checkpoint_target(checkpoint_);
     if (resume_opt_->count() > 0) return run_resumed();
     const bool scanning = scan_opt_->count() > 0;
     const Chain chain = chain_.chain();
@@ -271,17 +271,17 @@ class SoftCommand : public Command {
   }
 
   int run_scan(const Chain& chain, const Spectrum& free, const Scan& scan) {
-    std::optional<files::StreamFile> file;
-    if (out_opt_->count() > 0)
-      file.emplace(record_directory(out_, force_) / "zeta_scan.csv",
-                   files::OutputRule{"--out", "CSV file", true, nullptr});
-    for (const double zeta : {scan.from, scan.to}) {  // refused before any row is written
+    for (const double zeta : {scan.from, scan.to}) {  // refused before any file is touched
       try {
         check_wall_stiffness(chain, zeta);
       } catch (const InputError& e) {
         throw InputError("--zeta-scan", e.message());
       }
     }
+    std::optional<files::StreamFile> file;
+    if (out_opt_->count() > 0)
+      file.emplace(record_directory(out_, force_) / "zeta_scan.csv",
+                   files::OutputRule{"--out", "CSV file", true, nullptr});
     std::ostream& out = file ? file->out() : std::cout;
     if (file) out << provenance_comment();
     out << "zeta[m/t0^2],eta_one_sided,inelasticity_one_sided,collisions,contact_time[t0],eta_well,"

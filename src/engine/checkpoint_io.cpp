@@ -120,7 +120,9 @@ CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
   temporary_ = temporary.string();
   files::check_output(temporary, {"--checkpoint", "restitution checkpoint's leftover", false,
                                   is_checkpoint_or_empty});
-  fd_ = FileDescriptor(::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
+  // O_NOFOLLOW: a leftover that is a link to some other file is refused, not written through.
+  fd_ = FileDescriptor(
+      ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0666));
   if (!fd_.open())
     throw InputError("--checkpoint", "cannot write " + temporary_ + ": " + std::strerror(errno));
   // Grown as written, up to io_block: a small checkpoint touches few pages.

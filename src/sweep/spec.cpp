@@ -119,7 +119,7 @@ nlohmann::json from_toml(const toml::node& node, const std::string& where) {
       nlohmann::json out = nlohmann::json::object();
       for (auto&& [key, value] : *node.as_table()) {
         const std::string name(key.str());
-        out[name] = from_toml(value, where.empty() ? name : where + "." + name);
+        out[name] = from_toml(value, files::printable(where.empty() ? name : where + "." + name));
       }
       return out;
     }
@@ -197,7 +197,16 @@ nlohmann::json Spec::point(std::size_t i) const {
 
 Spec spec_from_json(const nlohmann::json& doc) {
   if (!doc.is_object()) throw InputError("spec", "expected a table (object) at the top level");
+  // A key is the field of an error line: one with a control character (a newline) is refused
+  // here, shown escaped, so that no message of a spec ever spans two lines.
+  const auto plain = [](const std::string& key) {
+    return std::none_of(key.begin(), key.end(),
+                        [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+  };
   for (const auto& [key, value] : doc.items()) {
+    if (!plain(key))
+      throw InputError("spec",
+                       "the key \"" + files::printable(key) + "\" holds a control character");
     if (key != "solver" && key != "combine" && key != "options")
       throw InputError(key, "unknown key of a sweep spec (known: solver, combine, options)");
   }
@@ -219,6 +228,9 @@ Spec spec_from_json(const nlohmann::json& doc) {
     throw InputError("options", "expected a table of options, got " + type_name(options));
   double total = 1;  // (as a double: a product of axes cannot overflow it)
   for (const auto& [raw_key, value] : options.items()) {
+    if (!plain(raw_key))
+      throw InputError("options",
+                       "the key \"" + files::printable(raw_key) + "\" holds a control character");
     const std::string key = option_key(raw_key);
     const std::string field = "options." + raw_key;
     if (spec.fixed.contains(key) || std::any_of(spec.axes.begin(), spec.axes.end(),
@@ -287,7 +299,7 @@ Spec parse_spec(const std::string& text, bool is_json) {
       doc = from_toml(toml::parse(text), "");
     } catch (const toml::parse_error& e) {
       throw InputError("spec", "not valid TOML: line " + std::to_string(e.source().begin.line) +
-                                   ": " + std::string(e.description()));
+                                   ": " + files::printable(e.description()));
     }
   }
   return spec_from_json(doc);

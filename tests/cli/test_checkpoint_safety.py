@@ -48,7 +48,7 @@ def test_checkpoint_over_another_file_needs_force(tmp_path, command):
     r = run(*command, "--checkpoint", other)
     assert "--force" in one_line_error(r, "--checkpoint")
     assert other.read_text() == "not a checkpoint\n"
-    # With --force it is removed before the run and becomes the run's checkpoint.
+    # With --force it is replaced by the run's checkpoint at its first write (not before).
     r = run(*command, "--checkpoint", other, "--force", "--json")
     assert r.returncode == 0, r.stderr
     assert other.read_bytes().startswith(b"RSTCKPT\n")
@@ -230,3 +230,13 @@ def test_bad_contents_under_a_valid_checksum_are_refused(tmp_path, kind, edit):
     # The unchanged file resumes.
     r = run(solver, "--resume", good, "--json")
     assert r.returncode in (0, 3), r.stderr
+
+
+def test_force_keeps_the_file_until_the_first_checkpoint(tmp_path):
+    # --force allows the first checkpoint to replace the file; a run that ends before writing one
+    # (here refused by a later check) leaves the file as it was.
+    other = tmp_path / "notes.txt"
+    other.write_text("keep me until a checkpoint exists\n")
+    r = run("hard", "--n", "20", "--checkpoint", other, "--force", "--velocity", "-1")
+    assert r.returncode == 2
+    assert other.read_text() == "keep me until a checkpoint exists\n"

@@ -139,5 +139,5 @@ def test_default_b_of_the_cushioned_preset_is_named():
 
 def test_help_says_what_the_default_b_is():
     text = " ".join(run("collide", "--help").stdout.split())
-    assert "with no --other-* option, A's mirror image" in text
+    assert "without --other-preset, -n, -k, -ratio, -seed and -chain, A's mirror image" in text
     assert "equal to A" not in text

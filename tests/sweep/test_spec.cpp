@@ -151,6 +151,19 @@ TEST(Spec, DeepNestingIsRefusedBeforeParsing) {
             1u);
 }
 
+TEST(Spec, ControlCharactersNeverReachAMessageRaw) {
+  // (Two findings of the spec fuzzer: a key with a newline as a field, toml++'s description
+  // quoting the character it read.)
+  for (const auto& [text, json] : {std::pair<std::string, bool>{"{\"a\\nb\": 1}", true},
+                                   {"{\"solver\": \"hard\", \"options\": {\"a\\nb\": 1}}", true},
+                                   {"solver = n\n", false},
+                                   {"solver = \"hard\"\n[options]\n\"a\\nb\" = 1\n", false}}) {
+    const std::string message = error_message(text, json);
+    EXPECT_FALSE(message.empty()) << text;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
 TEST(Spec, LongValuesAreCutInMessages) {
   const std::string message = error_message(
       "{\"solver\": \"hard\", \"combine\": \"" + std::string(100000, 'x') + "\"}", true);
