@@ -45,7 +45,9 @@ TEST(SoftWall, StiffLimitIsTheHardWall) {
 TEST(SoftWall, ConservesEnergy) {
   for (auto [c, zeta] :
        {std::pair{homogeneous(200, 1.0), 1e-3}, std::pair{cushioned(101, 0.2), 5.0},
-        std::pair{random_chain(64, 5, 0.5, 0.5), 300.0}, std::pair{homogeneous(100, 1.0), 1e4}}) {
+        std::pair{random_chain(64, 5, 0.5, 0.5), 300.0}, std::pair{homogeneous(100, 1.0), 1e4},
+        std::pair{homogeneous(2, 1.0), 1.0}, std::pair{homogeneous(2, 1.0), 10.0},
+        std::pair{homogeneous(3, 1.0), 1.0}}) {
     const SoftWallResult r = one_sided(c, zeta);
     EXPECT_LT(r.energy_error, 1e-12) << c.name << " zeta " << zeta;
     EXPECT_EQ(r.stop_reason, StopReason::receded);

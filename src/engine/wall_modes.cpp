@@ -44,11 +44,43 @@ WallModes::WallModes(const Spectrum& free, double rho) {
   const int mi = static_cast<int>(m);
   for (std::size_t r = 0; r < m; ++r) {
     const int index = static_cast<int>(r) + 1;
-    int info = 0;
     double lam = 0.0;
-    dlaed4_(&mi, &index, d.data(), z.data(), deltas.data(), &rho_n, &lam, &info);
-    if (info != 0)
-      throw std::runtime_error("wall modes: LAPACK dlaed4 failed, info = " + std::to_string(info));
+    if (m <= 2) {
+      // dlaed4 returns d_j - lambda in DELTA only for n > 2 (for n = 2, DLAED5's normalised
+      // eigenvector; for n = 1, 1): the roots of one or two poles in closed form instead, each
+      // offset from its pole without cancellation. With D = d_2 - d_1, |z| = 1 and
+      // S = sqrt((rho - D)^2 + 4 rho D z_2^2): lambda_1 - d_1 = 2 rho z_1^2 D / (D + rho + S),
+      // d_2 - lambda_1 = ((D - rho) + S) / 2, lambda_2 - d_2 = ((rho - D) + S) / 2, the last two
+      // written as 2 rho z_2^2 D / (S + |D - rho|) where their sum would cancel.
+      if (m == 1) {
+        deltas[0] = -rho_n;
+        lam = d[0] + rho_n;
+      } else {
+        const double gap = d[1] - d[0], z2 = z[1] * z[1], z1 = z[0] * z[0];
+        const double root = std::sqrt((rho_n - gap) * (rho_n - gap) + 4.0 * rho_n * gap * z2);
+        const double small = 2.0 * rho_n * z2 * gap;
+        const double below = gap >= rho_n ? 0.5 * ((gap - rho_n) + root)
+                                          : small / (root + (rho_n - gap));  // d_2 - lambda_1
+        const double above = rho_n >= gap ? 0.5 * ((rho_n - gap) + root)
+                                          : small / (root + (gap - rho_n));  // lambda_2 - d_2
+        if (r == 0) {
+          const double tau = 2.0 * rho_n * z1 * gap / (gap + rho_n + root);  // lambda_1 - d_1
+          deltas[0] = -tau;
+          deltas[1] = below;
+          lam = tau <= below ? d[0] + tau : d[1] - below;
+        } else {
+          deltas[0] = -(gap + above);
+          deltas[1] = -above;
+          lam = d[1] + above;
+        }
+      }
+    } else {
+      int info = 0;
+      dlaed4_(&mi, &index, d.data(), z.data(), deltas.data(), &rho_n, &lam, &info);
+      if (info != 0)
+        throw std::runtime_error("wall modes: LAPACK dlaed4 failed, info = " +
+                                 std::to_string(info));
+    }
     lambda[r] = lam;
     std::size_t o = 0;
     for (std::size_t a = 1; a < m; ++a) {

@@ -18,8 +18,14 @@ using restitution::testing::near_absolute;
 using restitution::testing::near_relative;
 
 TEST(WallModes, MatchIndependentSolvers) {
-  for (auto [c, zeta] : {std::pair{homogeneous(40, 1.0), 1e-6}, std::pair{cushioned(33, 0.2), 3.0},
-                         std::pair{random_chain(30, 3, 0.8, 0.8), 1e4}}) {
+  // (n = 2 and 3: LAPACK's secular solver returns d_j - lambda only for three poles or more,
+  // so one and two poles have a closed form of their own; weak and stiff walls both sides of
+  // the gap.)
+  for (auto [c, zeta] :
+       {std::pair{homogeneous(40, 1.0), 1e-6}, std::pair{cushioned(33, 0.2), 3.0},
+        std::pair{random_chain(30, 3, 0.8, 0.8), 1e4}, std::pair{homogeneous(2, 1.0), 1.0},
+        std::pair{homogeneous(2, 1.0), 1e-6}, std::pair{homogeneous(2, 1.0), 1e4},
+        std::pair{random_chain(2, 4, 0.5, 0.5), 0.3}, std::pair{homogeneous(3, 1.0), 1.0}}) {
     const WallModes w(spectrum(c), zeta / c.masses[0]);
     const Spectrum bidiagonal = wall_spectrum(c, zeta);
     const Spectrum lapack = wall_spectrum(c, zeta, SpectrumSolver::lapack);
