@@ -110,6 +110,7 @@ def test_a_checkpoint_replaces_its_own_earlier_checkpoint(tmp_path):
 
 # ---- writes that fail ----
 
+@pytest.mark.skipif(not Path("/dev/full").is_char_device(), reason="no /dev/full here")
 def test_stdout_on_a_full_device_is_an_error():
     with open("/dev/full", "w") as full:  # written to, never replaced
         r = run("hard", "--n", "20", "--json", stdout=full)
