@@ -67,15 +67,18 @@ gtest_discover_tests(restitution_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 6
 # The command line, end to end (exit codes, one-line errors, JSON keys, CSV files), and every
 # `build/restitution ...` line of README.md, run by Debian's Python: one ctest test per file.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-file(GLOB cli_suites CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.py)
-foreach(path IN LISTS cli_suites)
-  get_filename_component(suite ${path} NAME_WE)
-  string(REPLACE "test_" "cli_" name ${suite})
-  add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${path}
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "RESTITUTION_EXE=$<TARGET_FILE:restitution>"
-                       TIMEOUT 600)
-endforeach()
+# One ctest test per pytest file of tests/<folder>/, named <prefix>_<file without test_>.
+function(add_pytest_files folder prefix timeout environment)
+  file(GLOB suites CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.py)
+  foreach(path IN LISTS suites)
+    get_filename_component(suite ${path} NAME_WE)
+    string(REPLACE "test_" "${prefix}_" name ${suite})
+    add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${path}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${environment}" TIMEOUT ${timeout})
+  endforeach()
+endfunction()
+add_pytest_files(cli cli 600 "RESTITUTION_EXE=$<TARGET_FILE:restitution>")
 
 # reproduce's verdicts: the same with and without --quick, idle and beside two busy loops (the
 # full run: ~5 min on 2 cores).
@@ -117,15 +120,8 @@ set_tests_properties(install_and_find_package PROPERTIES
 # The Python module, from the build tree, one ctest test per file (so that ctest -j balances
 # them); its packaging (pip builds the whole library again with CMake, ~4 min on 2 cores; the
 # notebook, mypy on the stubs, pkg-config) is in the long suites.
-file(GLOB python_suites CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
-foreach(path IN LISTS python_suites)
-  get_filename_component(suite ${path} NAME_WE)
-  string(REPLACE "test_" "python_" name ${suite})
-  add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${path}
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 1200 ENVIRONMENT
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RESTITUTION_EXE=$<TARGET_FILE:restitution>;RESTITUTION_BUILD_DIR=${PROJECT_BINARY_DIR}")
-endforeach()
+add_pytest_files(python python 1200
+  "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RESTITUTION_EXE=$<TARGET_FILE:restitution>;RESTITUTION_BUILD_DIR=${PROJECT_BINARY_DIR}")
 set_tests_properties(python_packaging PROPERTIES LABELS long)
 
 # A real one-node Slurm (munged, slurmctld, slurmd started and stopped by the test) runs the job
