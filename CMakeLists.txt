@@ -143,21 +143,26 @@ target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS} ${R
 target_include_directories(restitution_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(restitution_reproduce PUBLIC restitution::core fmt::fmt)
 
-# ---- sweeps: the spec (toml++), state points' identity (SHA-256, OpenSSL), the store (SQLite)
-# and its reports ----
+# ---- the workflows: state points and the solver table (src/run/), sweeps (src/sweep/: the spec
+# (toml++), points' identity (SHA-256, OpenSSL), the store (SQLite), its reports) ----
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-add_library(restitution_sweep STATIC
+add_library(restitution_workflows STATIC
+  src/run/point.cpp
+  src/run/solvers.cpp
+  src/run/chain_fields.cpp
+  src/run/run_support.cpp
+  src/run/hard.cpp
   src/sweep/spec.cpp
   src/sweep/canonical.cpp
   src/sweep/store.cpp
   src/sweep/report.cpp
 )
-set_target_properties(restitution_sweep PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(restitution_sweep PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
-target_include_directories(restitution_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(restitution_sweep PUBLIC restitution::core SQLite::SQLite3
+set_target_properties(restitution_workflows PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(restitution_workflows PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
+target_include_directories(restitution_workflows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(restitution_workflows PUBLIC restitution::core SQLite::SQLite3 fmt::fmt
                       PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto)
 # MPI (OpenMPI from Debian) for `mpirun ... restitution sweep`; without it a sweep under mpirun
 # is refused.
@@ -195,6 +200,7 @@ add_library(restitution_cli STATIC
   src/cli/reproduce_command.cpp
   src/cli/schema_command.cpp
   src/cli/point.cpp
+  src/cli/solver_command.cpp
   src/cli/sweep_runner.cpp
   src/cli/sweep_mpi.cpp
   src/cli/sweep_command.cpp
@@ -203,7 +209,7 @@ target_compile_options(restitution_cli PRIVATE ${RESTITUTION_WARNINGS} ${RESTITU
 target_include_directories(restitution_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
 add_dependencies(restitution_cli restitution_git_hash)
 target_link_libraries(restitution_cli PUBLIC restitution::core restitution_reproduce
-                      restitution_sweep CLI11::CLI11 fmt::fmt)
+                      restitution_workflows CLI11::CLI11 fmt::fmt)
 set_target_properties(restitution_cli restitution_reproduce PROPERTIES
                       POSITION_INDEPENDENT_CODE ON)
 if(MPI_CXX_FOUND)
@@ -327,7 +333,7 @@ if(RESTITUTION_FUZZ)
   target_link_libraries(fuzz_checkpoint PRIVATE restitution::core)
   target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
   add_executable(fuzz_spec tests/fuzz/fuzz_spec.cpp)
-  target_link_libraries(fuzz_spec PRIVATE restitution_sweep)
+  target_link_libraries(fuzz_spec PRIVATE restitution_workflows)
   target_link_options(fuzz_spec PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_chain_file fuzz_options fuzz_checkpoint fuzz_spec PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -60,7 +60,7 @@ target_include_directories(restitution_tests PRIVATE ${PROJECT_SOURCE_DIR}/src
                            ${CMAKE_CURRENT_SOURCE_DIR})
 # quadmath (gcc's own, libgcc-12-dev): quad-precision references for the anchor phases.
 target_link_libraries(restitution_tests PRIVATE restitution::core restitution_reproduce
-                      restitution_sweep GTest::gtest
+                      restitution_workflows GTest::gtest
                       GTest::gtest_main quadmath)
 gtest_discover_tests(restitution_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -38,7 +38,7 @@ namespace {
 std::string field_as_flag(const CLI::App& command, const std::string& field) {
   if (std::string flag = preset_flag(command, field); !flag.empty()) return flag;
   if (field.empty() || field == "chain" ||
-      field.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
+      field.find_first_not_of("abcdefghijklmnopqrstuvwxyz_-") != std::string::npos)
     return field;
   std::string flag = "--" + field;
   for (char& c : flag) c = c == '_' ? '-' : c;

@@ -1,0 +1,12 @@
+// The table of solvers: the one list every front end reads (points.hpp).
+#include "restitution/points.hpp"
+#include "solvers.hpp"
+
+namespace restitution {
+
+std::span<const Solver> solvers() {
+  static const std::vector<Solver> table{run::hard_solver()};
+  return table;
+}
+
+}  // namespace restitution

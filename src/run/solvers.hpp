@@ -1,0 +1,9 @@
+#pragma once
+// Each solver's table entry, defined beside its runner (src/run/<solver>.cpp).
+#include "restitution/points.hpp"
+
+namespace restitution::run {
+
+Solver hard_solver();
+
+}  // namespace restitution::run
