@@ -143,6 +143,18 @@ target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS} ${R
 target_include_directories(restitution_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(restitution_reproduce PUBLIC restitution::core fmt::fmt)
 
+# Provenance of every result (src/run/provenance.cpp): the commit, refreshed at each build, and
+# the compiler and flags.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+string(JOIN " " RESTITUTION_BUILD_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}
+       ${RESTITUTION_ARCH_FLAGS})
+string(STRIP "${RESTITUTION_BUILD_FLAGS}" RESTITUTION_BUILD_FLAGS)
+configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build/build_info.hpp @ONLY)
+add_custom_target(restitution_git_hash
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build/git_hash.hpp -P ${PROJECT_SOURCE_DIR}/cmake/git_hash.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/build/git_hash.hpp
+  COMMENT "" VERBATIM)
 # ---- the workflows: state points and the solver table (src/run/), sweeps (src/sweep/: the spec
 # (toml++), points' identity (SHA-256, OpenSSL), the store (SQLite), its reports) ----
 find_package(tomlplusplus CONFIG REQUIRED)
@@ -154,33 +166,34 @@ add_library(restitution_workflows STATIC
   src/run/chain_fields.cpp
   src/run/run_support.cpp
   src/run/hard.cpp
+  src/run/progress_line.cpp
+  src/run/provenance.cpp
   src/sweep/spec.cpp
   src/sweep/canonical.cpp
   src/sweep/store.cpp
   src/sweep/report.cpp
+  src/sweep/point.cpp
+  src/sweep/runner.cpp
+  src/sweep/mpi.cpp
 )
 set_target_properties(restitution_workflows PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(restitution_workflows PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
 target_include_directories(restitution_workflows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(restitution_workflows PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/build)
+add_dependencies(restitution_workflows restitution_git_hash)
 target_link_libraries(restitution_workflows PUBLIC restitution::core SQLite::SQLite3 fmt::fmt
                       PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto)
 # MPI (OpenMPI from Debian) for `mpirun ... restitution sweep`; without it a sweep under mpirun
 # is refused.
 find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(restitution_workflows PRIVATE RESTITUTION_HAVE_MPI=1)
+  target_link_libraries(restitution_workflows PRIVATE MPI::MPI_CXX)
+else()
+  message(WARNING "MPI not found (Debian: libopenmpi-dev): sweeps run on local threads only")
+endif()
 
 # ---- the command-line tool: build/restitution ----
-# Provenance of every result (src/cli/provenance.cpp): the commit, refreshed at each build, and
-# the compiler and flags.
-string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
-string(JOIN " " RESTITUTION_BUILD_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}
-       ${RESTITUTION_ARCH_FLAGS})
-string(STRIP "${RESTITUTION_BUILD_FLAGS}" RESTITUTION_BUILD_FLAGS)
-configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/build_info.hpp @ONLY)
-add_custom_target(restitution_git_hash
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/cli/git_hash.hpp -P ${PROJECT_SOURCE_DIR}/cmake/git_hash.cmake
-  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/git_hash.hpp
-  COMMENT "" VERBATIM)
 # The CLI as a library (the executable's main, and the option-parsing fuzzer, link it).
 add_library(restitution_cli STATIC
   src/cli/app.cpp
@@ -199,25 +212,17 @@ add_library(restitution_cli STATIC
   src/cli/spectrum_command.cpp
   src/cli/reproduce_command.cpp
   src/cli/schema_command.cpp
-  src/cli/point.cpp
   src/cli/solver_command.cpp
-  src/cli/sweep_runner.cpp
-  src/cli/sweep_mpi.cpp
   src/cli/sweep_command.cpp
 )
 target_compile_options(restitution_cli PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
-target_include_directories(restitution_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli)
+target_include_directories(restitution_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli
+                           ${CMAKE_CURRENT_BINARY_DIR}/generated/build)
 add_dependencies(restitution_cli restitution_git_hash)
 target_link_libraries(restitution_cli PUBLIC restitution::core restitution_reproduce
                       restitution_workflows CLI11::CLI11 fmt::fmt)
 set_target_properties(restitution_cli restitution_reproduce PROPERTIES
                       POSITION_INDEPENDENT_CODE ON)
-if(MPI_CXX_FOUND)
-  target_compile_definitions(restitution_cli PRIVATE RESTITUTION_HAVE_MPI=1)
-  target_link_libraries(restitution_cli PRIVATE MPI::MPI_CXX)
-else()
-  message(WARNING "MPI not found (Debian: libopenmpi-dev): sweeps run on local threads only")
-endif()
 add_executable(restitution src/cli/main.cpp)
 target_compile_options(restitution PRIVATE ${RESTITUTION_WARNINGS})
 target_link_libraries(restitution PRIVATE restitution_cli)
@@ -260,7 +265,7 @@ if(RESTITUTION_STUBGEN)
 else()
   message(WARNING "stubgen (Debian package mypy) not found: no .pyi stubs")
 endif()
-target_link_libraries(restitution_python PRIVATE restitution::core restitution_cli)
+target_link_libraries(restitution_python PRIVATE restitution::core restitution_workflows)
 target_compile_options(restitution_python PRIVATE ${RESTITUTION_FRONT_END_OPT})
 set(RESTITUTION_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"

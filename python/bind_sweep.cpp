@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "bind.hpp"
-#include "cli/sweep_runner.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/threads.hpp"
 #include "sweep/report.hpp"
+#include "sweep/runner.hpp"
 
 namespace restitution::python {
 namespace {
@@ -173,7 +173,7 @@ PyStore run_sweep(const py::object& spec_arg, const py::object& store_arg,
   if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
     throw py::type_error("progress: a callable progress(done, total, failed), or None");
   bool raised = false;
-  cli::SweepHooks hooks;
+  sweep::SweepHooks hooks;
   hooks.progress_line = false;
   auto last = std::chrono::steady_clock::now();
   // Ctrl-C: the plan stops, or the running points finish and are stored; then it raises.
@@ -186,7 +186,7 @@ PyStore run_sweep(const py::object& spec_arg, const py::object& store_arg,
     if (PyErr_CheckSignals() != 0) raised = true;
     return raised;
   };
-  hooks.on_progress = [&](const cli::SweepCounts& c) {
+  hooks.on_progress = [&](const sweep::SweepCounts& c) {
     if (progress.is_none() || raised) return;
     py::gil_scoped_acquire gil;
     try {
@@ -199,12 +199,12 @@ PyStore run_sweep(const py::object& spec_arg, const py::object& store_arg,
   try {
     py::gil_scoped_release release;
     // Locked before the plan when the store exists (a second sweep is refused at once).
-    std::unique_ptr<sweep::Store> store = cli::open_run_store(store_path, "store", false);
-    cli::SweepPlan plan = cli::plan_sweep(std::move(spec), workers, 0, 1, hooks.should_stop);
-    if (!store) store = cli::open_run_store(store_path, "store", true);
-    cli::record_sweep_meta(*store, plan);
-    const std::vector<cli::PlannedPoint> todo = cli::pending_points(plan, *store, retry_failed);
-    cli::run_local(plan, todo, *store, workers, hooks, plan.points.size() - todo.size());
+    std::unique_ptr<sweep::Store> store = sweep::open_run_store(store_path, "store", false);
+    sweep::SweepPlan plan = sweep::plan_sweep(std::move(spec), workers, 0, 1, hooks.should_stop);
+    if (!store) store = sweep::open_run_store(store_path, "store", true);
+    sweep::record_sweep_meta(*store, plan);
+    const std::vector<sweep::PlannedPoint> todo = sweep::pending_points(plan, *store, retry_failed);
+    sweep::run_local(plan, todo, *store, workers, hooks, plan.points.size() - todo.size());
   } catch (const Interrupted&) {
     if (!raised) throw;  // (the KeyboardInterrupt is set when raised)
   }

@@ -12,6 +12,7 @@
 
 #include "restitution/observer.hpp"
 #include "restitution/spectrum.hpp"
+#include "run/progress_line.hpp"
 
 namespace restitution::cli {
 
@@ -19,25 +20,7 @@ void install_signal_handlers();
 bool interrupted();      // a SIGINT or SIGTERM has arrived
 int interrupt_signal();  // which (0: none)
 
-class ProgressLine {
- public:
-  explicit ProgressLine(std::string what);
-  ~ProgressLine();
-  ProgressLine(const ProgressLine&) = delete;
-  ProgressLine& operator=(const ProgressLine&) = delete;
-
-  // fraction: the share done so far, in [0, 1]; detail: what it counts, e.g. "impact 4100".
-  void update(double fraction, const std::string& detail);
-  void restart(std::string what);  // a new phase: its own clock for the rate
-  void disable() { enabled_ = false; }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  std::string what_;
-  bool enabled_, shown_ = false;
-  Clock::time_point start_, last_print_{}, phase_start_, rate_time_;
-  double rate_fraction_ = 0, rate_ = 0;  // fraction/s, smoothed over a few seconds
-};
+using run::ProgressLine;
 
 // The progress of any solver run: impacts (or contact phases) so far, and the fraction read off
 // the c.m. velocity, which climbs from -v_c towards +sqrt(eta) v_c over the collision:

@@ -8,25 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "build_info.hpp"
-#include "git_hash.hpp"
 #include "restitution/threads.hpp"
 #include "restitution/version.hpp"
 
 namespace restitution::cli {
 namespace {
-
-std::vector<std::string> invocation;
-std::string started;
-
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return buffer;
-}
 
 // A command-line value as JSON: an integer, a number, a list ("[a,b]", CLI11's default string of
 // a vector), or the string itself.
@@ -58,29 +44,6 @@ nlohmann::json typed(const std::string& text) {
 
 }  // namespace
 
-std::string host_name() {
-  char buffer[256] = {};
-  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
-  return buffer;
-}
-
-void record_invocation(int argc, const char* const* argv) {
-  invocation.assign(argv, argv + argc);
-  started = utc_now();
-}
-
-nlohmann::json provenance_json() {
-  return {{"version", version},
-          {"git_hash", RESTITUTION_GIT_HASH},
-          {"compiler", build_compiler},
-          {"build_type", build_type},
-          {"flags", build_flags},
-          {"isa", instruction_set()},
-          {"argv", invocation},
-          {"host", host_name()},
-          {"start_time", started.empty() ? utc_now() : started}};
-}
-
 nlohmann::json params_json(const CLI::App& app) {
   nlohmann::json params = nlohmann::json::object();
   const auto add = [&](const CLI::Option* o) {
@@ -108,25 +71,6 @@ nlohmann::json params_json(const CLI::App& app) {
   for (const CLI::Option* o : app.get_options()) add(o);
   params["threads"] = max_threads();  // the global option, resolved (0 means all cores)
   return params;
-}
-
-nlohmann::json resumed_params(const CheckpointInfo& info) {
-  nlohmann::json params = {{"n", info.chain.size()},
-                           {"velocity", info.velocity},
-                           {"solver", info.spectrum_solver},
-                           {"max-impacts", info.max_impacts}};
-  for (const char* unknown : {"preset", "k", "ratio", "seed", "spread", "mass-spread", "chain"})
-    params[unknown] = nullptr;
-  return params;
-}
-
-std::string provenance_comment() {
-  std::string text;
-  const nlohmann::json p = provenance_json();  // (items() of a temporary would dangle)
-  for (const auto& [key, value] : p.items())
-    text +=
-        "# " + key + ": " + (value.is_string() ? value.get<std::string>() : value.dump()) + "\n";
-  return text;
 }
 
 }  // namespace restitution::cli

@@ -10,13 +10,14 @@
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/files.hpp"
 #include "restitution/threads.hpp"
 #include "restitution/vocabulary.hpp"
+#include "sweep/mpi.hpp"
 #include "sweep/report.hpp"
-#include "sweep_mpi.hpp"
-#include "sweep_runner.hpp"
+#include "sweep/runner.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -183,25 +184,26 @@ class SweepCommand : public Command {
     }
     const unsigned workers =
         workers_opt_->count() > 0 ? workers_ : static_cast<unsigned>(free_cores());
-    SweepHooks hooks;
+    sweep::SweepHooks hooks;
+    hooks.should_stop = [] { return interrupted(); };
     const Stopwatch clock;
-    SweepCounts counts;
+    sweep::SweepCounts counts;
     int ranks = 1;
-    if (mpi_world_size() > 1) {
+    if (sweep::mpi_world_size() > 1) {
       if (workers_opt_->count() > 0)
         throw InputError("--workers", "under mpirun every rank runs one solver: drop --workers");
-      MpiSweepRequest request;
+      sweep::MpiSweepRequest request;
       // The plan runs while the other ranks wait (and while they start up, which free_cores()
       // would count as busy): on every core this rank may use.
       request.plan = [&] {
-        return plan_sweep(sweep::read_spec(spec_), static_cast<unsigned>(allowed_cores()), index,
-                          count);
+        return sweep::plan_sweep(sweep::read_spec(spec_), static_cast<unsigned>(allowed_cores()),
+                                 index, count, [] { return interrupted(); });
       };
       request.store_path = store_;
       request.store_field = "--store";
       request.retry_failed = retry_failed_;
       request.hooks = hooks;
-      const MpiSweepResult r = run_mpi(request);
+      const sweep::MpiSweepResult r = sweep::run_mpi(request);
       if (r.rank_error) return 2;
       if (r.rank != 0) return 0;
       counts = r.counts;
@@ -209,12 +211,15 @@ class SweepCommand : public Command {
     } else {
       // An existing store is locked before the plan (a second sweep on it is refused at once);
       // a new one only after it (a spec refused by the plan leaves no file behind).
-      std::unique_ptr<sweep::Store> store = open_run_store(store_, "--store", false);
-      SweepPlan plan = plan_sweep(sweep::read_spec(spec_), workers, index, count);
-      if (!store) store = open_run_store(store_, "--store", true);
-      record_sweep_meta(*store, plan);
-      const std::vector<PlannedPoint> todo = pending_points(plan, *store, retry_failed_);
-      counts = run_local(plan, todo, *store, workers, hooks, plan.points.size() - todo.size());
+      std::unique_ptr<sweep::Store> store = sweep::open_run_store(store_, "--store", false);
+      sweep::SweepPlan plan = sweep::plan_sweep(sweep::read_spec(spec_), workers, index, count,
+                                                [] { return interrupted(); });
+      if (!store) store = sweep::open_run_store(store_, "--store", true);
+      sweep::record_sweep_meta(*store, plan);
+      const std::vector<sweep::PlannedPoint> todo =
+          sweep::pending_points(plan, *store, retry_failed_);
+      counts =
+          sweep::run_local(plan, todo, *store, workers, hooks, plan.points.size() - todo.size());
     }
     const double seconds = clock.seconds();
     const std::size_t ran = counts.done + counts.failed;
@@ -274,9 +279,10 @@ class SweepCommand : public Command {
     const auto statuses = store.statuses();
     std::unordered_map<std::string, bool> in_spec;
     if (spec) {
-      const SweepPlan plan = plan_sweep(*spec, static_cast<unsigned>(free_cores()), index, count);
+      const sweep::SweepPlan plan = sweep::plan_sweep(*spec, static_cast<unsigned>(free_cores()),
+                                                      index, count, [] { return interrupted(); });
       points = plan.points.size();
-      for (const PlannedPoint& p : plan.points) {
+      for (const sweep::PlannedPoint& p : plan.points) {
         in_spec[p.hash] = true;
         const auto it = statuses.find(p.hash);
         if (it == statuses.end()) ++pending;

@@ -18,7 +18,8 @@ std::string shown(const nlohmann::json& value) {
 
 std::string range_text(const PointField& f) {
   const bool open_top = f.hi >= 1e308;
-  if (f.lo == 0 && open_top) return f.lo_closed ? "a finite number >= 0" : "a positive finite number";
+  if (f.lo == 0 && open_top)
+    return f.lo_closed ? "a finite number >= 0" : "a positive finite number";
   const auto num = [](double x) {
     char buffer[32];
     auto [p, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
@@ -52,6 +53,9 @@ std::uint64_t as_count(const PointField& f, const nlohmann::json& v) {
   if (v.is_number_unsigned()) {
     x = v.get<std::uint64_t>();
     ok = true;
+  } else if (v.is_number_integer()) {
+    ok = v.get<std::int64_t>() >= 0;
+    if (ok) x = static_cast<std::uint64_t>(v.get<std::int64_t>());
   } else if (v.is_number_float()) {  // (a JSON spec's 1e3, a TOML 100.0)
     const double d = v.get<double>();
     ok = d >= 0 && d < 1.8e19 && std::floor(d) == d;

@@ -7,9 +7,9 @@
 #include <functional>
 #include <string>
 
-#include "sweep_runner.hpp"
+#include "sweep/runner.hpp"
 
-namespace restitution::cli {
+namespace restitution::sweep {
 
 // The world size mpirun (or srun with PMI) announced in the environment; 1 when not launched so.
 int mpi_world_size();
@@ -21,6 +21,7 @@ struct MpiSweepRequest {
   std::function<SweepPlan()> plan;
   std::string store_path, store_field = "--store";
   bool retry_failed = false;
+  // (Its should_stop is asked on every rank and thread: an atomic flag, a signal's.)
   SweepHooks hooks;
 };
 
@@ -35,4 +36,4 @@ struct MpiSweepResult {
 };
 MpiSweepResult run_mpi(const MpiSweepRequest& request);
 
-}  // namespace restitution::cli
+}  // namespace restitution::sweep

@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "output.hpp"
-#include "point.hpp"
-#include "progress.hpp"
+#include "run/chain_fields.hpp"
+#include "run/progress_line.hpp"
+#include "sweep/point.hpp"
 #include "sweep/spec.hpp"
 #include "sweep/store.hpp"
 
-namespace restitution::cli {
+namespace restitution::sweep {
 
 struct PlannedPoint {
   std::size_t index = 0;  // in the spec (Spec::point)
@@ -26,7 +26,7 @@ struct PlannedPoint {
 };
 
 struct SweepPlan {
-  sweep::Spec spec;
+  Spec spec;
   std::vector<PlannedPoint> points;  // distinct state points of this task, in spec order
   std::size_t repeated = 0;          // points of the spec that were the same state point
   std::size_t task_index = 0, task_count = 1;
@@ -35,29 +35,29 @@ struct SweepPlan {
 // Resolves every point (on at most `threads` threads, never more than points): InputError
 // naming the key of the first point the solver refuses, before anything runs. With task_count
 // K > 1, keeps the points whose hash falls to task_index (the hash's first 64 bits modulo K): a
-// Slurm array task's share. should_stop (default: interrupted(), a SIGINT or SIGTERM) is polled
+// Slurm array task's share. should_stop (the front end's: a SIGINT, Ctrl-C in Python) is polled
 // on the calling thread between points; true throws Interrupted within a few points.
-SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index = 0,
+SweepPlan plan_sweep(Spec spec, unsigned threads, std::size_t task_index = 0,
                      std::size_t task_count = 1, const std::function<bool()>& should_stop = {});
 
 // The store a sweep writes, locked (Store::lock: a second sweep on it is refused) for as long as
 // it is open. With create false, nullptr when the file does not exist yet.
-std::unique_ptr<sweep::Store> open_run_store(const std::string& path, const std::string& field,
-                                             bool create);
+std::unique_ptr<Store> open_run_store(const std::string& path, const std::string& field,
+                                      bool create);
 
 // The plan's points the store has no done row for (and no failed one, unless retry_failed),
 // largest first (ties in spec order): the long points start early, the short ones fill the end.
-std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const sweep::Store& store,
+std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const Store& store,
                                          bool retry_failed);
 
 // The spec, the task and the build, recorded in the store's meta table.
-void record_sweep_meta(sweep::Store& store, const SweepPlan& plan);
+void record_sweep_meta(Store& store, const SweepPlan& plan);
 
 // Runs spec point `index` on this thread and times it: its row for the store (done or failed),
 // or nullopt when a signal stopped it (it stays pending). The row's hash is the plan's, checked
 // against the point as run; with planned_hash empty (a worker rank) it is derived.
-std::optional<sweep::Row> run_point(const sweep::Spec& spec, std::size_t index,
-                                    const std::string& planned_hash);
+std::optional<Row> run_point(const Spec& spec, std::size_t index, const std::string& planned_hash,
+                             const std::function<bool()>& should_stop = {});
 
 struct SweepCounts {
   std::size_t total = 0;    // this task's distinct points
@@ -81,24 +81,24 @@ struct SweepHooks {
 // progress line (points done of total, rate, time left, failures).
 class Collector {
  public:
-  Collector(sweep::Store& store, SweepCounts counts, const SweepHooks& hooks);
-  void add(sweep::Row row);       // any thread
+  Collector(Store& store, SweepCounts counts, const SweepHooks& hooks);
+  void add(Row row);              // any thread
   void interrupted_point();       // any thread: a point a signal stopped
   void poll(bool force = false);  // the store's thread: commit when due
   SweepCounts counts() const;
   double mean_seconds() const;  // per finished point so far (0: none yet)
 
  private:
-  sweep::Store& store_;
+  Store& store_;
   const SweepHooks& hooks_;
   mutable std::mutex mutex_;
-  std::vector<sweep::Row> rows_;
+  std::vector<Row> rows_;
   SweepCounts counts_;
   double point_seconds_ = 0;
   std::size_t finished_ = 0;
-  Stopwatch clock_;
+  run::Stopwatch clock_;
   double last_commit_ = 0;
-  ProgressLine line_{"sweep"};
+  run::ProgressLine line_{"sweep"};
 };
 
 // Whether a stored result is an answer: its stop_reason is final (an unreadable one is not).
@@ -107,8 +107,7 @@ bool is_final_result(const std::string& result);
 // Runs `todo` on `workers` threads and stores every finished point. Every thread is joined on
 // every path: an error (a failed commit, a worker's exception) stops the workers and is thrown
 // once they have finished.
-SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& todo,
-                      sweep::Store& store, unsigned workers, const SweepHooks& hooks,
-                      std::size_t skipped);
+SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& todo, Store& store,
+                      unsigned workers, const SweepHooks& hooks, std::size_t skipped);
 
-}  // namespace restitution::cli
+}  // namespace restitution::sweep

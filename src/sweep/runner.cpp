@@ -1,4 +1,4 @@
-#include "sweep_runner.hpp"
+#include "runner.hpp"
 
 #include <fmt/core.h>
 
@@ -13,20 +13,15 @@
 #include <thread>
 #include <unordered_map>
 
-#include "git_hash.hpp"
-#include "provenance.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/files.hpp"
 #include "restitution/version.hpp"
 #include "restitution/vocabulary.hpp"
+#include "run/provenance.hpp"
 #include "sweep/canonical.hpp"
 
-namespace restitution::cli {
+namespace restitution::sweep {
 namespace {
-
-std::string version_text() {
-  return std::string(version) + " (" + RESTITUTION_GIT_HASH + ")";
-}
 
 // The hash's first 64 bits.
 std::uint64_t hash_prefix(const std::string& hash) {
@@ -84,8 +79,8 @@ std::string utc_now_ms() {
 
 }  // namespace
 
-SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
-                     std::size_t task_count, const std::function<bool()>& should_stop) {
+SweepPlan plan_sweep(Spec spec, unsigned threads, std::size_t task_index, std::size_t task_count,
+                     const std::function<bool()>& should_stop) {
   if (std::find(sweep_solvers().begin(), sweep_solvers().end(), spec.solver) ==
       sweep_solvers().end()) {
     resolve_point(spec.solver, nlohmann::json::object());  // the one line naming the solver
@@ -99,7 +94,7 @@ SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
   const auto plan_one = [&](std::size_t i) {
     try {
       const nlohmann::json state = resolve_point(spec.solver, spec.point(i));
-      all[i] = {i, sweep::sha256_hex(sweep::canonical_json(state)), point_cost(state)};
+      all[i] = {i, sha256_hex(canonical_json(state)), point_cost(state)};
     } catch (...) {
       errors[i] = std::current_exception();
       failed = true;
@@ -115,7 +110,7 @@ SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
     // This thread plans too, and asks should_stop between points: only here, since Python
     // sees signals on its main thread only.
     const std::function<bool()> stopping =
-        should_stop ? should_stop : std::function<bool()>([] { return interrupted(); });
+        should_stop ? should_stop : std::function<bool()>([] { return false; });
     for (std::size_t i, done = 0; !failed && (i = next.fetch_add(1)) < size; ++done) {
       if (done % 16 == 0 && stopping()) {
         asked_to_stop = true;
@@ -146,17 +141,17 @@ SweepPlan plan_sweep(sweep::Spec spec, unsigned threads, std::size_t task_index,
   return plan;
 }
 
-std::unique_ptr<sweep::Store> open_run_store(const std::string& path, const std::string& field,
-                                             bool create) {
+std::unique_ptr<Store> open_run_store(const std::string& path, const std::string& field,
+                                      bool create) {
   std::error_code ec;
   if (!create && !std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
     return nullptr;
-  auto store = std::make_unique<sweep::Store>(path, false, field);
+  auto store = std::make_unique<Store>(path, false, field);
   store->lock();
   return store;
 }
 
-std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const sweep::Store& store,
+std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const Store& store,
                                          bool retry_failed) {
   const auto status = store.statuses();
   std::vector<PlannedPoint> todo;
@@ -169,28 +164,28 @@ std::vector<PlannedPoint> pending_points(const SweepPlan& plan, const sweep::Sto
   return todo;
 }
 
-void record_sweep_meta(sweep::Store& store, const SweepPlan& plan) {
-  store.set_meta("spec", sweep::canonical_json(plan.spec.as_given));
+void record_sweep_meta(Store& store, const SweepPlan& plan) {
+  store.set_meta("spec", canonical_json(plan.spec.as_given));
   store.set_meta("solver", plan.spec.solver);
   store.set_meta("task", fmt::format("{} of {}", plan.task_index, plan.task_count));
-  store.set_meta("version", version_text());
-  store.set_meta("provenance", provenance_json().dump());
+  store.set_meta("version", run::version_text());
+  store.set_meta("provenance", run::provenance_json().dump());
 }
 
-std::optional<sweep::Row> run_point(const sweep::Spec& spec, std::size_t index,
-                                    const std::string& planned_hash) {
-  static const std::string host = host_name(), build = version_text();
-  sweep::Row row;
+std::optional<Row> run_point(const Spec& spec, std::size_t index, const std::string& planned_hash,
+                             const std::function<bool()>& should_stop) {
+  static const std::string host = run::host_name(), build = run::version_text();
+  Row row;
   row.started = utc_now_ms();
-  const Stopwatch clock;
-  const PointOutcome outcome = solve_point(spec.solver, spec.point(index));
+  const run::Stopwatch clock;
+  const PointOutcome outcome = solve_point(spec.solver, spec.point(index), should_stop);
   if (outcome.status == PointOutcome::Status::interrupted) return std::nullopt;
   row.seconds = clock.seconds();
   row.finished = utc_now_ms();
-  row.params = sweep::canonical_json(outcome.state);
+  row.params = canonical_json(outcome.state);
   row.hash = planned_hash;
   if (!outcome.state.is_null()) {
-    const std::string hash = sweep::sha256_hex(row.params);
+    const std::string hash = sha256_hex(row.params);
     // (The only input that can change between the plan and the run is a chain file.)
     if (!planned_hash.empty() && hash != planned_hash)
       throw InputError("spec", "point " + std::to_string(index) +
@@ -207,7 +202,7 @@ std::optional<sweep::Row> run_point(const sweep::Spec& spec, std::size_t index,
   return row;
 }
 
-Collector::Collector(sweep::Store& store, SweepCounts counts, const SweepHooks& hooks)
+Collector::Collector(Store& store, SweepCounts counts, const SweepHooks& hooks)
     : store_(store), hooks_(hooks), counts_(counts) {
   if (!hooks.progress_line) line_.disable();
 }
@@ -224,7 +219,7 @@ bool is_final_result(const std::string& result) {
   }
 }
 
-void Collector::add(sweep::Row row) {
+void Collector::add(Row row) {
   const bool not_final = row.status == "done" && !is_final_result(row.result);
   const std::lock_guard<std::mutex> lock(mutex_);
   (row.status == "done" ? counts_.done : counts_.failed) += 1;
@@ -254,7 +249,7 @@ double Collector::mean_seconds() const {
 void Collector::poll(bool force) {
   const double now = clock_.seconds();
   if (!force && now - last_commit_ < 0.5) return;
-  std::vector<sweep::Row> batch;
+  std::vector<Row> batch;
   SweepCounts c;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -272,9 +267,8 @@ void Collector::poll(bool force) {
   if (hooks_.on_progress) hooks_.on_progress(c);
 }
 
-SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& todo,
-                      sweep::Store& store, unsigned workers, const SweepHooks& hooks,
-                      std::size_t skipped) {
+SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& todo, Store& store,
+                      unsigned workers, const SweepHooks& hooks, std::size_t skipped) {
   SweepCounts start;
   start.total = plan.points.size();
   start.skipped = skipped;
@@ -286,6 +280,8 @@ SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& to
   const unsigned count = static_cast<unsigned>(
       std::min<std::size_t>(std::max(1u, workers), std::max<std::size_t>(1, todo.size())));
   std::atomic<unsigned> running{0};
+  // (The workers see the calling thread's decision: should_stop is asked on that thread only.)
+  const std::function<bool()> worker_stop = [&stop] { return stop.load(); };
   const auto work = [&] {
     struct Leave {
       std::atomic<unsigned>& running;
@@ -293,7 +289,7 @@ SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& to
     } leave{running};
     try {
       for (std::size_t i; !stop && (i = next.fetch_add(1)) < todo.size();) {
-        if (auto row = run_point(plan.spec, todo[i].index, todo[i].hash)) {
+        if (auto row = run_point(plan.spec, todo[i].index, todo[i].hash, worker_stop)) {
           collector.add(std::move(*row));
         } else {
           collector.interrupted_point();
@@ -319,7 +315,7 @@ SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& to
       throw std::runtime_error("cannot start a worker thread (the system has no more threads)");
     while (running.load() > 0) {  // this thread owns the store
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (!stopped && (interrupted() || (hooks.should_stop && hooks.should_stop()))) {
+      if (!stopped && hooks.should_stop && hooks.should_stop()) {
         stopped = true;
         stop = true;
       }
@@ -343,4 +339,4 @@ SweepCounts run_local(const SweepPlan& plan, const std::vector<PlannedPoint>& to
   return counts;
 }
 
-}  // namespace restitution::cli
+}  // namespace restitution::sweep

@@ -1,4 +1,4 @@
-#include "sweep_mpi.hpp"
+#include "mpi.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -20,7 +20,7 @@
 #include <csignal>
 #endif
 
-namespace restitution::cli {
+namespace restitution::sweep {
 
 int mpi_world_size() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
@@ -66,7 +66,7 @@ struct Session {
   Session& operator=(const Session&) = delete;
 };
 
-nlohmann::json row_json(const sweep::Row& r) {
+nlohmann::json row_json(const Row& r) {
   return {{"hash", r.hash},         {"params", r.params},   {"result", r.result},
           {"status", r.status},     {"error", r.error},     {"started", r.started},
           {"finished", r.finished}, {"seconds", r.seconds}, {"host", r.host},
@@ -75,8 +75,8 @@ nlohmann::json row_json(const sweep::Row& r) {
 
 // (A message from another rank, checked as any JSON read: at() and get<> throw on a wrong
 // shape, which the loop below turns into an error rather than a crash.)
-sweep::Row json_row(const nlohmann::json& j) {
-  sweep::Row r;
+Row json_row(const nlohmann::json& j) {
+  Row r;
   r.hash = j.at("hash");
   r.params = j.at("params");
   r.result = j.at("result");
@@ -140,7 +140,7 @@ void broadcast_ok(int ok) {
 }
 
 // A worker rank: the spec from rank 0, then chunks until an empty one.
-void serve_as_worker(const sweep::Spec& spec) {
+void serve_as_worker(const Spec& spec, const std::function<bool()>& should_stop) {
   nlohmann::json rows = nlohmann::json::array();
   for (;;) {
     send_text(rows.dump(), 0, tag_results);
@@ -153,7 +153,7 @@ void serve_as_worker(const sweep::Spec& spec) {
     MPI_Recv(chunk.data(), count, MPI_UINT64_T, 0, tag_work, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (chunk.empty()) return;
     for (const std::uint64_t index : chunk) {
-      const std::optional<sweep::Row> done = run_point(spec, index, "");
+      const std::optional<Row> done = run_point(spec, index, "", should_stop);
       if (!done) {
         rows.push_back({{"interrupted", index}});
         continue;
@@ -189,14 +189,14 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
       out.rank_error = true;
       return out;
     }
-    serve_as_worker(
-        sweep::spec_from_json(files::parse_json(receive_text(0, tag_spec), "MPI message")));
+    serve_as_worker(spec_from_json(files::parse_json(receive_text(0, tag_spec), "MPI message")),
+                    request.hooks.should_stop);
     return out;
   }
 
   // Rank 0: the plan and the store, or the error every rank exits on.
   SweepPlan plan;
-  std::unique_ptr<sweep::Store> store;
+  std::unique_ptr<Store> store;
   std::vector<PlannedPoint> todo;
   try {
     // Locked before the plan when the store exists (a second sweep is refused at once), else
@@ -231,7 +231,7 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
         const std::vector<std::size_t> one = dispatcher.take(1);
         if (one.empty()) break;
         const PlannedPoint& p = todo[one.front()];
-        if (auto row = run_point(plan.spec, p.index, p.hash)) {
+        if (auto row = run_point(plan.spec, p.index, p.hash, request.hooks.should_stop)) {
           collector.add(std::move(*row));
         } else {
           collector.interrupted_point();
@@ -260,7 +260,7 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
             collector.interrupted_point();
             continue;
           }
-          sweep::Row row = json_row(j);
+          Row row = json_row(j);
           const auto it = by_index.find(j.at("index").get<std::size_t>());
           if (it == by_index.end() || (!row.hash.empty() && row.hash != it->second->hash))
             throw InputError("spec", "rank " + std::to_string(source) +
@@ -288,7 +288,7 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
     } else {
       std::this_thread::sleep_for(std::chrono::microseconds(1000));
     }
-    if (!stopped && (interrupted() || (request.hooks.should_stop && request.hooks.should_stop()))) {
+    if (!stopped && request.hooks.should_stop && request.hooks.should_stop()) {
       stopped = true;
       dispatcher.stop();
     }
@@ -310,4 +310,4 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
 
 #endif
 
-}  // namespace restitution::cli
+}  // namespace restitution::sweep
