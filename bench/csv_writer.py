@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The CSV writer's speed (issue 23): a large trajectory record written by `hard --record
+"""The CSV writer's speed: a large trajectory record written by `hard --record
 trajectory`, its bytes per second of writing (run time minus the dynamics the JSON reports).
 
 Usage: bench/csv_writer.py [--exe build/restitution] [--n 250] [--record-dt 0.01]

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Peak memory of a large result and of two accesses to its trajectory (issue 23's measurement):
+"""Peak memory of a large result and of two accesses to its trajectory:
 with views the accesses add nothing; with copies each added the array's size.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_views.py [n] [record_dt]

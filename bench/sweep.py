@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The sweep's throughput and per-point overhead (issue 19): 10^4 points of n = 20 (random
+"""The sweep's throughput and per-point overhead: 10^4 points of n = 20 (random
 chains, one per seed) with --workers 1 and 2 and under `mpirun -np 2`, idle and beside two busy
 loops; the overhead is the wall time per point per worker less the solver's own time for it
 (spectrum + dynamics, from the store's timing column). For scale: the same points as a shell

@@ -63,7 +63,7 @@ TEST(Spectrum, ClosedFormRejectsInhomogeneousChains) {
   EXPECT_EQ(spectrum(homogeneous(9)).solver, "closed-form");
 }
 
-// The acceptance: the general solver against the closed form, every omega_j to 1e-12
+// The general solver's acceptance criterion: against the closed form, every omega_j to 1e-12
 // and every g_j to 1e-10 relative (the full n = 10^5 is in `make bench`). Near the top of the band
 // g_j ~ n^-3/2 is the sensitive one: one ulp of lambda_j moves the plain -1/gamma' by 1e-3 at
 // n = 10^4; the pole fit and the long-double sweep of sturm_laguerre.cpp keep it (measured:

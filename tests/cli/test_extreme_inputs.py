@@ -1,4 +1,4 @@
-"""Inputs the tracker reported as hanging or silently wrong that have a right answer: each must
+"""Inputs that once hung or came out silently wrong and that have a right answer: each must
 end within seconds with exit 0 and that answer (those without one are refused: bad_inputs.txt).
 The references are the ordinary-units run (eta does not depend on the scale of k, m or v_c) or a
 value held back from a longer run."""

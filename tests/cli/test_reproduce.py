@@ -62,7 +62,7 @@ def test_claims_rows_are_complete(quick):
             assert key in row, (row["id"], key)
             assert row[key] not in (None, "") or key == "check", (row["id"], key)
         assert row["status"] in STATUSES, row
-    # The claims the issue names are all there.
+    # The paper's central claims are all there.
     for needed in ("fig1_A", "fig1_beta", "fig1_continuation", "eq16_closed_form", "eq16_measured",
                    "lambda", "kappa", "n2_interval", "f_over_n", "T_over_2n", "lambda_over_kappa",
                    "fig4_E2", "fig4_E3", "fig4_E4", "fig5_range", "fig6_trend", "fig7_persists",

@@ -21,8 +21,8 @@ HardWallResult run(const Chain& chain, const Spectrum& s, HardWallEngine engine,
   return hard_wall(chain, s, o, observer);
 }
 
-// The targets: eta to 1e-10, the same impacts; speeds and times to 1e-8 (the engines'
-// rounding differs: the convolution's sums grow with sum_q J_q, docs/accuracy.md).
+// The engine's accuracy targets: eta to 1e-10, the same impacts; speeds and times to 1e-8 (the
+// engines' rounding differs: the convolution's sums grow with sum_q J_q, docs/accuracy.md).
 void expect_same_collision(const Chain& chain, double eta_tolerance) {
   const Spectrum s = spectrum(chain);
   const HardWallResult modes = run(chain, s, HardWallEngine::modes);

@@ -33,7 +33,7 @@ bool power_of_two(double x) {
   return std::frexp(x, &e) == 0.5;
 }
 
-// The cases the issue tracker reported (springs near overflow, masses near underflow, speeds at
+// Units at the edges of the double range (springs near overflow, masses near underflow, speeds at
 // both ends), and k, m, v outside the window together.
 struct Units {
   double k, m, v;

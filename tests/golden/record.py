@@ -2,9 +2,9 @@
 
 Usage: /usr/bin/python3 tests/golden/record.py build/restitution > tests/golden/values.json
 
-The values were recorded once, at 44d156f (before the layout change of issue 17), so that the
+The values were recorded once, at 44d156f (before the library's layout change), so that the
 test `Golden.BitIdenticalToTheRecordedValues` can show that a change of layout moved no bit.
-The MD rows were recorded again after MD moved to displacements (issue 18; test_golden.py).
+The MD rows were recorded again after MD moved to displacements (8d0ba16; test_golden.py).
 Each case is the CLI's arguments; values are stored as hex floats (exact)."""
 import json
 import subprocess

@@ -1,12 +1,12 @@
-"""The layout change of issue 17 moved no bit: eta, inelasticity, contact time, energy error
-and collisions of 1044 runs (homogeneous n = 2..1000, 10^4, 2 10^4; the reference search;
-extended precision; cushioned 33 and 333; random chains; soft one-sided and well; MD), each equal
-to the value recorded before the move (values.json, hex floats; record.py made it).
+"""The library's layout change after 44d156f moved no bit: eta, inelasticity, contact time,
+energy error and collisions of 1044 runs (homogeneous n = 2..1000, 10^4, 2 10^4; the reference
+search; extended precision; cushioned 33 and 333; random chains; soft one-sided and well; MD),
+each equal to the value recorded before the move (values.json, hex floats; record.py made it).
 
 One deliberate change since: the five MD rows were recorded again when MD went from positions to
-displacements (issue 18, src/engine/md_integration.hpp), which moved their eta by 1e-14 .. 3e-10
+displacements (8d0ba16, src/engine/md_integration.hpp), which moved their eta by 1e-14 .. 3e-10
 (the old rounding of x_{i+1} - x_i - a); every other row is the 44d156f value. The hard-wall rows
-are the modes engine's: since issue 21 `auto` picks the convolution engine from n = 3000, so
+are the modes engine's: since 494b85e `auto` picks the convolution engine from n = 3000, so
 they run with --engine modes (the convolution engine is compared with them in its own tests).
 
 The bits depend on the instruction set the build targets (-march=native: FMA decides the
