@@ -65,7 +65,8 @@ target_link_libraries(restitution_tests PRIVATE restitution::core restitution_re
 gtest_discover_tests(restitution_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The command line, end to end (exit codes, one-line errors, JSON keys, CSV files), and every
-# `build/restitution ...` line of README.md, run by Debian's Python: one ctest test per file.
+# `build/restitution ...` line of README.md and docs/, run by Debian's Python: one ctest test per
+# file.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # One ctest test per pytest file of tests/<folder>/, named <prefix>_<file without test_>.
 function(add_pytest_files folder prefix timeout environment)

@@ -1,5 +1,5 @@
 """The command line end to end: exit codes, one-line errors, JSON keys, record files, and every
-`build/restitution ...` command shown in README.md."""
+`build/restitution ...` command shown in README.md and docs/."""
 import csv
 import json
 import os
@@ -258,14 +258,23 @@ def test_max_impacts_is_reported_not_hidden():
     assert "warning" in r.stderr and "not final" in r.stderr
 
 
+# The pages whose `sh` blocks are runnable: README.md and every page of docs/. A command that is
+# not meant to run in the tests (hours, gigabytes) is shown in a `text` block instead.
+DOC_PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
+
+
 def readme_commands():
-    text = (ROOT / "README.md").read_text()
-    blocks = re.findall(r"```(?:sh|bash)\n(.*?)```", text, re.S)
-    return [line.strip() for block in blocks for line in block.splitlines()
-            if line.strip().startswith("build/restitution ")]
+    commands = []
+    for page in DOC_PAGES:
+        blocks = re.findall(r"```(?:sh|bash)\n(.*?)```", page.read_text(), re.S)
+        commands += [line.strip() for block in blocks for line in block.splitlines()
+                     if line.strip().startswith("build/restitution ")]
+    return commands
 
 
 def test_readme_has_commands():
+    readme = (ROOT / "README.md").read_text()
+    assert re.search(r"```(?:sh|bash)\nbuild/restitution ", readme), "README.md shows no command"
     assert len(readme_commands()) >= 4
 
 
@@ -293,14 +302,18 @@ def test_readme_command_runs(command, tmp_path, readme_stores):
 
 
 @pytest.mark.parametrize("result", ["hard", "soft", "well", "md", "perturbative", "collide"])
-def test_readme_key_tables_are_the_schema(result):
-    # README.md's key tables are `restitution schema <result>` verbatim (one list feeds both).
-    text = (ROOT / "README.md").read_text()
-    block = re.search(rf"<!-- schema {result} -->\n(.*?)<!-- end schema -->", text, re.S)
-    assert block, f"README.md has no table for {result}"
+def test_reference_key_tables_are_the_schema(result):
+    # docs/reference/schema.md's key tables are `restitution schema <result>` verbatim (one list
+    # feeds both); the table lives there only, so no other page can hold a stale copy.
+    page = ROOT / "docs" / "reference" / "schema.md"
+    block = re.search(rf"<!-- schema {result} -->\n(.*?)<!-- end schema -->", page.read_text(),
+                      re.S)
+    assert block, f"{page.name} has no table for {result}"
     r = run("schema", result)
     assert r.returncode == 0, r.stderr
-    assert block.group(1) == r.stdout, f"README's {result} table differs from `schema {result}`"
+    assert block.group(1) == r.stdout, f"{page.name}'s {result} table differs from `schema {result}`"
+    for other in DOC_PAGES:
+        assert other == page or f"<!-- schema {result} -->" not in other.read_text(), other
 
 
 def test_json_keys_are_the_schema_fields():
@@ -317,7 +330,7 @@ def test_json_keys_are_the_schema_fields():
 
 def test_check_digits_tells_a_regular_chain_from_a_chaotic_one():
     # A homogeneous chain keeps ~13 digits in double; a long cushioned chain is chaotic under
-    # repeated impacts, so double and long double part after a few digits (README: Accuracy).
+    # repeated impacts, so double and long double part after a few digits (docs/accuracy.md, Chaos).
     regular = json.loads(run("hard", "--n", "300", "--check-digits", "--json").stdout)
     assert regular["check_digits"]["digits"] >= 11, regular["check_digits"]
     chaotic = json.loads(run("hard", "--preset", "cushioned", "--n", "1000", "--ratio", "0.2",
