@@ -102,6 +102,12 @@ add_test(NAME include_graph
                  --compiler ${CMAKE_CXX_COMPILER} --source ${PROJECT_SOURCE_DIR}
                  --generated ${PROJECT_BINARY_DIR}/generated)
 
+# The words of the repository: no file speaks of the process that made it (the patterns are in
+# tests/docs_words.py), no prose page in the first person, and every relative link of a page
+# reaches its file and heading. It passes with a message outside a git checkout.
+add_test(NAME docs_words
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_words.py --root ${PROJECT_SOURCE_DIR})
+
 add_test(NAME example_eta_vs_n COMMAND eta_vs_n)
 set_tests_properties(example_eta_vs_n PROPERTIES PASS_REGULAR_EXPRESSION "p = 8  E_1")
 
