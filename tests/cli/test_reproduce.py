@@ -15,7 +15,8 @@ FIGURES = [f"fig{i:02d}" for i in range(1, 12)] + ["soft_wall_crossover", "eq16_
 STATUSES = {"agrees", "disagrees", "not checkable"}
 
 
-# README's `build/restitution reproduce --quick --out out/quick`, run here once for both files.
+# The `build/restitution reproduce --quick --out out/quick` of docs/guide/cli.md, run once here
+# for both files.
 QUICK_ARGS = ["reproduce", "--quick"]
 
 
@@ -97,7 +98,7 @@ def test_exact_claims_hold(quick):
                   "fig4_exchange", "eq16_closed_form", "md_energy", "eta_scale_free", "eq17",
                   "omega1_all_chains", "fig9_T_rods", "fig9_main_contact"):
         assert rows[exact]["status"] == "agrees", rows[exact]
-    # Eq. 21 / Eq. 20 -> pi^4/30, the disagreement documented in README.md.
+    # Eq. 21 / Eq. 20 -> pi^4/30, the disagreement documented in docs/paper.md.
     assert abs(rows["eq21_vs_eq20"]["measured"] - np.pi**4 / 30) < 1e-3
 
 
