@@ -65,7 +65,8 @@ target_link_libraries(restitution_tests PRIVATE restitution::core restitution_re
 gtest_discover_tests(restitution_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The command line, end to end (exit codes, one-line errors, JSON keys, CSV files), and every
-# `build/restitution ...` line of README.md, run by Debian's Python: one ctest test per file.
+# `build/restitution ...` line of README.md and docs/, run by Debian's Python: one ctest test per
+# file.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # One ctest test per pytest file of tests/<folder>/, named <prefix>_<file without test_>.
 function(add_pytest_files folder prefix timeout environment)
@@ -100,6 +101,12 @@ add_test(NAME include_graph
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.py
                  --compiler ${CMAKE_CXX_COMPILER} --source ${PROJECT_SOURCE_DIR}
                  --generated ${PROJECT_BINARY_DIR}/generated)
+
+# The words of the repository: no file speaks of the process that made it (the patterns are in
+# tests/docs_words.py), no prose page in the first person, and every relative link of a page
+# reaches its file and heading. It passes with a message outside a git checkout.
+add_test(NAME docs_words
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_words.py --root ${PROJECT_SOURCE_DIR})
 
 add_test(NAME example_eta_vs_n COMMAND eta_vs_n)
 set_tests_properties(example_eta_vs_n PROPERTIES PASS_REGULAR_EXPRESSION "p = 8  E_1")

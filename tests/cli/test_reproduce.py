@@ -15,7 +15,8 @@ FIGURES = [f"fig{i:02d}" for i in range(1, 12)] + ["soft_wall_crossover", "eq16_
 STATUSES = {"agrees", "disagrees", "not checkable"}
 
 
-# README's `build/restitution reproduce --quick --out out/quick`, run here once for both files.
+# The `build/restitution reproduce --quick --out out/quick` of docs/guide/cli.md, run once here
+# for both files.
 QUICK_ARGS = ["reproduce", "--quick"]
 
 
@@ -62,7 +63,7 @@ def test_claims_rows_are_complete(quick):
             assert key in row, (row["id"], key)
             assert row[key] not in (None, "") or key == "check", (row["id"], key)
         assert row["status"] in STATUSES, row
-    # The claims the issue names are all there.
+    # The paper's central claims are all there.
     for needed in ("fig1_A", "fig1_beta", "fig1_continuation", "eq16_closed_form", "eq16_measured",
                    "lambda", "kappa", "n2_interval", "f_over_n", "T_over_2n", "lambda_over_kappa",
                    "fig4_E2", "fig4_E3", "fig4_E4", "fig5_range", "fig6_trend", "fig7_persists",
@@ -97,7 +98,7 @@ def test_exact_claims_hold(quick):
                   "fig4_exchange", "eq16_closed_form", "md_energy", "eta_scale_free", "eq17",
                   "omega1_all_chains", "fig9_T_rods", "fig9_main_contact"):
         assert rows[exact]["status"] == "agrees", rows[exact]
-    # Eq. 21 / Eq. 20 -> pi^4/30, the disagreement documented in README.md.
+    # Eq. 21 / Eq. 20 -> pi^4/30, the disagreement documented in docs/paper.md.
     assert abs(rows["eq21_vs_eq20"]["measured"] - np.pi**4 / 30) < 1e-3
 
 
