@@ -138,6 +138,7 @@ add_library(restitution_reproduce STATIC
   src/reproduce/section5_soft_wall.cpp
   src/reproduce/section6_remarks.cpp
   src/reproduce/reproduce.cpp
+  src/reproduce/beyond.cpp
 )
 target_compile_options(restitution_reproduce PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
 target_include_directories(restitution_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
