@@ -59,26 +59,34 @@ Extrapolation extrapolate(const std::vector<double>& n, const std::vector<double
   return best;
 }
 
-}  // namespace
+// Fig. 1's two sweeps: n = 3..50 (the paper's) and its continuation to n = 10^4, each fitted
+// both ways.
+struct Fig1Sweeps {
+  std::vector<double> ns, loss;            // n = 3..50, 1 - eta
+  std::vector<double> ns_cont, loss_cont;  // n = 50..10^4, log-spaced
+  PowerLaw fit, direct, fit_cont, direct_cont;
+};
 
-// Fig. 1, Eq. 16, the plateau constants, and eta's independence of k and v_c (Sec. III).
-void section3_homogeneous(Context& ctx) {
-  const bool quick = ctx.settings.quick;
-  std::vector<double> ns, loss;
+// Fig. 1: 1 - eta = A n^-beta over n = 3..50, and the same trend to n = 10^4.
+Fig1Sweeps fig1_power_law(Context& ctx) {
+  Fig1Sweeps f;
   for (std::size_t n = 3; n <= 50; ++n) {
-    ns.push_back(static_cast<double>(n));
-    loss.push_back(hard(homogeneous(n)).inelasticity);
+    f.ns.push_back(static_cast<double>(n));
+    f.loss.push_back(hard(homogeneous(n)).inelasticity);
   }
-  const PowerLaw fit = fit_power_law(ns, loss), direct = fit_power_law_nonlinear(ns, loss);
+  f.fit = fit_power_law(f.ns, f.loss);
+  f.direct = fit_power_law_nonlinear(f.ns, f.loss);
   // The same sizes with and without --quick, so that the verdict cannot depend on it.
   const std::size_t n_cont = 10000;
-  std::vector<double> ns_cont, loss_cont;
   for (std::size_t n : log_sizes(50, n_cont, 20)) {
-    ns_cont.push_back(static_cast<double>(n));
-    loss_cont.push_back(hard(homogeneous(n)).inelasticity);
+    f.ns_cont.push_back(static_cast<double>(n));
+    f.loss_cont.push_back(hard(homogeneous(n)).inelasticity);
   }
-  const PowerLaw fit_cont = fit_power_law(ns_cont, loss_cont);
-  const PowerLaw direct_cont = fit_power_law_nonlinear(ns_cont, loss_cont);
+  f.fit_cont = fit_power_law(f.ns_cont, f.loss_cont);
+  f.direct_cont = fit_power_law_nonlinear(f.ns_cont, f.loss_cont);
+  const PowerLaw &fit = f.fit, &direct = f.direct, &fit_cont = f.fit_cont,
+                 &direct_cont = f.direct_cont;
+  const std::vector<double>&ns = f.ns, &loss = f.loss;
   const std::string sweep = "build/restitution hard --n N --json  (N = 3..50; inelasticity)";
   auto max_deviation = [&](double A, double beta) {
     double worst = 0;
@@ -131,21 +139,39 @@ void section3_homogeneous(Context& ctx) {
        .alternatives = {
            {"fit rule (2 u)", fit_check(0.68)},
            {"Eq. 16's 2/3 +- 0.01", check::of("log_log", check::within(2.0 / 3.0, 0.01))}}});
+  return f;
+}
 
+// Eq. 16's runs: A(n) = (1 - eta) n^(2/3) on log-spaced sizes, the run at the largest n (the
+// plateau rows read it), and the closed form.
+struct Eq16Runs {
+  std::size_t n_big = 0;
+  double integral = 0, A_closed = 0;
+  std::vector<double> a_n, a_val;
+  HardWallResult big;
+};
+
+// Eq. 16 in closed form; the runs it is compared with (and ctx's plateau, for Fig. 3's lines).
+Eq16Runs eq16_closed_form(Context& ctx) {
+  const bool quick = ctx.settings.quick;
+  Eq16Runs q;
   // Eq. 16: 1 - eta ~ n^-2/3 (16 kappa^2 / (pi lambda^2)) I, I = int_0^inf sin^2(u^3/3) / u^2 du.
   // With s = u^3/3: I = 3^(-4/3) int_0^inf s^(-4/3) sin^2 s ds, and for 0 < mu < 2
   // int_0^inf s^(-mu-1) sin^2 s ds = -Gamma(-mu) cos(pi mu / 2) 2^(mu-1) (here mu = 1/3), so
   // I = 0.512226 (checked against quadrature in tests/cli/test_reproduce.py).
-  const std::size_t n_big = quick ? 10000 : 100000;
+  q.n_big = quick ? 10000 : 100000;
+  const std::size_t n_big = q.n_big;
   const double mu = 1.0 / 3.0;
-  const double integral = std::pow(3.0, -4.0 / 3.0) *
-                          (-std::tgamma(-mu) * std::cos(pi * mu / 2) * std::pow(2.0, mu - 1));
-  const double A_closed = 4.0 / pi * integral;  // lambda / kappa = 2
+  q.integral = std::pow(3.0, -4.0 / 3.0) *
+               (-std::tgamma(-mu) * std::cos(pi * mu / 2) * std::pow(2.0, mu - 1));
+  const double integral = q.integral;
+  q.A_closed = 4.0 / pi * integral;  // lambda / kappa = 2
+  const double A_closed = q.A_closed;
   // (1 - eta) n^(2/3) on sizes 10^3, 10^3.2, .., 10^4.4, the same in both modes so that
   // eq16_measured's verdict cannot depend on --quick (the range is what --quick can afford);
   // the plateau rows read the run at n_big, which the full run adds to the note.
-  std::vector<double> a_n, a_val;
-  HardWallResult big;
+  std::vector<double>&a_n = q.a_n, &a_val = q.a_val;
+  HardWallResult& big = q.big;
   for (std::size_t n : log_sizes(1000, 25119, 8)) {
     const HardWallResult r = hard(homogeneous(n));
     a_n.push_back(static_cast<double>(n));
@@ -153,10 +179,8 @@ void section3_homogeneous(Context& ctx) {
     if (n == n_big) big = r;
   }
   if (big.n != n_big) big = hard(homogeneous(n_big));
-  const double nn = static_cast<double>(n_big);
   ctx.lambda = big.lambda;
   ctx.kappa = big.kappa;
-  const std::string big_cmd = fmt::format("build/restitution hard --n {} --json", n_big);
   ctx.claims.add(
       {.id = "eq16_closed_form",
        .section = "III, Eq. 16",
@@ -170,42 +194,59 @@ void section3_homogeneous(Context& ctx) {
        .note = fmt::format(
            "integral = {:.6f}; with the measured lambda, kappa at n = {}: A = {}", integral, n_big,
            g6(16 * big.kappa * big.kappa / (pi * big.lambda * big.lambda) * integral))});
-  // Shown, not judged (eq16_asymptote judges Eq. 16's limit once, to n = 10^8): A(n) is exact to
-  // ~1e-9 but oscillates with n by several per cent, so its trend is a straight line of A on
-  // log10 n through all sizes, with standard errors, and A_inf + c n^-gamma beside it.
-  const std::size_t m = a_val.size();
-  double trend_slope = 0, trend_error = 0, line_at_largest = 0, line_error = 0;
-  {
-    std::vector<double> lx(m);
-    const double count = static_cast<double>(m);
-    double mx = 0, my = 0;
-    for (std::size_t i = 0; i < m; ++i)
-      lx[i] = std::log10(a_n[i]), mx += lx[i] / count, my += a_val[i] / count;
-    double sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i < m; ++i)
-      sxx += (lx[i] - mx) * (lx[i] - mx), sxy += (lx[i] - mx) * (a_val[i] - my);
-    trend_slope = sxy / sxx;
-    double rss = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const double r = a_val[i] - my - trend_slope * (lx[i] - mx);
-      rss += r * r;
-    }
-    const double s2 = m > 2 ? rss / (count - 2) : 0.0;
-    trend_error = std::sqrt(s2 / sxx);
-    const double x0 = lx.back() - mx;
-    line_at_largest = my + trend_slope * x0;
-    line_error = std::sqrt(s2 * (1 / count + x0 * x0 / sxx));
-  }
-  const Extrapolation ex = extrapolate(a_n, a_val);
+  return q;
+}
+
+// A(n)'s trend: a least-squares line of A on log10 n, and A_inf + c n^-gamma with its error.
+struct Eq16Trend {
+  double slope = 0, slope_error = 0, line_at_largest = 0, line_error = 0;
+  Extrapolation ex;
   double ex_error = 0;
+};
+
+// Shown, not judged (eq16_asymptote judges Eq. 16's limit once, to n = 10^8): A(n) is exact to
+// ~1e-9 but oscillates with n by several per cent, so its trend is a straight line of A on
+// log10 n through all sizes, with standard errors, and A_inf + c n^-gamma beside it.
+Eq16Trend eq16_trend(const std::vector<double>& a_n, const std::vector<double>& a_val) {
+  Eq16Trend out;
+  const std::size_t m = a_val.size();
+  std::vector<double> lx(m);
+  const double count = static_cast<double>(m);
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < m; ++i)
+    lx[i] = std::log10(a_n[i]), mx += lx[i] / count, my += a_val[i] / count;
+  double sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < m; ++i)
+    sxx += (lx[i] - mx) * (lx[i] - mx), sxy += (lx[i] - mx) * (a_val[i] - my);
+  out.slope = sxy / sxx;
+  double rss = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double r = a_val[i] - my - out.slope * (lx[i] - mx);
+    rss += r * r;
+  }
+  const double s2 = m > 2 ? rss / (count - 2) : 0.0;
+  out.slope_error = std::sqrt(s2 / sxx);
+  const double x0 = lx.back() - mx;
+  out.line_at_largest = my + out.slope * x0;
+  out.line_error = std::sqrt(s2 * (1 / count + x0 * x0 / sxx));
+  out.ex = extrapolate(a_n, a_val);
   if (m >= 4) {
     for (std::size_t drop : {std::size_t{0}, m - 1}) {
       std::vector<double> sn, sa;
       for (std::size_t i = 0; i < m; ++i)
         if (i != drop) sn.push_back(a_n[i]), sa.push_back(a_val[i]);
-      ex_error = std::max(ex_error, std::abs(extrapolate(sn, sa).A_inf - ex.A_inf));
+      out.ex_error = std::max(out.ex_error, std::abs(extrapolate(sn, sa).A_inf - out.ex.A_inf));
     }
   }
+  return out;
+}
+
+// eq16_measured: A(n) against the closed form, shown over the range --quick computes too.
+void eq16_measured(Context& ctx, const Eq16Runs& q) {
+  const std::vector<double>&a_n = q.a_n, &a_val = q.a_val;
+  const std::size_t m = a_val.size(), n_big = q.n_big;
+  const double nn = static_cast<double>(n_big);
+  const Eq16Trend tr = eq16_trend(a_n, a_val);
   std::string trend;
   for (std::size_t i = 0; i < m; ++i)
     trend += fmt::format("{}{} (n = {})", i ? ", " : "", g6(a_val[i]), a_n[i]);
@@ -217,14 +258,14 @@ void section3_homogeneous(Context& ctx) {
        .paper = 0.6522,
        .measured = {{"A_largest", a_val.back()},
                     {"n_largest", a_n.back()},
-                    {"trend_per_decade", trend_slope},
-                    {"trend_error", trend_error},
-                    {"trend_upper", trend_slope + 2 * trend_error},
-                    {"line_at_largest", line_at_largest},
-                    {"line_upper", line_at_largest + 2 * line_error},
-                    {"A_inf", ex.A_inf},
-                    {"A_inf_error", ex_error},
-                    {"gamma", ex.gamma}},
+                    {"trend_per_decade", tr.slope},
+                    {"trend_error", tr.slope_error},
+                    {"trend_upper", tr.slope + 2 * tr.slope_error},
+                    {"line_at_largest", tr.line_at_largest},
+                    {"line_upper", tr.line_at_largest + 2 * tr.line_error},
+                    {"A_inf", tr.ex.A_inf},
+                    {"A_inf_error", tr.ex_error},
+                    {"gamma", tr.ex.gamma}},
        // Not judged: Eq. 16's constant is judged once, by eq16_asymptote over n = 10^3..10^8;
        // this row shows the range --quick computes itself.
        .check = nullptr,
@@ -238,7 +279,13 @@ void section3_homogeneous(Context& ctx) {
        .note = fmt::format(
            "A(n) = {}; at n = {}: {}; the closed form is {}. The verdict on Eq. 16's limit is "
            "eq16_asymptote's (to 10^8; one disagreement, counted once)",
-           trend, n_big, g6(big.inelasticity * std::pow(nn, 2.0 / 3.0)), g6(A_closed))});
+           trend, n_big, g6(q.big.inelasticity * std::pow(nn, 2.0 / 3.0)), g6(q.A_closed))});
+}
+
+// The plateau constants lambda, kappa and what follows from them, at the largest n.
+void plateau_constants(Context& ctx, const HardWallResult& big, std::size_t n_big) {
+  const double nn = static_cast<double>(n_big);
+  const std::string big_cmd = fmt::format("build/restitution hard --n {} --json", n_big);
   auto plateau = [&](const char* id, const char* claim, double paper, double value,
                      const char* what) {
     ctx.claims.add({.id = id,
@@ -272,6 +319,10 @@ void section3_homogeneous(Context& ctx) {
                   .check = check::within(2.0, 1e-3),
                   .how = fmt::format("measured lambda / kappa at n = {}", n_big),
                   .command = big_cmd});
+}
+
+// n = 2: the interval between impacts in closed form.
+void n2_interval(Context& ctx) {
   const HardWallResult two = hard(homogeneous(2));
   const double dt2 = two.impact_times.size() > 1 ? two.impact_times[1] - two.impact_times[0] : 0;
   ctx.claims.add({.id = "n2_interval",
@@ -283,9 +334,11 @@ void section3_homogeneous(Context& ctx) {
                   .how = "t_2 - t_1 of the n = 2, k = 1 chain; exact up to rounding",
                   .command = "build/restitution hard --n 2 --record impacts --out out/n2",
                   .note = fmt::format("f = {} impacts", two.collisions)});
+}
 
-  // "eta is independent of all parameters for the homogeneous chain, except n": k sets the time
-  // scale and v_c the amplitude, so only rounding may differ.
+// "eta is independent of all parameters for the homogeneous chain, except n": k sets the time
+// scale and v_c the amplitude, so only rounding may differ.
+void eta_scale_free(Context& ctx) {
   const std::size_t n_scale = 30;
   const double eta_ref = hard(homogeneous(n_scale)).eta;
   double worst_scale = 0;
@@ -309,62 +362,79 @@ void section3_homogeneous(Context& ctx) {
                          "v_c = 1; rounding is all that may differ",
                   .command = "build/restitution hard --n 30 --k K --velocity V --json",
                   .note = fmt::format("eta = {:.15g} at k = v_c = 1", eta_ref)});
+}
 
-  // Eq. 14: with dt_p = dt and v_p = v constant, E_j^(p) = (4 m v^2 / n)(1 - m omega_j^2 / 4k)
-  // sin^2(omega_j p dt / 2) / sin^2(omega_j dt / 2). Against the exact run with the plateau values.
-  {
-    const std::size_t n14 = 100;
-    const Chain c = homogeneous(n14);
-    const Spectrum s = spectrum(c);
-    ModeEnergyRecorder energies({1, 2, 3});
-    ObserverList rec{&energies, run_observer()};
-    const HardWallResult r = hard_wall(c, s, {}, &rec);
-    require_final(r.stop_reason, "hard wall, " + c.name);
-    const double dt = r.lambda, v = r.kappa;  // k = m = v_c = 1
-    json per_mode = json::object();
-    double worst = 0;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const double w = s.omega[k + 1];
-      const double amplitude = 4 * v * v / static_cast<double>(n14) * (1 - w * w / 4);
-      const std::vector<double> e = mode_column(energies, k);
-      double peak = 0, deviation = 0;
-      for (std::size_t p = 0; p < e.size(); ++p) {
-        const double closed = amplitude *
-                              std::pow(std::sin(w * static_cast<double>(p) * dt / 2), 2) /
-                              std::pow(std::sin(w * dt / 2), 2);
-        peak = std::max(peak, closed);
-        deviation = std::max(deviation, std::abs(e[p] - closed));
-      }
-      per_mode[fmt::format("E{}", k + 2)] = deviation / peak;
-      worst = std::max(worst, deviation / peak);
+// Eq. 14: with dt_p = dt and v_p = v constant, E_j^(p) = (4 m v^2 / n)(1 - m omega_j^2 / 4k)
+// sin^2(omega_j p dt / 2) / sin^2(omega_j dt / 2). Against the exact run with the plateau values.
+void eq14(Context& ctx) {
+  const std::size_t n14 = 100;
+  const Chain c = homogeneous(n14);
+  const Spectrum s = spectrum(c);
+  ModeEnergyRecorder energies({1, 2, 3});
+  ObserverList rec{&energies, run_observer()};
+  const HardWallResult r = hard_wall(c, s, {}, &rec);
+  require_final(r.stop_reason, "hard wall, " + c.name);
+  const double dt = r.lambda, v = r.kappa;  // k = m = v_c = 1
+  json per_mode = json::object();
+  double worst = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double w = s.omega[k + 1];
+    const double amplitude = 4 * v * v / static_cast<double>(n14) * (1 - w * w / 4);
+    const std::vector<double> e = mode_column(energies, k);
+    double peak = 0, deviation = 0;
+    for (std::size_t p = 0; p < e.size(); ++p) {
+      const double closed = amplitude * std::pow(std::sin(w * static_cast<double>(p) * dt / 2), 2) /
+                            std::pow(std::sin(w * dt / 2), 2);
+      peak = std::max(peak, closed);
+      deviation = std::max(deviation, std::abs(e[p] - closed));
     }
-    ctx.claims.add(
-        {.id = "eq14",
-         .section = "III, Eq. 14",
-         .claim = "with dt_p and v_p at their plateau values, E_j^(p) follows Eq. 14",
-         .paper = "Eq. 14",
-         .measured = per_mode,
-         .check = check::each(check::at_most(0.1)),
-         .how = "max_p |E_j^(p) - Eq. 14| / max_p Eq. 14 for j = 2, 3, 4, n = 100, dt = lambda, "
-                "v = kappa of the same run; Eq. 14 is the paper's leading-order picture, so 10% "
-                "of the peak",
-         .command = "build/restitution hard --n 100 --record modes",
-         .note = fmt::format("plateau dt = {}, v = {} (n = {})", g6(dt), g6(v), n14)});
+    per_mode[fmt::format("E{}", k + 2)] = deviation / peak;
+    worst = std::max(worst, deviation / peak);
   }
+  ctx.claims.add(
+      {.id = "eq14",
+       .section = "III, Eq. 14",
+       .claim = "with dt_p and v_p at their plateau values, E_j^(p) follows Eq. 14",
+       .paper = "Eq. 14",
+       .measured = per_mode,
+       .check = check::each(check::at_most(0.1)),
+       .how = "max_p |E_j^(p) - Eq. 14| / max_p Eq. 14 for j = 2, 3, 4, n = 100, dt = lambda, "
+              "v = kappa of the same run; Eq. 14 is the paper's leading-order picture, so 10% "
+              "of the peak",
+       .command = "build/restitution hard --n 100 --record modes",
+       .note = fmt::format("plateau dt = {}, v = {} (n = {})", g6(dt), g6(v), n14)});
+}
 
+// Fig. 1's data: both sweeps and their fits, Eq. 16's line and A(n).
+void fig01(Context& ctx, const Fig1Sweeps& f, const Eq16Runs& q) {
   json fig;
-  fig["n"] = ns;
-  fig["one_minus_eta"] = loss;
-  fig["fit"] = {{"A", fit.A}, {"beta", fit.beta}};
-  fig["direct_fit"] = {{"A", direct.A}, {"beta", direct.beta}};
+  fig["n"] = f.ns;
+  fig["one_minus_eta"] = f.loss;
+  fig["fit"] = {{"A", f.fit.A}, {"beta", f.fit.beta}};
+  fig["direct_fit"] = {{"A", f.direct.A}, {"beta", f.direct.beta}};
   fig["paper_fit"] = {{"A", 0.75}, {"beta", 0.68}};
-  fig["continuation"] = {{"n", ns_cont},
-                         {"one_minus_eta", loss_cont},
-                         {"fit", {{"A", fit_cont.A}, {"beta", fit_cont.beta}}}};
-  fig["eq16"] = {{"A", A_closed}, {"beta", 2.0 / 3.0}};
-  fig["largest"] = {{"n", n_big}, {"one_minus_eta", big.inelasticity}};
-  fig["eq16_trend"] = {{"n", a_n}, {"A", a_val}};
+  fig["continuation"] = {{"n", f.ns_cont},
+                         {"one_minus_eta", f.loss_cont},
+                         {"fit", {{"A", f.fit_cont.A}, {"beta", f.fit_cont.beta}}}};
+  fig["eq16"] = {{"A", q.A_closed}, {"beta", 2.0 / 3.0}};
+  fig["largest"] = {{"n", q.n_big}, {"one_minus_eta", q.big.inelasticity}};
+  fig["eq16_trend"] = {{"n", q.a_n}, {"A", q.a_val}};
   ctx.out.figures["fig01"] = fig;
+}
+
+}  // namespace
+
+// Fig. 1, Eq. 16, the plateau constants, and eta's independence of k and v_c (Sec. III), in
+// this order (the claims table keeps it).
+void section3_homogeneous(Context& ctx) {
+  const Fig1Sweeps fig1 = fig1_power_law(ctx);
+  const Eq16Runs eq16 = eq16_closed_form(ctx);
+  eq16_measured(ctx, eq16);
+  plateau_constants(ctx, eq16.big, eq16.n_big);
+  n2_interval(ctx);
+  eta_scale_free(ctx);
+  eq14(ctx);
+  fig01(ctx, fig1, eq16);
 }
 
 namespace {
