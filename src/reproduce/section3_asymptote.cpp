@@ -211,13 +211,15 @@ std::vector<StoredPoint> stored_points(const std::vector<std::filesystem::path>&
   return points;
 }
 
-}  // namespace
+// Eq. 16's integral in closed form (section3_homogeneous.cpp).
+double eq16_closed_form_A() {
+  const double mu = 1.0 / 3.0;
+  return 4.0 / pi * std::pow(3.0, -4.0 / 3.0) *
+         (-std::tgamma(-mu) * std::cos(pi * mu / 2) * std::pow(2.0, mu - 1));
+}
 
-void section3_asymptote(Context& ctx) {
-  const AsymptoteTheory theory = asymptote_theory();
-  const double mu = 1.0 / 3.0;  // Eq. 16's integral in closed form (section3_homogeneous.cpp)
-  const double A_closed = 4.0 / pi * std::pow(3.0, -4.0 / 3.0) *
-                          (-std::tgamma(-mu) * std::cos(pi * mu / 2) * std::pow(2.0, mu - 1));
+// The end-phase quadrature with the paper's sharp end gives back Eq. 16's constant.
+void eq16_sharp_end(Context& ctx, const AsymptoteTheory& theory, double A_closed) {
   const std::string theory_cmd =
       "build/restitution reproduce  (src/reproduce/asymptote_theory.cpp)";
   ctx.claims.add(
@@ -233,20 +235,34 @@ void section3_asymptote(Context& ctx) {
               "quadrature's error estimate",
        .command = theory_cmd,
        .derived = true});
+}
 
-  // The engine at three sizes, each measurement against the theory's leading order.
+// The engine at three sizes (their measurements against the theory's leading order).
+std::vector<EngineRun> engine_runs() {
   std::vector<EngineRun> runs;
   for (std::size_t n : {10000u, 100000u, 1000000u}) runs.push_back(measure(n));
-  std::vector<double> ns, low, median_w, last;
+  return runs;
+}
+std::vector<double> sizes_of(const std::vector<EngineRun>& runs) {
+  std::vector<double> ns;
+  for (const EngineRun& r : runs) ns.push_back(r.n);
+  return ns;
+}
+
+const std::string engine_cmd =
+    "build/restitution hard --n N --record impacts,modes --json  (N = 10^4, 10^5, 10^6)";
+constexpr const char* approach_how =
+    "X(n) = X_inf + c n^(-1/3) fitted through n = 10^4, 10^5, 10^6 (the start phase adds "
+    "O(n^(-1/3))); scaled_residual = (X(n) - theory) n^(1/3) stays bounded if that is the "
+    "approach";
+
+// The lowest modes, the median frequency and the last impact against the end-phase theory.
+void eq16_end_phase(Context& ctx, const AsymptoteTheory& theory,
+                    const std::vector<EngineRun>& runs) {
+  const std::vector<double> ns = sizes_of(runs);
+  std::vector<double> low, median_w, last;
   for (const EngineRun& r : runs)
-    ns.push_back(r.n), low.push_back(r.low_mode), median_w.push_back(r.omega50),
-        last.push_back(r.tau_last);
-  const std::string engine_cmd =
-      "build/restitution hard --n N --record impacts,modes --json  (N = 10^4, 10^5, 10^6)";
-  constexpr const char* approach_how =
-      "X(n) = X_inf + c n^(-1/3) fitted through n = 10^4, 10^5, 10^6 (the start phase adds "
-      "O(n^(-1/3))); scaled_residual = (X(n) - theory) n^(1/3) stays bounded if that is the "
-      "approach";
+    low.push_back(r.low_mode), median_w.push_back(r.omega50), last.push_back(r.tau_last);
   ctx.claims.add({.id = "eq16_low_mode",
                   .section = "III, Eq. 16 (derived here)",
                   .claim = "the lowest modes keep E_q n^(1/3) -> 4 Ai'(x_0)^2 / a^2",
@@ -286,89 +302,106 @@ void section3_asymptote(Context& ctx) {
        .alternatives = {{"the extrapolation's error within the tolerance too",
                          check::all({check::of("extrapolated", check::within(theory.tau0, 0.05)),
                                      check::of("extrapolated_error", check::at_most(0.05))})}}});
-  {
-    json by_tau = json::object();
-    for (std::size_t k = 0; k < profile_taus.size(); ++k) {
-      std::vector<double> x;
-      for (const EngineRun& r : runs) x.push_back(r.profile[k]);
-      by_tau[fmt::format("tau={:+.1f}", profile_taus[k])] =
-          approach(ns, x, mean_profile(profile_taus[k]));
-    }
-    double worst = 0;
-    for (const auto& [key, row] : by_tau.items())
-      worst = std::max(worst,
-                       std::abs(row["extrapolated"].get<double>() - row["theory"].get<double>()));
-    ctx.claims.add(
-        {.id = "eq16_end_profile",
-         .section = "III, Eq. 16 (derived here)",
-         .claim = "near the echo the wall's impulse density follows Phi(tau) = 1 - 2 S(a tau), "
-                  "t = 2n + n^(1/3) tau",
-         .paper = "Phi(tau)",
-         .measured = {{"largest_deviation", worst}, {"by_tau", by_tau}},
-         .check = check::of("largest_deviation", check::at_most(0.05)),
-         .how = std::string("the impulse density averaged over tau +- 0.25 (the cumulative "
-                            "impulse through the steps' middles, differenced) at tau = -2, "
-                            "-1.5, -1, -0.5, 0, against Phi averaged alike; ") +
-                approach_how + "; largest |extrapolated - Phi| at most 0.05 of the plateau's 1",
-         .command = engine_cmd,
-         .derived = true});
-  }
+}
 
-  // A hypothesis for why dt_p and v_p leave the plateau in the end phase while their ratio
-  // follows Phi: particle 1 as a ball bouncing in the force the chain presses it with,
-  // g = impulse density = 2 v / dt, which changes over n^(1/3) time units, many bounces; the
-  // bounce's action int p dx = v^3 / (3 g) ~ v^2 dt would then be an adiabatic invariant,
-  // v ~ kappa Phi^(1/3), dt ~ lambda Phi^(-2/3). The row tests it; the bounce's height v dt is
-  // reported beside it.
-  {
-    json by_n = json::array();
-    for (const EngineRun& r : runs)
-      by_n.push_back({{"n", r.n},
-                      {"action_deviation", r.action_deviation},
-                      {"interval_deviation", r.interval_deviation},
-                      {"height_deviation", r.height_deviation}});
-    ctx.claims.add(
-        {.id = "eq16_end_action",
-         .section = "III, Eq. 16 (derived here)",
-         .claim = "in the end phase dt_p and v_p leave the plateau but the bounce's action "
-                  "v_p v_{p+1} dt_p stays at kappa^2 lambda (adiabatic invariance)",
-         .paper = "adiabatic invariant",
-         .measured = {{"action_deviation", runs.back().action_deviation},
-                      {"interval_deviation", runs.back().interval_deviation},
-                      {"by_n", by_n}},
-         .check = check::all({check::of("action_deviation", check::at_most(0.01)),
-                              check::of("interval_deviation", check::above(0.03))}),
-         .how = "impacts with tau = (t_p - 2n) / n^(1/3) in [-2, -0.5] at n = 10^6: the largest "
-                "|v_p v_{p+1} dt_p / (kappa^2 lambda) - 1| at most 1% while the largest "
-                "|dt_p / lambda - 1| exceeds the 3% of the plateau rule (the intervals do move)",
-         .command = engine_cmd,
-         .note = fmt::format(
-             "over the same impacts at n = 10^6 the height v_p dt_p / (kappa lambda) moves by "
-             "at most {:.3f}, the action by {:.3f}, the interval by {:.3f}",
-             runs.back().height_deviation, runs.back().action_deviation,
-             runs.back().interval_deviation),
-         .derived = true});
+// The impulse density near the echo against Phi(tau).
+void eq16_end_profile(Context& ctx, const std::vector<EngineRun>& runs) {
+  const std::vector<double> ns = sizes_of(runs);
+  json by_tau = json::object();
+  for (std::size_t k = 0; k < profile_taus.size(); ++k) {
+    std::vector<double> x;
+    for (const EngineRun& r : runs) x.push_back(r.profile[k]);
+    by_tau[fmt::format("tau={:+.1f}", profile_taus[k])] =
+        approach(ns, x, mean_profile(profile_taus[k]));
   }
+  double worst = 0;
+  for (const auto& [key, row] : by_tau.items())
+    worst =
+        std::max(worst, std::abs(row["extrapolated"].get<double>() - row["theory"].get<double>()));
+  ctx.claims.add(
+      {.id = "eq16_end_profile",
+       .section = "III, Eq. 16 (derived here)",
+       .claim = "near the echo the wall's impulse density follows Phi(tau) = 1 - 2 S(a tau), "
+                "t = 2n + n^(1/3) tau",
+       .paper = "Phi(tau)",
+       .measured = {{"largest_deviation", worst}, {"by_tau", by_tau}},
+       .check = check::of("largest_deviation", check::at_most(0.05)),
+       .how = std::string("the impulse density averaged over tau +- 0.25 (the cumulative "
+                          "impulse through the steps' middles, differenced) at tau = -2, "
+                          "-1.5, -1, -0.5, 0, against Phi averaged alike; ") +
+              approach_how + "; largest |extrapolated - Phi| at most 0.05 of the plateau's 1",
+       .command = engine_cmd,
+       .derived = true});
+}
 
+// A hypothesis for why dt_p and v_p leave the plateau in the end phase while their ratio
+// follows Phi: particle 1 as a ball bouncing in the force the chain presses it with,
+// g = impulse density = 2 v / dt, which changes over n^(1/3) time units, many bounces; the
+// bounce's action int p dx = v^3 / (3 g) ~ v^2 dt would then be an adiabatic invariant,
+// v ~ kappa Phi^(1/3), dt ~ lambda Phi^(-2/3). The row tests it; the bounce's height v dt is
+// reported beside it.
+void eq16_end_action(Context& ctx, const std::vector<EngineRun>& runs) {
+  json by_n = json::array();
+  for (const EngineRun& r : runs)
+    by_n.push_back({{"n", r.n},
+                    {"action_deviation", r.action_deviation},
+                    {"interval_deviation", r.interval_deviation},
+                    {"height_deviation", r.height_deviation}});
+  ctx.claims.add(
+      {.id = "eq16_end_action",
+       .section = "III, Eq. 16 (derived here)",
+       .claim = "in the end phase dt_p and v_p leave the plateau but the bounce's action "
+                "v_p v_{p+1} dt_p stays at kappa^2 lambda (adiabatic invariance)",
+       .paper = "adiabatic invariant",
+       .measured = {{"action_deviation", runs.back().action_deviation},
+                    {"interval_deviation", runs.back().interval_deviation},
+                    {"by_n", by_n}},
+       .check = check::all({check::of("action_deviation", check::at_most(0.01)),
+                            check::of("interval_deviation", check::above(0.03))}),
+       .how = "impacts with tau = (t_p - 2n) / n^(1/3) in [-2, -0.5] at n = 10^6: the largest "
+              "|v_p v_{p+1} dt_p / (kappa^2 lambda) - 1| at most 1% while the largest "
+              "|dt_p / lambda - 1| exceeds the 3% of the plateau rule (the intervals do move)",
+       .command = engine_cmd,
+       .note = fmt::format(
+           "over the same impacts at n = 10^6 the height v_p dt_p / (kappa lambda) moves by "
+           "at most {:.3f}, the action by {:.3f}, the interval by {:.3f}",
+           runs.back().height_deviation, runs.back().action_deviation,
+           runs.back().interval_deviation),
+       .derived = true});
+}
+
+// A(n) from the stored runs (or the engine's three sizes without them), and its fits.
+struct StoredFits {
+  std::string source, store_check, points;
+  std::vector<StoredPoint> stored;
+  std::vector<double> sn, sa;  // the sizes fitted and their A(n)
+  json main_fit, fits = json::array(), scaled = json::array();
+  double A_fit = 0, A_fit_error = 0;
+};
+
+StoredFits stored_fits(Context& ctx, const AsymptoteTheory& theory,
+                       const std::vector<EngineRun>& runs) {
   // A(n) to 10^8: the stored runs, and these three compared with the stored runs of the same
   // sizes (equal to the last bits on the instruction set that made them).
-  std::string source;
+  StoredFits result;
+  std::string& source = result.source;
   std::vector<std::pair<double, double>> raw;
-  const std::vector<StoredPoint> stored = stored_points(ctx.settings.data_dirs, source, raw);
+  result.stored = stored_points(ctx.settings.data_dirs, source, raw);
+  const std::vector<StoredPoint>& stored = result.stored;
   double store_mismatch = -1;
   for (const EngineRun& r : runs)
     for (const auto& [n, A] : raw)
       if (n == r.n) store_mismatch = std::max(store_mismatch, std::abs(A - r.A));
-  const std::string store_check =
-      store_mismatch < 0 ? "No stored run has the sizes computed here"
-                         : fmt::format(
-                               "The engine's runs here (10^4, 10^5, 10^6) differ from the "
-                               "stored ones by at most {:.1e} in A",
-                               store_mismatch);
-  std::vector<double> sn, sa;
+  result.store_check = store_mismatch < 0
+                           ? "No stored run has the sizes computed here"
+                           : fmt::format(
+                                 "The engine's runs here (10^4, 10^5, 10^6) differ from the "
+                                 "stored ones by at most {:.1e} in A",
+                                 store_mismatch);
+  std::vector<double>&sn = result.sn, &sa = result.sa;
   for (const StoredPoint& p : stored) sn.push_back(p.n), sa.push_back(p.A);
   if (sn.size() < 4) {  // no store: the engine's three sizes alone
-    sn = ns;
+    sn = sizes_of(runs);
     sa.clear();
     for (const EngineRun& r : runs) sa.push_back(r.A);
   }
@@ -388,8 +421,9 @@ void section3_asymptote(Context& ctx) {
     if (second_order) out["c2"] = f.coefficients[2];
     return out;
   };
-  const json main_fit = fit_from(1e4, false);
-  json fits = json::array();
+  result.main_fit = fit_from(1e4, false);
+  const json& main_fit = result.main_fit;
+  json& fits = result.fits;
   for (double from : {std::pow(10.0, 3.5), 1e4, 1e5})
     for (bool second : {false, true}) {
       json f = fit_from(from, second);
@@ -397,19 +431,35 @@ void section3_asymptote(Context& ctx) {
     }
   // The fit's error: its standard error, or the largest change of A_inf across the other
   // ranges and the n^(-2/3) term, whichever is larger.
-  double A_fit = main_fit.is_null() ? 0.0 : main_fit["A_inf"].get<double>();
-  double A_fit_error = main_fit.is_null() ? 0.0 : main_fit["A_inf_error"].get<double>();
+  double& A_fit = result.A_fit;
+  double& A_fit_error = result.A_fit_error;
+  A_fit = main_fit.is_null() ? 0.0 : main_fit["A_inf"].get<double>();
+  A_fit_error = main_fit.is_null() ? 0.0 : main_fit["A_inf_error"].get<double>();
   for (const json& f : fits)
     A_fit_error = std::max(A_fit_error, std::abs(f["A_inf"].get<double>() - A_fit));
-  json scaled = json::array();
+  json& scaled = result.scaled;
   for (std::size_t i = 0; i < sn.size(); ++i)
     scaled.push_back(
         {{"n", sn[i]}, {"A", sa[i]}, {"scaled", (sa[i] - theory.A_inf) * std::cbrt(sn[i])}});
-  std::string points;
+  std::string& points = result.points;
   for (const StoredPoint& p : stored)
     if (p.n >= 1e5 || &p == &stored.front())
       points += fmt::format("{}{} (n = {:.0f}{})", points.empty() ? "" : ", ", g6(p.A), p.n,
                             p.runs > 1 ? fmt::format(", mean of {} within 5%", p.runs) : "");
+  return result;
+}
+
+const std::string asym_cmd =
+    "build/restitution hard --n N --engine convolution --json  (N = 10^3..10^8; "
+    "bench/convolution.py asymptote stores them in docs/data/eq16_asymptote.json)";
+
+// Eq. 16's limit, and the derived constant, against the fitted A_inf.
+void eq16_limit(Context& ctx, const AsymptoteTheory& theory, double A_closed, const StoredFits& f) {
+  const std::vector<double>&sn = f.sn, &sa = f.sa;
+  const double A_fit = f.A_fit, A_fit_error = f.A_fit_error;
+  const json& fits = f.fits;
+  const json& scaled = f.scaled;
+  const std::string &points = f.points, &store_check = f.store_check, &source = f.source;
   const json fitted_measure = {{"A_inf", A_fit},
                                {"A_inf_error", A_fit_error},
                                {"A_derived", theory.A_inf},
@@ -417,9 +467,6 @@ void section3_asymptote(Context& ctx) {
                                {"A_largest", sa.back()},
                                {"n_largest", sn.back()},
                                {"fits", fits}};
-  const std::string asym_cmd =
-      "build/restitution hard --n N --engine convolution --json  (N = 10^3..10^8; "
-      "bench/convolution.py asymptote stores them in docs/data/eq16_asymptote.json)";
   const std::string fit_how =
       "A(n) = (1 - eta) n^(2/3), stored runs n = 10^3..10^8 (dense windows of 21 sizes within 5% "
       "of 10^5 and 10^6 averaged, A oscillates with n); A_inf + c1 n^(-1/3) by least squares "
@@ -464,42 +511,49 @@ void section3_asymptote(Context& ctx) {
                              return s;
                            }()),
        .derived = true});
-  // Eq. 16's exponent: the local slope of log(1 - eta) against log n over the last decade.
-  {
-    const std::size_t k = sn.size();
-    std::size_t first = 0;
-    for (std::size_t i = 0; i < k; ++i)
-      if (sn[i] <= sn.back() / 9.99) first = i;
-    const double local = -std::log((sa[k - 1] / std::pow(sn[k - 1], 2.0 / 3.0)) /
-                                   (sa[first] / std::pow(sn[first], 2.0 / 3.0))) /
-                         std::log(sn[k - 1] / sn[first]);
-    ctx.claims.add({.id = "eq16_beta",
-                    .section = "III, Eq. 16",
-                    .claim = "Eq. 16's exponent: 1 - eta ~ n^(-beta) with beta = 2/3",
-                    .paper = 2.0 / 3.0,
-                    .measured = {{"local_beta", local}, {"from_n", sn[first]}, {"to_n", sn[k - 1]}},
-                    .check = check::of("local_beta", check::within(2.0 / 3.0, 0.01)),
-                    .how =
-                        "the local exponent -d log(1 - eta) / d log n over the last stored decade; "
-                        "0.01, the paper's two digits (Fig. 1's beta ~ 0.68 is a fit at small n)",
-                    .command = asym_cmd,
-                    .note = "the theory's c1 n^(-1/3) correction makes the local exponent 2/3 + "
-                            "(c1 / 3A) n^(-1/3)"});
-  }
+}
 
+// Eq. 16's exponent: the local slope of log(1 - eta) against log n over the last decade.
+void eq16_beta(Context& ctx, const std::vector<double>& sn, const std::vector<double>& sa) {
+  const std::size_t k = sn.size();
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < k; ++i)
+    if (sn[i] <= sn.back() / 9.99) first = i;
+  const double local = -std::log((sa[k - 1] / std::pow(sn[k - 1], 2.0 / 3.0)) /
+                                 (sa[first] / std::pow(sn[first], 2.0 / 3.0))) /
+                       std::log(sn[k - 1] / sn[first]);
+  ctx.claims.add({.id = "eq16_beta",
+                  .section = "III, Eq. 16",
+                  .claim = "Eq. 16's exponent: 1 - eta ~ n^(-beta) with beta = 2/3",
+                  .paper = 2.0 / 3.0,
+                  .measured = {{"local_beta", local}, {"from_n", sn[first]}, {"to_n", sn[k - 1]}},
+                  .check = check::of("local_beta", check::within(2.0 / 3.0, 0.01)),
+                  .how =
+                      "the local exponent -d log(1 - eta) / d log n over the last stored decade; "
+                      "0.01, the paper's two digits (Fig. 1's beta ~ 0.68 is a fit at small n)",
+                  .command = asym_cmd,
+                  .note = "the theory's c1 n^(-1/3) correction makes the local exponent 2/3 + "
+                          "(c1 / 3A) n^(-1/3)"});
+}
+
+// The data of the asymptote's figure.
+void eq16_asymptote_figure(Context& ctx, const AsymptoteTheory& theory, double A_closed,
+                           const std::vector<EngineRun>& runs, const StoredFits& f) {
+  const std::vector<double>&sn = f.sn, &sa = f.sa;
+  const json& main_fit = f.main_fit;
   std::vector<double> spread;
-  for (const StoredPoint& p : stored) spread.push_back(p.spread);
+  for (const StoredPoint& p : f.stored) spread.push_back(p.spread);
   if (spread.size() != sn.size()) spread.assign(sn.size(), 0.0);
   json fig = {{"n", sn},
               {"A", sa},
               {"A_window_error", spread},
               {"A_closed", A_closed},
               {"A_derived", theory.A_inf},
-              {"A_inf", A_fit},
-              {"A_inf_error", A_fit_error},
-              {"fits", fits},
-              {"scaled_residual", scaled},
-              {"source", source}};
+              {"A_inf", f.A_fit},
+              {"A_inf_error", f.A_fit_error},
+              {"fits", f.fits},
+              {"scaled_residual", f.scaled},
+              {"source", f.source}};
   if (!main_fit.is_null())
     fig["fit"] = {{"A_inf", main_fit["A_inf"]}, {"c1", main_fit["c1"]}, {"from", 1e4}};
   json engine = json::array();
@@ -524,6 +578,24 @@ void section3_asymptote(Context& ctx) {
                    {"omega50", theory.omega50},
                    {"omega90", theory.omega90}};
   ctx.out.figures["eq16_asymptote"] = fig;
+}
+
+}  // namespace
+
+// Eq. 16's limit: the end-phase theory against the engine's runs, and A(n) from the stored long
+// runs, in this order (the claims table keeps it).
+void section3_asymptote(Context& ctx) {
+  const AsymptoteTheory theory = asymptote_theory();
+  const double A_closed = eq16_closed_form_A();
+  eq16_sharp_end(ctx, theory, A_closed);
+  const std::vector<EngineRun> runs = engine_runs();
+  eq16_end_phase(ctx, theory, runs);
+  eq16_end_profile(ctx, runs);
+  eq16_end_action(ctx, runs);
+  const StoredFits fits = stored_fits(ctx, theory, runs);
+  eq16_limit(ctx, theory, A_closed, fits);
+  eq16_beta(ctx, fits.sn, fits.sa);
+  eq16_asymptote_figure(ctx, theory, A_closed, runs, fits);
 }
 
 }  // namespace restitution::reproduction
