@@ -136,25 +136,23 @@ void front_in_weak_half(Context& ctx) {
                   "trajectory"});
 }
 
-}  // namespace
+// The n = 33, k_w/k_s = 0.2 chain's run, as Figs. 8-11's claims read it.
+struct Cushion33 {
+  const Chain& c;
+  const HardWallResult& r;
+  std::string cmd, name;
+  double k_w, T_w;
+  std::vector<double> dt;  // the impacts' intervals
+  std::size_t brk;         // the plateau's break (plateau_break)
+};
 
-// Figs. 8-11: the n = 33, k_w/k_s = 0.2 cushioned chain; Fig. 9's times at large n.
-void section4_cushion33(Context& ctx) {
-  const bool quick = ctx.settings.quick;
-  front_in_weak_half(ctx);
-  const Chain c = cushioned(33, 0.2);
-  ModeEnergyRecorder energies(all_modes(c));
-  FinalModeRecorder final_modes;
-  TrajectoryRecorder trajectory(c, 0.02, 0.25);
-  const HardWallResult r = hard(c, {&energies, &final_modes, &trajectory});
-  const std::string cmd =
-      "build/restitution hard --preset cushioned --n 33 --ratio 0.2 --record impacts,modes";
-  const double k_w = c.springs.front();
-  const double T_w = weak_time(c);
-  const std::vector<double> dt = intervals(r);
-  const std::size_t brk = plateau_break(dt);
-  const std::string name = "cushioned chain, n = 33, k_w/k_s = 0.2";
-
+// Fig. 9: the number of impacts, the two phases and each phase against the homogeneous chain.
+void fig9_phases(Context& ctx, const Cushion33& run) {
+  const HardWallResult& r = run.r;
+  const std::string& cmd = run.cmd;
+  const std::vector<double>& dt = run.dt;
+  const std::size_t brk = run.brk;
+  const double k_w = run.k_w, T_w = run.T_w;
   ctx.claims.add({.id = "fig9_impacts",
                   .section = "IV, Fig. 9",
                   .claim = "n = 33, k_w/k_s = 0.2: f = 24 impacts",
@@ -208,7 +206,16 @@ void section4_cushion33(Context& ctx) {
        .how = "medians over the over-compressed phase (from the break to the end) against the "
               "first phase's medians",
        .command = cmd});
+}
 
+// Figs. 8-10's data: the trajectory and its fronts, the intervals and speeds, the mode energies.
+void figs8_to_10_data(Context& ctx, const Cushion33& run, const ModeEnergyRecorder& energies,
+                      const TrajectoryRecorder& trajectory) {
+  const HardWallResult& r = run.r;
+  const std::vector<double>& dt = run.dt;
+  const std::string& name = run.name;
+  const double k_w = run.k_w, T_w = run.T_w;
+  const std::size_t brk = run.brk;
   ctx.out.figures["fig08"] = {
       {"chain", name},
       {"trajectory", trajectory_json(trajectory.trajectory())},
@@ -222,7 +229,12 @@ void section4_cushion33(Context& ctx) {
       {"T_w", T_w},    {"break_p", brk}, {"unit_kw", std::sqrt(1.0 / k_w)}};
   ctx.out.figures["fig10"] = {
       {"chain", name}, {"energies", energies.energies()}, {"total_energy", 0.5 * 33.0}};
+}
 
+// Fig. 10: the exchange between the c.m. and mode 2, and the modes' oscillations and growth.
+void fig10_modes(Context& ctx, const Cushion33& run, const ModeEnergyRecorder& energies) {
+  const std::string& cmd = run.cmd;
+  const std::size_t brk = run.brk;
   auto column = [&](std::size_t j) { return mode_column(energies, j); };
   const std::vector<double> e1 = column(0), e2 = column(1);
   const double e2_peak = *std::max_element(e2.begin(), e2.end());
@@ -284,16 +296,24 @@ void section4_cushion33(Context& ctx) {
        .check = check::each(check::above(1.0)),
        .how = "max_p E_j^(p) after the phase break over max_p before it",
        .command = cmd});
+}
+
+// Of the trapped energy E_j^(f), j >= 2: mode 2's share, and mode 2 over the next largest.
+std::pair<double, double> trapped_shares(const std::vector<double>& energy) {
+  double lost = 0, next = 0;
+  for (std::size_t j = 1; j < energy.size(); ++j) {
+    lost += energy[j];
+    if (j >= 2) next = std::max(next, energy[j]);
+  }
+  return std::pair{energy[1] / lost, energy[1] / next};
+}
+
+// Fig. 11: the energy trapped in mode 2, at n = 33 and over sizes; Fig. 11's data.
+void fig11_trapped(Context& ctx, const Cushion33& run, const FinalModeRecorder& final_modes) {
+  const HardWallResult& r = run.r;
+  const std::string &cmd = run.cmd, &name = run.name;
   const auto& E = final_modes.energies();
   const auto& w = final_modes.omega();
-  auto trapped_shares = [](const std::vector<double>& energy) {
-    double lost = 0, next = 0;
-    for (std::size_t j = 1; j < energy.size(); ++j) {
-      lost += energy[j];
-      if (j >= 2) next = std::max(next, energy[j]);
-    }
-    return std::pair{energy[1] / lost, energy[1] / next};
-  };
   const auto [share, over_next] = trapped_shares(E);
   ctx.claims.add(
       {.id = "fig11_E2",
@@ -328,18 +348,34 @@ void section4_cushion33(Context& ctx) {
                               {"omega", std::vector<double>(w.begin() + 1, w.end())},
                               {"energy", std::vector<double>(E.begin() + 1, E.end())},
                               {"threshold", 0.001}};
+}
 
-  // T_w and T = 1.5 T_w are claims for a soft cushion and n -> infinity; the continuum model
-  // (rod_model.hpp) says what the limit is, and is checked against the engine over n and ratio.
-  const std::size_t n_big = quick ? 1001 : 10001;
-  const std::vector<double> scan_ratios{0.2, 0.05, 0.02, 0.01};
-  json rods = json::object();
-  std::string by_n;
-  Contact soft{};
+// The engine over n and k_w/k_s, for the continuum model's claims.
+struct RodScan {
+  std::size_t n_big = 0;       // the largest n
+  json rods = json::object();  // T against the rods' at n_big, by ratio
+  std::string by_n;            // every run's T and main contact, in words
+  Contact soft{};              // the softest cushion (k_w/k_s = 0.01) at n_big
   double Tw_soft = 0;
   std::size_t brk_soft = 0;
-  HardWallResult rb;
+  HardWallResult rb;                       // its run
   std::map<std::size_t, double> eta_by_n;  // k_w/k_s = 0.2
+};
+
+// T_w and T = 1.5 T_w are claims for a soft cushion and n -> infinity; the continuum model
+// (rod_model.hpp) says what the limit is, and is checked against the engine over n and ratio.
+RodScan rod_scan(bool quick) {
+  RodScan scan;
+  scan.n_big = quick ? 1001 : 10001;
+  const std::size_t n_big = scan.n_big;
+  const std::vector<double> scan_ratios{0.2, 0.05, 0.02, 0.01};
+  json& rods = scan.rods;
+  std::string& by_n = scan.by_n;
+  Contact& soft = scan.soft;
+  double& Tw_soft = scan.Tw_soft;
+  std::size_t& brk_soft = scan.brk_soft;
+  HardWallResult& rb = scan.rb;
+  std::map<std::size_t, double>& eta_by_n = scan.eta_by_n;
   for (std::size_t n :
        quick ? std::vector<std::size_t>{1001} : std::vector<std::size_t>{1001, 10001}) {
     for (double ratio : scan_ratios) {
@@ -361,7 +397,12 @@ void section4_cushion33(Context& ctx) {
         soft = got, Tw_soft = tw, brk_soft = plateau_break(intervals(run)), rb = run;
     }
   }
-  // eta in the continuum limit: the rods' rebound, against the engine at two sizes.
+  return scan;
+}
+
+// eta in the continuum limit: the rods' rebound, against the engine at two sizes.
+void cushion_eta_limit(Context& ctx, RodScan& scan) {
+  std::map<std::size_t, double>& eta_by_n = scan.eta_by_n;
   for (std::size_t n : {1001u, 10001u})
     if (!eta_by_n.count(n)) eta_by_n[n] = hard(cushioned(n, 0.2)).eta;
   const double eta_rods = cushion_rods(0.2).eta;
@@ -387,6 +428,16 @@ void section4_cushion33(Context& ctx) {
        .note =
            fmt::format("|eta_engine - eta_rods| = {:.3g} at n = 1001, {:.3g} at n = 10001",
                        std::abs(eta_by_n[1001] - eta_rods), std::abs(eta_by_n[10001] - eta_rods))});
+}
+
+// Fig. 9's T_w and T in the limit, and the continuum model's contact times, at the largest n.
+void fig9_limits(Context& ctx, const RodScan& scan) {
+  const std::size_t n_big = scan.n_big, brk_soft = scan.brk_soft;
+  const HardWallResult& rb = scan.rb;
+  const double Tw_soft = scan.Tw_soft;
+  const Contact& soft = scan.soft;
+  const json& rods = scan.rods;
+  const std::string& by_n = scan.by_n;
   const double t_break = brk_soft ? rb.impact_times[brk_soft - 1] / Tw_soft : 0.0;
   const std::string big_cmd = fmt::format(
       "build/restitution hard --preset cushioned --n {} --ratio 0.01 --record impacts", n_big);
@@ -441,6 +492,37 @@ void section4_cushion33(Context& ctx) {
                           n_big),
        .command = "build/restitution hard --preset cushioned --n N --ratio R --json",
        .derived = true});
+}
+
+}  // namespace
+
+// Figs. 8-11: the n = 33, k_w/k_s = 0.2 cushioned chain; Fig. 9's times at large n, in this
+// order (the claims table keeps it).
+void section4_cushion33(Context& ctx) {
+  const bool quick = ctx.settings.quick;
+  front_in_weak_half(ctx);
+  const Chain c = cushioned(33, 0.2);
+  ModeEnergyRecorder energies(all_modes(c));
+  FinalModeRecorder final_modes;
+  TrajectoryRecorder trajectory(c, 0.02, 0.25);
+  const HardWallResult r = hard(c, {&energies, &final_modes, &trajectory});
+  const std::vector<double> dt = intervals(r);
+  const Cushion33 run{
+      .c = c,
+      .r = r,
+      .cmd = "build/restitution hard --preset cushioned --n 33 --ratio 0.2 --record impacts,modes",
+      .name = "cushioned chain, n = 33, k_w/k_s = 0.2",
+      .k_w = c.springs.front(),
+      .T_w = weak_time(c),
+      .dt = dt,
+      .brk = plateau_break(dt)};
+  fig9_phases(ctx, run);
+  figs8_to_10_data(ctx, run, energies, trajectory);
+  fig10_modes(ctx, run, energies);
+  fig11_trapped(ctx, run, final_modes);
+  RodScan scan = rod_scan(quick);
+  cushion_eta_limit(ctx, scan);
+  fig9_limits(ctx, scan);
 }
 
 }  // namespace restitution::reproduction
