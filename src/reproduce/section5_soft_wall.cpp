@@ -33,12 +33,9 @@ double one_sided_inelasticity(const Chain& c, const Spectrum& free, double zeta)
   return r.inelasticity;
 }
 
-}  // namespace
-
-void section5_soft_wall(Context& ctx) {
+// The crossover figure: the one-sided wall, the well and Eqs. 20-21 against zeta, n = 30.
+void soft_wall_crossover(Context& ctx, const Chain& c, const Spectrum& free) {
   const bool quick = ctx.settings.quick;
-  const Chain c = homogeneous(30, 1.0);
-  const Spectrum free = spectrum(c);
   const double eta_hard = hard(c).eta;
   json cross;
   std::vector<double> zetas = log_space(1e-5, 1e4, quick ? 46 : 145), one, well, eq20, eq21;
@@ -56,8 +53,11 @@ void section5_soft_wall(Context& ctx) {
                                             {"eq21", eq21},
                                             {"hard", eta_hard},
                                             {"k_over_n", 1.0 / 30}};
+}
 
-  // Eq. 21 against Eq. 20, n -> infinity at zeta << k/n.
+// Eq. 21 against Eq. 20, n -> infinity at zeta << k/n.
+void eq21_vs_eq20(Context& ctx) {
+  const bool quick = ctx.settings.quick;
   json ratios = json::array();
   double last_ratio = 0;
   for (std::size_t n : {10u, 100u, 1000u, 10000u, 100000u}) {
@@ -83,8 +83,10 @@ void section5_soft_wall(Context& ctx) {
                            "(dominated by q = 1, 2) with the integral from q = 1, which is 1/3. "
                            "Ratios: {}",
                            std::pow(pi, 4) / 30, ratios.dump())});
+}
 
-  // Eq. 20 against the exact models, averaged over a zeta window (phases).
+// Eq. 20 against the exact models, averaged over a zeta window (phases).
+void eq20_vs_exact(Context& ctx, const Chain& c, const Spectrum& free) {
   const double z0 = 1e-5;
   const int samples = 200;  // the window sizes do not depend on --quick: one verdict
   const double well_ratio = window_average(z0, samples, [&](double z) {
@@ -118,11 +120,12 @@ void section5_soft_wall(Context& ctx) {
        .command = "build/restitution soft --n 30 --zeta 1e-5 --json",
        .note = "the one-sided wall's single contact is, to first order, the well's half period: "
                "the same factor over Eq. 20 as eq20_vs_well"});
+}
 
-  const std::vector<Chain> chains{homogeneous(30, 1.0), cushioned(33, 0.2), random_chain(30, 1)};
-  // Eq. 17, (omega'_j)^2 = omega_j^2 + (zeta/m)(g . e_j)^2, and omega'_1 = sqrt(zeta / n m) "for
-  // all chains", against the exact spectrum of K' at zeta = 10^-4 k_min / n: second order is
-  // then ~zeta / omega_2^2 ~ 10^-4 n / pi^2 relative, so 1% separates first order from wrong.
+// Eq. 17, (omega'_j)^2 = omega_j^2 + (zeta/m)(g . e_j)^2, and omega'_1 = sqrt(zeta / n m) "for
+// all chains", against the exact spectrum of K' at zeta = 10^-4 k_min / n: second order is
+// then ~zeta / omega_2^2 ~ 10^-4 n / pi^2 relative, so 1% separates first order from wrong.
+void eq17(Context& ctx, const std::vector<Chain>& chains) {
   json eq17 = json::object(), lowest = json::object();
   for (const Chain& ch : chains) {
     const Spectrum fs = spectrum(ch);
@@ -166,11 +169,13 @@ void section5_soft_wall(Context& ctx) {
        .check = check::each(check::within(1.0, 0.01)),
        .how = "the exact lowest omega' over sqrt(zeta / M), three chains, zeta = 10^-4 k_min / n",
        .command = "build/restitution soft --n 30 --zeta Z --model well --json"});
+}
 
-  // Eq. 19 against the exact amplitudes. The initial state (y = 0, every velocity -v_c) has
-  // C'_j = -i v_c (M^{1/2} 1 . e'_j) on the exact eigenvectors e'_j of K'; since K' 1 = zeta e_1
-  // exactly, (M^{1/2} 1 . e'_j) = zeta g'_j / (sqrt(m_1) omega'_j^2). Eq. 19's j = 1 term is
-  // |C'_1| = v_c where this gives v_c sqrt(M): its C' are per sqrt(M), and so are these.
+// Eq. 19 against the exact amplitudes. The initial state (y = 0, every velocity -v_c) has
+// C'_j = -i v_c (M^{1/2} 1 . e'_j) on the exact eigenvectors e'_j of K'; since K' 1 = zeta e_1
+// exactly, (M^{1/2} 1 . e'_j) = zeta g'_j / (sqrt(m_1) omega'_j^2). Eq. 19's j = 1 term is
+// |C'_1| = v_c where this gives v_c sqrt(M): its C' are per sqrt(M), and so are these.
+void eq19(Context& ctx) {
   json eq19 = json::object();
   double eq19_worst = 0;
   for (std::size_t n : {10u, 30u, 100u}) {
@@ -233,8 +238,10 @@ void section5_soft_wall(Context& ctx) {
               "within 5%. projection_check: the same projections summed over the eigenvectors "
               "from their three-term recurrence",
        .command = "build/restitution soft --n N --zeta Z --model well --json"});
+}
 
-  // 1 - eta ~ zeta^2 as zeta -> 0 for every chain (exact one-sided wall).
+// 1 - eta ~ zeta^2 as zeta -> 0 for every chain (exact one-sided wall).
+void zeta_squared(Context& ctx, const std::vector<Chain>& chains) {
   json exponents = json::object();
   for (const Chain& ch : chains) {
     const Spectrum fs = spectrum(ch);
@@ -257,13 +264,15 @@ void section5_soft_wall(Context& ctx) {
        .how = "fitted exponent of the window-averaged one-sided 1 - eta over zeta = "
               "10^-6..10^-3 k/n, each chain",
        .command = "build/restitution soft --preset P --n N --zeta-scan 1e-7:1e-4:31"});
+}
 
-  // Inelasticity grows with n at fixed small zeta: Eq. 21's n^2 for the homogeneous chain, and
-  // "we expect growth in inelasticity for all chains". Every chain grows with its springs held
-  // fixed, as Eq. 21's k is (the cushioned chain scaled to k_w = 1, k_s = 5): the preset's
-  // K = 1 normalisation stiffens the springs as n grows, and with K fixed Eq. 21 itself,
-  // 2 zeta^2 n^2 / (3 pi^4 k^2) = 2 zeta^2 / (3 pi^4 K^2), no longer grows. That reading is
-  // reported beside it.
+// Inelasticity grows with n at fixed small zeta: Eq. 21's n^2 for the homogeneous chain, and
+// "we expect growth in inelasticity for all chains". Every chain grows with its springs held
+// fixed, as Eq. 21's k is (the cushioned chain scaled to k_w = 1, k_s = 5): the preset's
+// K = 1 normalisation stiffens the springs as n grows, and with K fixed Eq. 21 itself,
+// 2 zeta^2 n^2 / (3 pi^4 k^2) = 2 zeta^2 / (3 pi^4 K^2), no longer grows. That reading is
+// reported beside it.
+void soft_growth(Context& ctx) {
   json growth = json::object(), growth_fixed_K = json::object();
   double homogeneous_growth = 0;
   auto exponent_of = [&](auto&& make) {
@@ -312,6 +321,22 @@ void section5_soft_wall(Context& ctx) {
            fmt::format("with the cushioned preset's K = 1 (springs ~ n) the exponent is {:.3g}: "
                        "at fixed K Eq. 20 does not grow, and neither does Eq. 21",
                        growth_fixed_K["cushioned preset (K = 1)"].get<double>())});
+}
+
+}  // namespace
+
+// Sec. V's claims and the crossover figure, in this order (the claims table keeps it).
+void section5_soft_wall(Context& ctx) {
+  const Chain c = homogeneous(30, 1.0);
+  const Spectrum free = spectrum(c);
+  soft_wall_crossover(ctx, c, free);
+  eq21_vs_eq20(ctx);
+  eq20_vs_exact(ctx, c, free);
+  const std::vector<Chain> chains{homogeneous(30, 1.0), cushioned(33, 0.2), random_chain(30, 1)};
+  eq17(ctx, chains);
+  eq19(ctx);
+  zeta_squared(ctx, chains);
+  soft_growth(ctx);
 }
 
 }  // namespace restitution::reproduction
