@@ -26,9 +26,6 @@ ALLOWED = {
     ("tests/cli/test_sweep.py", "start_new_session=True"),
     # This test's own pattern and allow-list.
     ("tests/docs_words.py", "*"),
-    # moving: another change moves these two files and rewords them; remove with it.
-    ("src/cli/point.cpp", "*"),
-    ("src/cli/sweep_mpi.cpp", "*"),
 }
 
 # First person: the pages where prose speaks to the reader.

@@ -56,14 +56,14 @@ constexpr int tag_results = 1;  // worker -> rank 0: the rows of its last chunk 
 constexpr int tag_work = 2;  // rank 0 -> worker: the spec indices of its next chunk (empty: stop)
 constexpr int tag_spec = 3;
 
-struct Session {
-  Session() {
+struct MpiScope {
+  MpiScope() {
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // MPI on this thread only
   }
-  ~Session() { MPI_Finalize(); }
-  Session(const Session&) = delete;
-  Session& operator=(const Session&) = delete;
+  ~MpiScope() { MPI_Finalize(); }
+  MpiScope(const MpiScope&) = delete;
+  MpiScope& operator=(const MpiScope&) = delete;
 };
 
 nlohmann::json row_json(const Row& r) {
@@ -173,7 +173,7 @@ MpiSweepResult run_mpi(const MpiSweepRequest& request) {
   // stores what finished).
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() == 1) std::raise(SIGTERM);  // (it died before the line above)
-  const Session session;
+  const MpiScope mpi;
   MpiSweepResult out;
   MPI_Comm_rank(MPI_COMM_WORLD, &out.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &out.size);
