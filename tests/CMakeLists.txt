@@ -45,6 +45,7 @@ add_executable(restitution_tests
   reproduce/test_asymptote_theory.cpp
   reproduce/test_rules.cpp
   reproduce/test_rod_model.cpp
+  test_points.cpp
   sweep/test_canonical.cpp
   sweep/test_spec.cpp
   sweep/test_store.cpp
