@@ -167,6 +167,7 @@ add_library(restitution_workflows STATIC
   src/run/chain_fields.cpp
   src/run/run_support.cpp
   src/run/hard.cpp
+  src/run/hard_records.cpp
   src/run/progress_line.cpp
   src/run/provenance.cpp
   src/sweep/spec.cpp

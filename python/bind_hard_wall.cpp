@@ -9,6 +9,7 @@
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
 #include "restitution/recorders.hpp"
+#include "run/hard_records.hpp"
 
 namespace restitution::python {
 namespace {
@@ -81,56 +82,44 @@ HardWallRun run(const Chain& chain, double velocity, const std::vector<std::stri
   const bool want_modes = wants(record, "modes"), want_traj = wants(record, "trajectory");
   if (!modes.is_none() && !want_modes) throw InputError("modes", "needs record=['modes']");
   if (record_dt && !want_traj) throw InputError("record_dt", "needs record=['trajectory']");
-  if (options.precision == Precision::extended && (want_modes || want_traj))
-    throw InputError("precision", "records need double precision");
-  if (want_traj && chosen_engine(chain, options) == HardWallEngine::convolution)
-    throw InputError("record", "trajectory needs engine=\"modes\"");
-  if (want_traj && chain.size() > max_normal_modes_size)
-    throw InputError("record", "trajectory needs n <= " + std::to_string(max_normal_modes_size));
-
+  run::check_hard_wall_records(chain, options, want_modes, want_traj);
   HardWallRun out;
-  std::optional<ModeEnergyRecorder> energies;
-  std::optional<FinalModeRecorder> final_modes;
-  std::optional<TrajectoryRecorder> trajectory;
-  if (want_modes) {
-    // The convolution engine has the modes at the end only: final_energies, and mode_energies
-    // with no rows (the per-impact energies need engine="modes").
-    if (chosen_engine(chain, options) == HardWallEngine::convolution) {
-      if (!modes.is_none())
-        throw InputError("modes", "per-impact mode energies need engine=\"modes\"");
-    } else {
-      out.modes = chosen_modes(modes, chain.size());
-      std::vector<std::size_t> zero_based;
-      for (std::size_t j : out.modes) zero_based.push_back(j - 1);
-      energies.emplace(zero_based);
-    }
-    final_modes.emplace();
+  std::vector<std::size_t> followed;  // (0-based; empty: the default)
+  if (want_modes && !modes.is_none()) {
+    if (chosen_engine(chain, options) == HardWallEngine::convolution)
+      throw InputError("modes", "per-impact mode energies need engine=\"modes\"");
+    for (std::size_t j : chosen_modes(modes, chain.size())) followed.push_back(j - 1);
   }
   PythonInterrupt interrupt(progress);
   const Spectrum s = chosen_spectrum(chain, given_spectrum, spectrum_solver, interrupt);
   interrupt.raise_if_interrupted();
+  run::HardWallRecords records = [&] {
+    try {
+      return run::hard_wall_records(chain, s, options, want_modes, want_traj, followed,
+                                    record_dt ? *record_dt : 0.0);
+    } catch (const InputError& e) {  // (Python's keyword)
+      if (e.field() != "record-dt") throw;
+      throw InputError("record_dt", e.message());
+    }
+  }();
+  if (records.mode_energies)
+    for (std::size_t j : records.mode_energies->modes()) out.modes.push_back(j + 1);
   {
     py::gil_scoped_release release;
-    if (want_traj) {
-      trajectory.emplace(chain,
-                         record_dt ? *record_dt : 2.0 * std::numbers::pi / s.omega.back() / 20.0);
-    }
-    ObserverList observers{&interrupt, energies ? &*energies : nullptr,
-                           final_modes ? &*final_modes : nullptr,
-                           trajectory ? &*trajectory : nullptr};
+    ObserverList observers = records.observers(&interrupt);
     out.result = hard_wall(chain, s, options, &observers);
   }
   interrupt.raise_if_interrupted();
   interrupt.finish(out.result.contact_time);
   interrupt.raise_if_interrupted();
   warn_if_not_final(out.result.stop_reason, "hard_wall");
-  if (energies) out.mode_energies = flatten(energies->energies());
-  if (final_modes) {
-    out.final_energies = final_modes->energies();
-    out.omega = final_modes->omega();
+  if (records.mode_energies) out.mode_energies = flatten(records.mode_energies->energies());
+  if (records.final_modes) {
+    out.final_energies = records.final_modes->energies();
+    out.omega = records.final_modes->omega();
   }
-  if (trajectory) {
-    const Trajectory& t = trajectory->trajectory();
+  if (records.trajectory) {
+    const Trajectory& t = records.trajectory->trajectory();
     out.trajectory_times = t.times;
     out.particles = t.positions.empty() ? 0 : t.positions.front().size();
     out.trajectory_positions = flatten(t.positions);

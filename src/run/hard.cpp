@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "chain_fields.hpp"
+#include "hard_records.hpp"
 #include "restitution/checkpoint.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/hard_wall.hpp"
@@ -351,33 +352,20 @@ RunOutcome run_hard(const PointOptions& p, const RunContext& ctx) {
                      chosen_engine(chain, options) == HardWallEngine::convolution, ctx.notes);
   if (spectrum_solver(p) == SpectrumSolver::closed_form && !chain.homogeneous())
     throw InputError("solver", "closed-form needs a homogeneous chain (equal masses and springs)");
-  if (want_traj && chain.size() > max_normal_modes_size)
-    throw InputError("record", "trajectory needs n <= " + std::to_string(max_normal_modes_size));
+  check_hard_wall_records(chain, options, want_modes, want_traj);
   const Stopwatch clock;
   const Spectrum spectrum =
       restitution::spectrum(chain, spectrum_solver(p),
                             ctx.spectrum_progress ? ctx.spectrum_progress() : SpectrumProgress{});
   const double spectrum_s = clock.seconds();
 
-  std::optional<ModeEnergyRecorder> mode_energies;
-  std::optional<FinalModeRecorder> final_modes;
-  std::optional<TrajectoryRecorder> trajectory;
-  if (want_modes) {
-    // The convolution engine has the modes at the end only: final_modes.csv, no per-impact file.
-    if (chosen_engine(chain, options) != HardWallEngine::convolution)
-      mode_energies.emplace(parse_modes(p.text("modes"), chain.size()));
-    final_modes.emplace();
-  }
-  if (want_traj) {
-    const double dt = p.number("record-dt") > 0
-                          ? p.number("record-dt")
-                          : 2.0 * std::numbers::pi / spectrum.omega.back() / 20.0;
-    as_field_error([&] { return &trajectory.emplace(chain, dt); });
-  }
+  HardWallRecords records =
+      hard_wall_records(chain, spectrum, options, want_modes, want_traj,
+                        want_modes && p.given("modes") ? parse_modes(p.text("modes"), chain.size())
+                                                       : std::vector<std::size_t>{},
+                        p.number("record-dt"));
   const std::unique_ptr<Observer> progress = observer_for(ctx, "hard wall", velocity);
-  ObserverList observers{progress.get(), mode_energies ? &*mode_energies : nullptr,
-                         final_modes ? &*final_modes : nullptr,
-                         trajectory ? &*trajectory : nullptr};
+  ObserverList observers = records.observers(progress.get());
   const HardWallResult result =
       as_field_error([&] { return hard_wall(chain, spectrum, options, &observers); });
   const double dynamics_s = clock.seconds() - spectrum_s;
@@ -391,9 +379,10 @@ RunOutcome run_hard(const PointOptions& p, const RunContext& ctx) {
                 dynamics_s,
                 chosen_engine(chain, options)};
   if (p.flag("check-digits")) report.digits = digits_check(chain, spectrum, options, result, ctx);
-  write_records(p, ctx, result, chain, velocity, mode_energies ? &*mode_energies : nullptr,
-                final_modes ? &*final_modes : nullptr, &spectrum,
-                trajectory ? &trajectory->trajectory() : nullptr);
+  write_records(p, ctx, result, chain, velocity,
+                records.mode_energies ? &*records.mode_energies : nullptr,
+                records.final_modes ? &*records.final_modes : nullptr, &spectrum,
+                records.trajectory ? &records.trajectory->trajectory() : nullptr);
   return outcome(p, result, report);
 }
 
