@@ -76,8 +76,7 @@ ModalState<Real>::ModalState(const Chain& chain, const Spectrum& spectrum, doubl
   fast_.on = fast_path;
   const std::size_t internal = spectrum.size() - 1;
   // In long double everything already is wide: no separate head.
-  if (extended_modes == automatic_extended_modes)
-    extended_modes = default_extended_modes(spectrum.size());
+  if (extended_modes == automatic_head) extended_modes = default_extended_modes(spectrum.size());
   // Whole SIMD vectors (default_extended_modes): the tail then starts on a vector boundary.
   const std::size_t head = std::min(extended_modes, internal);
   head_.size = std::is_same_v<Real, Wide> ? 0 : std::min(internal, whole_vectors(head));

@@ -34,10 +34,14 @@
 #include "engine/head.hpp"
 #include "engine/mode_sums.hpp"
 #include "restitution/chain.hpp"
-#include "restitution/hard_wall.hpp"
 #include "restitution/spectrum.hpp"
 
 namespace restitution::engine {
+
+// The head's size chosen by the state itself (default_extended_modes below): the value of
+// HardWallOptions::extended_modes' automatic_extended_modes, so that the options pass through
+// unchanged (modes_engine.cpp, which sees both, asserts that they agree).
+inline constexpr std::size_t automatic_head = static_cast<std::size_t>(-1);
 
 template <class Real>
 class ModalState {
@@ -46,7 +50,7 @@ class ModalState {
   // 1 at x = 0 (so the first impact is at t = 0 with speed `velocity`). The c.m. and the lowest
   // `extended_modes` internal modes are carried in long double (see below).
   ModalState(const Chain& chain, const Spectrum& spectrum, double velocity,
-             std::size_t extended_modes = automatic_extended_modes, bool fast_path = true);
+             std::size_t extended_modes = automatic_head, bool fast_path = true);
 
   // y_1 and derivatives tau after the reference time: a Taylor model where one reaches (fast
   // path), else one pass. `accurate`: as good as scalar sin/cos, with phases kept for the next

@@ -12,6 +12,10 @@
 #include "restitution/errors.hpp"
 
 namespace restitution::engine {
+
+static_assert(automatic_head == automatic_extended_modes,
+              "HardWallOptions::extended_modes passes to ModalState unchanged");
+
 namespace {
 
 // What an observer sees of the modal state: the amplitudes at the last impact, t_ref = t_p.

@@ -119,7 +119,7 @@ TEST(ModalState, HeadAmplitudesAgreeWithLongDouble) {
     }
     return worst / scale;
   };
-  const double with_head = worst_difference(automatic_extended_modes);
+  const double with_head = worst_difference(automatic_head);
   const double without = worst_difference(0);
   // Read out rounded to double (amplitude_re). Measured: 1.1e-17 with the head, 1.0e-15 without.
   EXPECT_LT(with_head, 1e-16) << with_head;
