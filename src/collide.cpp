@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "engine/impact_loop.hpp"
 #include "engine/scaling.hpp"
 #include "engine/two_chains.hpp"
 #include "restitution/errors.hpp"
@@ -130,6 +131,7 @@ CollideResult collide(const Chain& a, const Chain& b, const CollideOptions& opti
     time = -tau;
   }
   if (observer) observer->on_start(view);
+  engine::ImpactLoop loop(observer, cap);
   while (true) {
     const Wide impulse = 2 * mu * speed;
     A.kick(tau, -impulse);
@@ -152,13 +154,14 @@ CollideResult collide(const Chain& a, const Chain& b, const CollideOptions& opti
     const double margin = reach * (1.0 + 1e-12) + 1e-15 * std::abs(dy);
     const double tau_end = dv > 0.0 ? (margin - dy) / dv : std::numeric_limits<double>::infinity();
     const engine::Contact next = flight(tau_end);
-    if (const auto stop = engine::stop_after(next, observer, view, r.impact_times.size(), cap)) {
-      r.stop_reason = *stop;
+    if (loop.search_ended(next.outcome == engine::ContactOutcome::contact,
+                          next.outcome == engine::ContactOutcome::receded) ||
+        loop.interrupted(view) || loop.capped(r.impact_times.size()))
       break;
-    }
     tau = next.tau;
     speed = next.speed;
   }
+  r.stop_reason = loop.reason();
   r.collisions = r.impact_times.size();
   r.contact_time = r.impact_times.back() - r.impact_times.front();
   r.velocity_a = static_cast<double>(A.cm_velocity());

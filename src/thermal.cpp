@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "engine/hard_wall_engines.hpp"
+#include "engine/impact_loop.hpp"
 #include "engine/scaling.hpp"
 #include "engine/two_chains.hpp"
 #include "restitution/errors.hpp"
@@ -70,6 +71,7 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
   time = -next.tau;  // t = 0 is the first impact
   if (observer) observer->on_start(view);
   long double impulse = 0;
+  engine::ImpactLoop loop(observer, cap);
   while (true) {
     const double speed = next.speed;
     c.kick(next.tau, two_m1 * speed);
@@ -83,11 +85,12 @@ HardWallResult hard_wall_thermal(const Chain& chain, const Spectrum& spectrum, d
     const double y = static_cast<double>(c.cm_position()), v = static_cast<double>(c.cm_velocity());
     const double reach = c.reach() * (1.0 + 1e-12) + 1e-15 * std::abs(y);
     next = flight(v > 0.0 ? (reach - y) / v : std::numeric_limits<double>::infinity());
-    if (const auto stop = engine::stop_after(next, observer, view, r.impact_times.size(), cap)) {
-      r.stop_reason = *stop;
+    if (loop.search_ended(next.outcome == engine::ContactOutcome::contact,
+                          next.outcome == engine::ContactOutcome::receded) ||
+        loop.interrupted(view) || loop.capped(r.impact_times.size()))
       break;
-    }
   }
+  r.stop_reason = loop.reason();
   r.impulse = static_cast<double>(impulse);
   r.passes = r.evaluations;
   engine::finish(r, chain, velocity, e0, c.total_energy(), c.internal_energy(),

@@ -35,6 +35,7 @@ add_executable(restitution_tests
   engine/test_first_return.cpp
   engine/test_fast_pass.cpp
   engine/test_modal_state.cpp
+  engine/test_impact_loop.cpp
   engine/test_wall_modes.cpp
   engine/test_scaling.cpp
   engine/test_sinc_kernel.cpp

@@ -6,13 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <vector>
 
 #include "restitution/chain.hpp"
-#include "restitution/observer.hpp"
 #include "restitution/spectrum.hpp"
-#include "restitution/vocabulary.hpp"
 
 namespace restitution::engine {
 
@@ -117,18 +114,6 @@ Contact next_contact(Jet&& jet, const double (&bound)[4], double y_size, double 
     }
   }
   return c;
-}
-
-// Why an event-driven run stops after a search (no contact, an interrupt, the impact cap), or
-// nothing to go on: the one loop tail of collide() and hard_wall_thermal().
-inline std::optional<StopReason> stop_after(const Contact& next, Observer* observer,
-                                            const State& view, std::size_t impacts,
-                                            std::size_t cap) {
-  if (next.outcome != ContactOutcome::contact)
-    return next.outcome == ContactOutcome::receded ? StopReason::receded : StopReason::horizon;
-  if (observer && !observer->keep_going(view)) return StopReason::interrupted;
-  if (impacts >= cap) return StopReason::max_impacts;
-  return std::nullopt;
 }
 
 }  // namespace restitution::engine
