@@ -79,6 +79,8 @@ add_library(restitution_core
   src/engine/wall_modes.cpp
   src/engine/scaling.cpp
   src/engine/checkpoint_io.cpp
+  src/engine/hard_wall_run.cpp
+  src/engine/soft_wall_engine.cpp
   src/engine/two_chains.cpp
   src/engine/fft.cpp
   src/engine/nufft.cpp

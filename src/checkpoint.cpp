@@ -7,8 +7,11 @@
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 #include "engine/checkpoint_io.hpp"
+#include "engine/hard_wall_run.hpp"
+#include "engine/soft_wall_engine.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/files.hpp"
 
@@ -19,18 +22,27 @@ CheckpointInfo read_checkpoint(const std::filesystem::path& file) {
   engine::LoadedCheckpoint loaded;
   engine::read_header(reader, loaded);
   CheckpointInfo info;
-  info.solver = loaded.header.solver;
+  info.solver = loaded.solver;
   info.version = loaded.version;
   info.isa = loaded.isa;
-  info.chain = loaded.chain;
-  info.velocity = info.solver == "hard" ? loaded.header.hard.velocity : loaded.header.soft.velocity;
-  info.zeta = info.solver == "soft" ? loaded.header.soft.zeta : 0.0;
   info.spectrum_solver = loaded.spectrum.solver;
-  info.precision = loaded.header.hard.precision;
-  info.reference = loaded.header.hard.reference;
-  info.engine = loaded.header.hard.engine;
-  info.max_impacts =
-      info.solver == "hard" ? loaded.header.hard.max_impacts : loaded.header.soft.max_impacts;
+  // The solver's options section: each solver reads and checks its own.
+  if (loaded.solver == engine::hard_wall_solver) {
+    const HardWallOptions o = engine::read_hard_wall_options(reader, loaded);
+    info.velocity = o.velocity;
+    info.precision = o.precision;
+    info.reference = o.reference;
+    info.engine = o.engine;
+    info.max_impacts = o.max_impacts;
+  } else if (loaded.solver == engine::soft_wall_solver) {
+    const SoftWallOptions o = engine::read_soft_wall_options(reader, loaded);
+    info.velocity = o.velocity;
+    info.zeta = o.zeta;
+    info.max_impacts = o.max_impacts;
+  } else {
+    engine::unknown_solver(reader, loaded.solver);
+  }
+  info.chain = std::move(loaded.chain);
   return info;
 }
 

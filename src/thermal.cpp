@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-#include "engine/hard_wall_engines.hpp"
+#include "engine/hard_wall_run.hpp"
 #include "engine/impact_loop.hpp"
 #include "engine/scaling.hpp"
 #include "engine/two_chains.hpp"

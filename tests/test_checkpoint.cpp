@@ -140,7 +140,8 @@ TEST(Checkpoint, DamagedFilesAreRefused) {
 
 namespace {
 
-// A checkpoint's bytes with its fields walked in order (the layout of checkpoint_io.cpp), to
+// A checkpoint's bytes with its fields walked in order (the header of checkpoint_io.cpp, then the
+// options block of hard_wall_run.cpp and soft_wall_engine.cpp, then the engine's state), to
 // change one field and seal the file again with a valid FNV-1a checksum: what the reader must
 // then refuse is the contents, not the checksum.
 class Rewriter {
@@ -198,7 +199,7 @@ class Rewriter {
   std::size_t at_ = 12;  // the magic and the format
 };
 
-// Where the header's fields are (read_header's order).
+// Where the header's fields are (read_header's order), and the options block's after it.
 struct HeaderFields {
   std::size_t solver, masses, springs, spacing, omega, g, spectrum_solver, long_double_weights,
       scaling, velocity, max_impacts, max_passes, precision, reference, engine, every, zeta,

@@ -22,9 +22,10 @@ struct CheckpointInfo {
   double velocity = 1.0;        // v_c (a/t0)
   double zeta = 0.0;            // the soft wall's stiffness (m/t0^2); 0 for the hard wall
   std::string spectrum_solver;  // which solver gave the spectrum the run uses
-  Precision precision = Precision::standard;      // hard wall
-  bool reference = false;                         // hard wall: the reference search
-  HardWallEngine engine = HardWallEngine::modes;  // hard wall: the engine (resolved)
+  // The hard wall's own (for another solver's file they keep these values):
+  Precision precision = Precision::standard;
+  bool reference = false;                             // the reference search
+  HardWallEngine engine = HardWallEngine::automatic;  // the engine (resolved in a hard wall's)
   std::size_t max_impacts = 0;  // the run's impact limit (0 for the soft wall: its default)
 };
 // Throws InputError("--resume") for a file that is not a whole checkpoint, or whose fields do

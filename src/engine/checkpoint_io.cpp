@@ -281,27 +281,6 @@ void CheckpointReader::get(Spectrum& s) {
   transfer_spectrum(*this, s);
 }
 
-namespace {
-
-// The options a checkpoint keeps, for writing and reading alike.
-template <class Io, class Hard, class Soft>
-void transfer_options(Io& io, Hard& o, Soft& s) {
-  io.transfer(o.velocity);
-  io.transfer(o.max_impacts);
-  io.transfer(o.max_passes);
-  io.transfer(o.precision);
-  io.transfer(o.reference);
-  io.transfer(o.engine);
-  io.transfer(o.extended_modes);
-  io.transfer(o.checkpoint_every);
-  io.transfer(s.zeta);
-  io.transfer(s.velocity);
-  io.transfer(s.max_impacts);
-  io.transfer(s.max_passes);
-}
-
-}  // namespace
-
 void write_header(CheckpointWriter& w, const CheckpointHeader& h) {
   w.put(h.solver);
   w.put(std::string(version));
@@ -309,7 +288,7 @@ void write_header(CheckpointWriter& w, const CheckpointHeader& h) {
   w.put(*h.chain);
   w.put(*h.spectrum);
   w.put(h.scaling);
-  transfer_options(w, h.hard, h.soft);
+  if (h.options != nullptr) h.options->save(w);
 }
 
 namespace {
@@ -384,69 +363,16 @@ void check_spectrum(const CheckpointReader& r, const Chain& chain, const Spectru
             "k_1 / m_1)");
 }
 
-void require_positive_finite(const CheckpointReader& r, double x, const char* what) {
-  r.require(x > 0 && x < std::numeric_limits<double>::infinity(),
-            std::string(what) + " is not positive and finite");
-}
-
-// The options against the solver and the chain; the scaling recomputed from them.
-void check_options(const CheckpointReader& r, const LoadedCheckpoint& c) {
-  const CheckpointHeader& h = c.header;
-  double velocity = 0, zeta = 0;
-  if (h.solver == "hard") {
-    const HardWallOptions& o = h.hard;
-    require_positive_finite(r, o.velocity, "the velocity");
-    require_positive_finite(r, o.checkpoint_every, "checkpoint_every");
-    // Written resolved (hard_wall.cpp's resolved()): no automatic values left.
-    r.require(o.max_impacts >= 1 && o.max_passes >= 1, "max_impacts or max_passes is 0");
-    r.require(o.engine != HardWallEngine::automatic, "the engine is not resolved");
-    r.require(o.engine != HardWallEngine::convolution ||
-                  (o.precision == Precision::standard && !o.reference),
-              "the convolution engine runs in double precision on the fast search only");
-    velocity = o.velocity;
-  } else {
-    const SoftWallOptions& o = h.soft;
-    require_positive_finite(r, o.zeta, "zeta");
-    require_positive_finite(r, o.velocity, "the velocity");
-    require_positive_finite(r, o.checkpoint_every, "checkpoint_every");
-    try {
-      check_wall_stiffness(c.chain, o.zeta);
-    } catch (const InputError& e) {
-      r.invalid(e.what());
-    }
-    velocity = o.velocity;
-    zeta = o.zeta;
-  }
-  // The scaling is a function of the chain, the velocity and zeta.
-  Scaling expected;
-  try {
-    expected = scaling_for(c.chain, velocity, zeta);
-  } catch (const InputError& e) {
-    r.invalid(e.what());
-  }
-  r.require(expected.spring_exp == h.scaling.spring_exp &&
-                expected.mass_exp == h.scaling.mass_exp &&
-                expected.velocity_exp == h.scaling.velocity_exp,
-            "the stored scaling is not the one its chain and options give");
-}
-
 }  // namespace
 
 void read_header(CheckpointReader& r, LoadedCheckpoint& out) {
-  CheckpointHeader& h = out.header;
-  r.get(h.solver);
+  r.get(out.solver);
   r.get(out.version);
   r.get(out.isa);
   r.get(out.chain);
   r.get(out.spectrum);
-  h.chain = &out.chain;
-  h.spectrum = &out.spectrum;
-  r.get(h.scaling);
-  transfer_options(r, h.hard, h.soft);
+  r.get(out.scaling);
   // Everything checked against everything else before any of it is used.
-  if (h.solver != "hard" && h.solver != "soft")
-    r.invalid("names an unknown solver" +
-              (readable(h.solver, true) ? " '" + h.solver + "'" : std::string()));
   r.require(readable(out.version, true) && readable(out.isa, true),
             "its version or instruction set is not plain text");
   r.require(readable(out.chain.name, false), "its chain's name is not valid UTF-8");
@@ -456,7 +382,36 @@ void read_header(CheckpointReader& r, LoadedCheckpoint& out) {
     r.invalid(std::string("its chain: ") + e.what());
   }
   check_spectrum(r, out.chain, out.spectrum);
-  check_options(r, out);
+}
+
+void unknown_solver(const CheckpointReader& r, const std::string& solver) {
+  r.invalid("names an unknown solver" +
+            (readable(solver, true) ? " '" + solver + "'" : std::string()));
+}
+
+void require_solver(const CheckpointReader& r, const LoadedCheckpoint& c, std::string_view solver) {
+  if (c.solver == solver) return;
+  if (!readable(c.solver, true)) unknown_solver(r, c.solver);
+  throw InputError("--resume", r.source() + " is a checkpoint of `" + c.solver + "`");
+}
+
+void check_scaling(const CheckpointReader& r, const LoadedCheckpoint& c, double velocity,
+                   double zeta) {
+  // The scaling is a function of the chain, the velocity and zeta.
+  Scaling expected;
+  try {
+    expected = scaling_for(c.chain, velocity, zeta);
+  } catch (const InputError& e) {
+    r.invalid(e.what());
+  }
+  r.require(expected.spring_exp == c.scaling.spring_exp &&
+                expected.mass_exp == c.scaling.mass_exp &&
+                expected.velocity_exp == c.scaling.velocity_exp,
+            "the stored scaling is not the one its chain and options give");
+}
+
+void require_end(const CheckpointReader& r) {
+  if (!r.done()) r.invalid("the checkpoint has bytes left over");
 }
 
 void check_impacts(const CheckpointReader& r, const std::vector<double>& times,

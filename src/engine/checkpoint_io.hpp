@@ -1,15 +1,20 @@
 #pragma once
-// The bytes of a checkpoint file (checkpoint.hpp): a header (magic, format, solver, version,
-// instruction set), then the run's inputs and state as raw values in this machine's
-// representation (a checkpoint is resumed by the same build), then an FNV-1a checksum of all
-// before it. Written to a new temporary file beside the target, fsync'ed, renamed over it and
-// the directory fsync'ed, so that the file on disk is always a whole checkpoint, old or new; the
-// target must be new, empty or a checkpoint (files.hpp's output-safety rule).
+// The generic part of a checkpoint file (checkpoint.hpp): the magic and the format, a header
+// (solver, version, instruction set, the chain, its spectrum, the scaling), then the sections
+// of the run's owners, each written and read by its owner alone (LAMMPS's write_restart per
+// fix): the solver's options, then its engine's state. Values are raw, in this machine's
+// representation (a checkpoint is resumed by the same build); an FNV-1a checksum of all before
+// it ends the file. Written to a new temporary file beside the target, fsync'ed, renamed over it
+// and the directory fsync'ed, so that the file on disk is always a whole checkpoint, old or new;
+// the target must be new, empty or a checkpoint (files.hpp's output-safety rule). This file
+// knows no solver: a section's fields are its owner's.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -17,8 +22,6 @@
 #include "engine/aligned_vector.hpp"
 #include "engine/scaling.hpp"
 #include "restitution/chain.hpp"
-#include "restitution/hard_wall.hpp"
-#include "restitution/soft_wall.hpp"
 #include "restitution/spectrum.hpp"
 #include "restitution/vocabulary.hpp"
 
@@ -161,6 +164,10 @@ class CheckpointReader {
       invalid(std::string(what) + " has " + std::to_string(values.size()) + " entries, expected " +
               std::to_string(size));
   }
+  void require_positive_finite(double x, const char* what) const {
+    require(x > 0 && x < std::numeric_limits<double>::infinity(),
+            std::string(what) + " is not positive and finite");
+  }
   // Every value finite (a scalar, or each element of an array).
   template <class V>
   void require_finite(const V& values, const char* what) const {
@@ -189,32 +196,64 @@ class CheckpointReader {
   [[noreturn]] void corrupt() const;
 };
 
-// What a checkpoint says about its run, in the caller's units: the solver, its inputs, the
-// resolved options and the scaling the engine ran under (scaling.hpp). The engine's state follows
-// it in the file.
+// A section of a checkpoint: one owner's fields, in the order its owner writes them.
+class CheckpointSection {
+ public:
+  virtual void save(CheckpointWriter& w) const = 0;
+
+ protected:
+  ~CheckpointSection() = default;
+};
+
+// What every checkpoint of a run begins with, in the caller's units: the solver's name, its
+// inputs and the scaling the engine ran under (scaling.hpp), then the solver's options section.
+// The engine's state section follows it in the file.
 struct CheckpointHeader {
-  std::string solver;  // "hard" or "soft"
+  std::string solver;
   const Chain* chain = nullptr;
   const Spectrum* spectrum = nullptr;
   Scaling scaling;
-  HardWallOptions hard;  // solver "hard"
-  SoftWallOptions soft;  // solver "soft"
+  const CheckpointSection* options = nullptr;  // the solver's (may be null: no options section)
 };
 void write_header(CheckpointWriter& w, const CheckpointHeader& header);
 
-// The same, read back: it owns what the header points to.
+// A whole checkpoint at `path`: the header, the engine's state section (`state(w)`), the
+// checksum, replacing the file atomically.
+template <class State>
+void write_checkpoint(const std::filesystem::path& path, const CheckpointHeader& header,
+                      State&& state) {
+  CheckpointWriter w(path);
+  write_header(w, header);
+  state(w);
+  w.commit();
+}
+
+// The header read back (its generic part: the options section is the solver's to read next).
 struct LoadedCheckpoint {
+  std::string solver;
   std::string version, isa;  // of the build that wrote it
   Chain chain;
   Spectrum spectrum;
-  CheckpointHeader header;  // chain and spectrum point into this object: do not copy it
-  LoadedCheckpoint() = default;
-  LoadedCheckpoint(const LoadedCheckpoint&) = delete;
-  LoadedCheckpoint& operator=(const LoadedCheckpoint&) = delete;
+  Scaling scaling;
 };
-// Reads the header and checks every field against the others (lengths, finite values, enums,
-// the options, the spectrum against the chain): InputError("--resume") naming what is wrong.
+// Reads the generic header and checks its fields against each other (lengths, finite values,
+// the spectrum against the chain): InputError("--resume") naming what is wrong. The solver's
+// sections follow in `r`.
 void read_header(CheckpointReader& r, LoadedCheckpoint& out);
+
+// A file of another solver than `solver`: InputError("--resume", "<file> is a checkpoint of
+// `<its solver>`"), or unknown_solver() for a name that is not plain text.
+void require_solver(const CheckpointReader& r, const LoadedCheckpoint& c, std::string_view solver);
+// A header naming no solver the reader knows.
+[[noreturn]] void unknown_solver(const CheckpointReader& r, const std::string& solver);
+
+// The stored scaling against the one its chain and a solver's options give (scaling_for): a
+// solver's options section checks it once it has read the velocity and zeta.
+void check_scaling(const CheckpointReader& r, const LoadedCheckpoint& c, double velocity,
+                   double zeta = 0.0);
+
+// The last section read: nothing may follow it.
+void require_end(const CheckpointReader& r);
 
 // A resumed run's impact list: times and speeds as long as each other, at most `max_impacts`,
 // finite, the times ascending from t_1 = 0.

@@ -24,7 +24,6 @@
 #include "engine/convolution_engine.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -34,6 +33,8 @@
 #include "engine/chunked_series.hpp"
 #include "engine/first_return.hpp"
 #include "engine/hard_wall_engines.hpp"
+#include "engine/hard_wall_run.hpp"
+#include "engine/impact_loop.hpp"
 #include "engine/nufft.hpp"
 #include "engine/relaxed_convolution.hpp"
 #include "engine/response_samples.hpp"
@@ -287,22 +288,22 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     io.transfer(result.impact_speeds);
     io.transfer(result.grazes);
   };
+  // The engine's section: its marker, the inputs and the outputs from the current cell on
+  // (written piece by piece), the open cells, the run's own fields.
   const auto save = [&] {
-    CheckpointWriter w(opt.checkpoint);
-    write_header(w, header);
-    w.put(state_marker);  // the convolution engine's state follows
-    // Inputs and the outputs from the current cell on, written piece by piece.
-    const auto put_series = [&](const ChunkedSeries& series, std::size_t first) {
-      w.put(static_cast<std::uint64_t>(series.end() - first));
-      series.for_pieces(first, series.end() - first, [&](std::span<const double> p, std::size_t) {
-        w.put_values(p.data(), p.size());
-      });
-    };
-    put_series(conv.inputs(), 0);
-    for (int c = 0; c < 2; ++c) put_series(conv.outputs(c), conv.pushed());
-    w.put(open);
-    transfer_run(w);
-    w.commit();
+    write_checkpoint(opt.checkpoint, header, [&](CheckpointWriter& w) {
+      w.put(state_marker);
+      const auto put_series = [&](const ChunkedSeries& series, std::size_t first) {
+        w.put(static_cast<std::uint64_t>(series.end() - first));
+        series.for_pieces(first, series.end() - first, [&](std::span<const double> p, std::size_t) {
+          w.put_values(p.data(), p.size());
+        });
+      };
+      put_series(conv.inputs(), 0);
+      for (int c = 0; c < 2; ++c) put_series(conv.outputs(c), conv.pushed());
+      w.put(open);
+      transfer_run(w);
+    });
   };
   if (resume != nullptr) {
     const auto marker = resume->get<std::uint32_t>();
@@ -321,7 +322,7 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
               "the saved grid has more open cells than the engine keeps");
     const double fresh_energy = energy_start;
     transfer_run(*resume);
-    if (!resume->done()) resume->invalid("the checkpoint has bytes left over");
+    require_end(*resume);
     // Magnitudes: a cell holds impulses spread by psi, so |a_k| <= S_J sum |psi|, and an output
     // F_m = sum_k a_k b_{m-k} is at most sum |a_k| times the kernel's bound, C_0 for G and C_1
     // for G' (twice that, for the transforms' rounding). Larger values are not a run's: they
@@ -377,16 +378,12 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
     observer->on_start(view);
   }
   invalidate();
-  const bool checkpointing = !opt.checkpoint.empty();
-  auto last_checkpoint = std::chrono::steady_clock::now() - std::chrono::hours(24 * 365);
+  ImpactLoop loop(observer, opt.max_impacts,
+                  opt.checkpoint.empty() ? ImpactLoop::Save() : ImpactLoop::Save(save),
+                  opt.checkpoint_every);
 
   while (true) {
-    if (checkpointing &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
-            opt.checkpoint_every) {
-      save();
-      last_checkpoint = std::chrono::steady_clock::now();
-    }
+    loop.checkpoint_if_due();
     // The impact at t_ref + tau with speed `speed`: move the reference there, spread J.
     {
       long long cell;
@@ -449,11 +446,7 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
           view, event.time,
           hit ? static_cast<double>(time + next.tau) : std::numeric_limits<double>::infinity());
     }
-    if (!hit) {
-      result.stop_reason =
-          next.outcome == ReturnOutcome::receded ? StopReason::receded : StopReason::horizon;
-      break;
-    }
+    if (loop.search_ended(hit, next.outcome == ReturnOutcome::receded)) break;
     // The local quadratic's root, polished by Newton on y_1 itself: the quadratic is trusted as
     // far as the error bounds allow, which may be wider than y_1's own rounding.
     tau = next.tau;
@@ -468,16 +461,10 @@ HardWallResult convolution_engine(const Chain& chain, const Spectrum& spectrum,
       tau += step;
       speed = -(j.dy + j.d2y * step);
     }
-    if (observer && !observer->keep_going(view)) {
-      result.stop_reason = StopReason::interrupted;
-      if (checkpointing) save();
-      break;
-    }
-    if (result.impact_times.size() >= opt.max_impacts) {
-      result.stop_reason = StopReason::max_impacts;
-      break;
-    }
+    // (Interrupted: saved first, resumable from exactly here.)
+    if (loop.interrupted(view) || loop.capped(result.impact_times.size())) break;
   }
+  result.stop_reason = loop.reason();
   result.impulse = impulse;
   result.evaluations = evaluations;
   result.passes = evaluations;

@@ -1,5 +1,7 @@
 #pragma once
-// The hard wall's engines behind hard_wall() (hard_wall.hpp), and what they share.
+// The hard wall's engines behind hard_wall() (hard_wall.hpp); what they share is in
+// hard_wall_run.hpp. Each returns the public solver's result, so this header includes
+// hard_wall.hpp (tests/include_graph.py names the engine files that may).
 #include "engine/checkpoint_io.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/hard_wall.hpp"
@@ -8,16 +10,9 @@
 
 namespace restitution::engine {
 
-// The options with their automatic values filled in for the chain.
-HardWallOptions resolved(const HardWallOptions& options, const Chain& chain);
-
-// The scalars of a result from its impact lists and the final state.
-void finish(HardWallResult& result, const Chain& chain, double velocity, double energy_start,
-            double energy_end, double internal_energy, double cm_velocity);
-
 // Event-driven normal modes (modes_engine.cpp): Eqs. 11-13 impact by impact, O(n) per impact.
-// `header` is what its checkpoints say about the run; `resume`, when given, holds the state to
-// continue from (right after the header).
+// `header` is what its checkpoints begin with (the options' section included); `resume`, when
+// given, holds the state to continue from (right after the options' section).
 template <class Real>
 HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
                             const HardWallOptions& options, Observer* observer,

@@ -1,13 +1,14 @@
 // The normal-mode engine of the hard wall: impact (Eq. 11), provably first return (Eq. 13),
 // impact, ... until a bound proves the chain has left.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <complex>
 #include <limits>
 
 #include "engine/first_return.hpp"
 #include "engine/hard_wall_engines.hpp"
+#include "engine/hard_wall_run.hpp"
+#include "engine/impact_loop.hpp"
 #include "engine/modal_state.hpp"
 #include "restitution/errors.hpp"
 
@@ -73,13 +74,13 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
     io.transfer(result.grazes);
     io.transfer(result.evaluations);
   };
+  // The engine's section: its precision, the state, the run's own fields.
   const auto save = [&] {
-    CheckpointWriter w(opt.checkpoint);
-    write_header(w, header);
-    w.put(static_cast<std::uint32_t>(sizeof(Real)));
-    state.save(w);
-    transfer_run(w);
-    w.commit();
+    write_checkpoint(opt.checkpoint, header, [&](CheckpointWriter& w) {
+      w.put(static_cast<std::uint32_t>(sizeof(Real)));
+      state.save(w);
+      transfer_run(w);
+    });
   };
   if (resume != nullptr) {
     if (resume->get<std::uint32_t>() != sizeof(Real))
@@ -87,7 +88,7 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
     const double fresh_energy = energy_start;
     state.load(*resume);
     transfer_run(*resume);
-    if (!resume->done()) resume->invalid("the checkpoint has bytes left over");
+    require_end(*resume);
     const CheckpointReader& r = *resume;
     check_impacts(r, result.impact_times, result.impact_speeds, opt.max_impacts);
     // The clock is the last impact's (in extended precision); the next impact is ahead of it.
@@ -102,17 +103,12 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
   } else if (observer) {
     observer->on_start(view);
   }
-  const bool checkpointing = !opt.checkpoint.empty();
-  // The first at once, so that a run that has started always has a file to resume from.
-  auto last_checkpoint = std::chrono::steady_clock::now() - std::chrono::hours(24 * 365);
+  ImpactLoop loop(observer, opt.max_impacts,
+                  opt.checkpoint.empty() ? ImpactLoop::Save() : ImpactLoop::Save(save),
+                  opt.checkpoint_every);
 
   while (true) {
-    if (checkpointing &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
-            opt.checkpoint_every) {
-      save();
-      last_checkpoint = std::chrono::steady_clock::now();
-    }
+    loop.checkpoint_if_due();
     const Flight<Real> flight = state.impact(tau, speed);
     time += tau;
     impulse += two_m1 * speed;
@@ -133,23 +129,13 @@ HardWallResult modes_engine(const Chain& chain, const Spectrum& spectrum,
           view, event.time,
           hit ? static_cast<double>(time + next.tau) : std::numeric_limits<double>::infinity());
     }
-    if (!hit) {
-      result.stop_reason =
-          next.outcome == ReturnOutcome::receded ? StopReason::receded : StopReason::horizon;
-      break;
-    }
+    if (loop.search_ended(hit, next.outcome == ReturnOutcome::receded)) break;
     tau = next.tau;
     speed = next.speed;
-    if (observer && !observer->keep_going(view)) {
-      result.stop_reason = StopReason::interrupted;
-      if (checkpointing) save();  // resumable from exactly here
-      break;
-    }
-    if (result.impact_times.size() >= opt.max_impacts) {
-      result.stop_reason = StopReason::max_impacts;
-      break;
-    }
+    // (Interrupted: saved first, resumable from exactly here.)
+    if (loop.interrupted(view) || loop.capped(result.impact_times.size())) break;
   }
+  result.stop_reason = loop.reason();
   result.impulse = static_cast<double>(impulse);
   result.passes = state.passes();
   finish(result, chain, opt.velocity, energy_start, state.total_energy(), state.internal_energy(),

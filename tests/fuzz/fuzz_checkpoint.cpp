@@ -46,8 +46,10 @@ void check(const restitution::InputError& e) {
     std::abort();  // an error a user could not read
 }
 
-// The header's max_passes fields (checkpoint_io.cpp's order), each capped at `cap` (the soft
-// wall's 0, its automatic 10^6, too); nothing when the lengths do not lead there.
+// The max_passes fields of the options block after the header (checkpoint_io.cpp writes the
+// header; the options block is one for both walls, the hard wall's fields then the soft wall's:
+// hard_wall_run.cpp and soft_wall_engine.cpp write it), each capped at `cap` (the soft wall's 0,
+// its automatic 10^6, too); nothing when the lengths do not lead there.
 void cap_searches(std::string& bytes, std::uint64_t cap) {
   std::size_t at = 12;  // the magic and the format
   const auto u64 = [&](std::size_t where, std::uint64_t& out) {
