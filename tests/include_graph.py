@@ -5,6 +5,11 @@
 - MD (md.hpp, src/md.cpp) does not reach the modal engine it cross-checks;
 - reading a chain file (chain_file.hpp) needs only the chain;
 - reproduce (src/reproduce/) reaches neither the command line (src/cli/) nor generated headers;
+- the engine room (src/engine/) reaches no public solver header (SOLVERS) but where ENGINE_SOLVERS
+  says why: the engine that fills a solver's options and result structs, and nothing else;
+- the checkpoint format's generic part (checkpoint_io) reaches no solver header at all: each
+  solver writes and reads its own sections;
+- the engine room reaches neither the command line (src/cli/) nor its generated headers;
 - every public header has its test file, tests/test_<header>.cpp.
 
 Prints the depth of each public header's include tree (the longest chain of project headers)."""
@@ -15,6 +20,27 @@ from pathlib import Path
 
 MODAL = ("modal_state", "mode_sums", "fast_pass", "head.hpp", "first_return", "accurate_trig",
          "mode_blocks", "simd.hpp", "modes_engine", "hard_wall_engines")
+
+# The public solver headers: an engine file that reaches one depends on the public layer above it.
+SOLVERS = ("hard_wall.hpp", "soft_wall.hpp", "md.hpp", "collide.hpp", "thermal.hpp")
+# The engine files that may reach a solver header, and why: each fills that solver's options and
+# result structs (an engine's own types would only be copied into them field by field).
+ENGINE_SOLVERS = {
+    # the hard wall's engines return HardWallResult; hard_wall_run holds what they share
+    # (resolved options, the result's scalars, the options' checkpoint section)
+    "hard_wall_engines.hpp": {"hard_wall.hpp"},
+    "hard_wall_run.hpp": {"hard_wall.hpp"},
+    "hard_wall_run.cpp": {"hard_wall.hpp"},
+    "modes_engine.cpp": {"hard_wall.hpp"},
+    "convolution_engine.cpp": {"hard_wall.hpp"},
+    # the soft wall's engine returns SoftWallResult and reads and writes its options' section
+    "soft_wall_engine.hpp": {"soft_wall.hpp"},
+    "soft_wall_engine.cpp": {"soft_wall.hpp"},
+    # MD's integrators fill MdResult from MdOptions
+    "md_integration.hpp": {"md.hpp"},
+}
+# The checkpoint format's generic part: no solver's header, directly or through another file.
+CHECKPOINT_IO = ("checkpoint_io.hpp", "checkpoint_io.cpp")
 
 
 def deps(compiler, source, generated, path, private=False):
@@ -80,6 +106,22 @@ def main():
         for d in deps(a.compiler, a.source, a.generated, f, private=True):
             if (src / "cli") in d.parents or generated in d.parents:
                 failures.append(f"src/reproduce/{f.name} reaches the command line: {d}")
+    # The engine room below the public layer: solver headers only where ENGINE_SOLVERS says why,
+    # none in the checkpoint format's generic part, never the command line or its generated headers.
+    engine = src / "engine"
+    public = (a.source / "include" / "restitution").resolve()
+    for f in sorted(engine.glob("*.[ch]pp")):
+        reached = deps(a.compiler, a.source, a.generated, f, private=True)
+        solvers = {d.name for d in reached if d.parent == public and d.name in SOLVERS}
+        allowed = set() if f.name in CHECKPOINT_IO else ENGINE_SOLVERS.get(f.name, set())
+        for name in sorted(solvers - allowed):
+            via = "the checkpoint format" if f.name in CHECKPOINT_IO else "an engine file"
+            failures.append(f"src/engine/{f.name} ({via}) reaches the solver header {name}")
+        for d in reached:
+            if (src / "cli") in d.parents or (generated / "cli") in d.parents:
+                failures.append(f"src/engine/{f.name} reaches the command line: {d}")
+    for name in sorted(set(ENGINE_SOLVERS) - {f.name for f in engine.glob("*.[ch]pp")}):
+        failures.append(f"ENGINE_SOLVERS names src/engine/{name}, which does not exist")
     for h in headers:
         if not (a.source / "tests" / f"test_{h.stem}.cpp").exists():
             failures.append(f"{h.name} has no tests/test_{h.stem}.cpp")
@@ -90,7 +132,8 @@ def main():
         print("\n".join(failures), file=sys.stderr)
         sys.exit(1)
     print("ok: no public header reaches src/; MD and chain files do not reach the modal engine; "
-          "reproduce does not reach the command line")
+          "reproduce does not reach the command line; the engine room reaches solver headers only "
+          "where it fills their structs, checkpoint_io none, and never the command line")
 
 
 main()
