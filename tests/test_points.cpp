@@ -40,12 +40,12 @@ TEST(Points, FieldsAreTypedFromJsonOrText) {
   EXPECT_EQ(a.hash(), b.hash());  // the command line's text and a spec's numbers agree
   EXPECT_TRUE(a.options().given("k"));
   EXPECT_FALSE(a.options().given("velocity"));
-  EXPECT_EQ(a.options().number("velocity"), 1.0);  // the default
-  EXPECT_EQ(field_of([&] { Point(hard, {{"n", 1}}); }), "n");          // below its range
-  EXPECT_EQ(field_of([&] { Point(hard, {{"n", 2.5}}); }), "n");        // not whole
-  EXPECT_EQ(field_of([&] { Point(hard, {{"n", "1e2x"}}); }), "n");     // not a number
+  EXPECT_EQ(a.options().number("velocity"), 1.0);                   // the default
+  EXPECT_EQ(field_of([&] { Point(hard, {{"n", 1}}); }), "n");       // below its range
+  EXPECT_EQ(field_of([&] { Point(hard, {{"n", 2.5}}); }), "n");     // not whole
+  EXPECT_EQ(field_of([&] { Point(hard, {{"n", "1e2x"}}); }), "n");  // not a number
   EXPECT_EQ(field_of([&] { Point(hard, {{"velocity", -1}}); }), "velocity");
-  EXPECT_EQ(field_of([&] { Point(hard, {{"engine", "fast"}}); }), "engine");  // not a choice
+  EXPECT_EQ(field_of([&] { Point(hard, {{"engine", "fast"}}); }), "engine");   // not a choice
   EXPECT_EQ(field_of([&] { Point(hard, {{"reference", 1}}); }), "reference");  // not a flag
   EXPECT_EQ(field_of([&] { Point(hard, {{"colour", "red"}}); }), "colour");    // no such field
   // A run field (records, files) is the front end's, never a point's in a sweep.
