@@ -66,8 +66,11 @@ TEST(Points, TheIdentityHoldsThePhysicsFieldsOnly) {
   EXPECT_EQ(id["options"]["n"], 20);
   EXPECT_FALSE(id.contains("chain_files"));
   // The first store layout's every physics field is there, at its default too.
-  for (const PointField& f : hard.fields)
-    if (f.role == FieldRole::physics) EXPECT_TRUE(id["options"].contains(f.name)) << f.name;
+  for (const PointField& f : hard.fields) {
+    if (f.role == FieldRole::physics) {
+      EXPECT_TRUE(id["options"].contains(f.name)) << f.name;
+    }
+  }
   EXPECT_EQ(p.hash(), sweep::sha256_hex(sweep::canonical_json(id)));
 }
 
