@@ -1,9 +1,11 @@
 #pragma once
-// MD's nonlinear bond evaluators (conventions.md, "Beyond the paper"), beside HarmonicBond in
-// md_integration.hpp. Each has tension(i, r) = dV_i/dr (positive when stretched), energy(i, r) =
-// V_i(r) with V_i(0) = 0 at its minimum, and stiffness_floor(i, E): a kappa > 0 with
-// V_i(r) >= kappa r^2 / 2 on the connected piece of {V_i <= E} around r = 0, or 0 where that
-// piece is unbounded (the bond can break: no end-of-contact proof from it).
+// MD's bond evaluators: the harmonic spring and the nonlinear bonds (conventions.md, "Beyond the
+// paper"). Each has tension(i, r) = dV_i/dr (positive when stretched), energy(i, r) = V_i(r) with
+// V_i(0) = 0 at its minimum, and two flags that pick its end-of-contact proof (md_integration.hpp):
+// `linear` (the harmonic chain's compliance bound) and `contact_only` (beads that only push). A
+// nonlinear bond also has stiffness_floor(i, E): a kappa > 0 with V_i(r) >= kappa r^2 / 2 on the
+// connected piece of {V_i <= E} around r = 0, or 0 where that piece is unbounded (the bond can
+// break: no end-of-contact proof from it).
 //
 // Why the floor is min(k_i, 2 V(r_lo) / r_lo^2, 2 V(r_hi) / r_hi^2), [r_lo, r_hi] that piece:
 // 2 V(r) / r^2 is linear in r for fpu-alpha (k + 2 alpha r / 3), even and monotone in |r| for
@@ -15,6 +17,13 @@
 #include <limits>
 
 namespace restitution::engine {
+
+struct HarmonicBond {
+  static constexpr bool linear = true, contact_only = false;
+  const double* k;  // spring constants k_i
+  double tension(std::size_t i, double stretch) const { return k[i] * stretch; }
+  double energy(std::size_t i, double stretch) const { return 0.5 * k[i] * stretch * stretch; }
+};
 
 // The ends of the piece of {V <= E} around 0: bisection on each side after doubling out to a
 // value above E. V must rise monotonically on each side up to its barrier (all bonds here do);

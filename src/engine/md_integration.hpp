@@ -23,15 +23,6 @@
 
 namespace restitution::engine {
 
-// Bond evaluators: tension(i, stretch) = dV_i/d(stretch) (positive when stretched), energy(i,
-// stretch) = V_i; the nonlinear ones are in bonds.hpp.
-struct HarmonicBond {
-  static constexpr bool linear = true, contact_only = false;
-  const double* k;  // spring constants k_i
-  double tension(std::size_t i, double stretch) const { return k[i] * stretch; }
-  double energy(std::size_t i, double stretch) const { return 0.5 * k[i] * stretch * stretch; }
-};
-
 // A start other than the paper's (a thermal state, thermal.hpp): displacements and velocities.
 struct MdStart {
   std::vector<double> u, v;
