@@ -15,7 +15,7 @@
 namespace restitution {
 
 double first_particle_compliance(const Chain& chain) {
-  return std::sqrt(chain.masses[0]) * first_particle_response(chain)[0];
+  return engine::free_chain_compliance(chain);
 }
 
 double default_md_step(const Chain& chain, const MdOptions& options) {

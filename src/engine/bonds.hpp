@@ -1,7 +1,7 @@
 #pragma once
 // MD's bond evaluators: the harmonic spring and the nonlinear bonds (conventions.md, "Beyond the
 // paper"). Each has tension(i, r) = dV_i/dr (positive when stretched), energy(i, r) = V_i(r) with
-// V_i(0) = 0 at its minimum, and two flags that pick its end-of-contact proof (md_integration.hpp):
+// V_i(0) = 0 at its minimum, and two flags that pick its end-of-contact proof (md_end.hpp):
 // `linear` (the harmonic chain's compliance bound) and `contact_only` (beads that only push). A
 // nonlinear bond also has stiffness_floor(i, E): a kappa > 0 with V_i(r) >= kappa r^2 / 2 on the
 // connected piece of {V_i <= E} around r = 0, or 0 where that piece is unbounded (the bond can
