@@ -20,15 +20,13 @@
 
 #include "engine/bonds.hpp"
 #include "engine/md_end.hpp"
+#include "engine/md_options.hpp"
 #include "engine/md_walls.hpp"
 #include "restitution/chain.hpp"
 #include "restitution/md.hpp"
 #include "restitution/observer.hpp"
 
 namespace restitution::engine {
-
-// The options with their automatic values filled in (md.hpp); InputError for bad ones.
-MdOptions resolved(const Chain& chain, const MdOptions& options);
 
 // A start other than the paper's (a thermal state, thermal.hpp): displacements and velocities.
 struct MdStart {
