@@ -218,6 +218,10 @@ add_library(restitution_cli STATIC
   src/cli/schema_command.cpp
   src/cli/solver_command.cpp
   src/cli/sweep_command.cpp
+  src/cli/sweep_status.cpp
+  src/cli/sweep_export.cpp
+  src/cli/sweep_summary.cpp
+  src/cli/sweep_merge.cpp
 )
 target_compile_options(restitution_cli PRIVATE ${RESTITUTION_WARNINGS} ${RESTITUTION_FRONT_END_OPT})
 target_include_directories(restitution_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli

@@ -1,5 +1,5 @@
 // `restitution sweep`: many state points of one solver into a SQLite store (sweep/store.hpp),
-// on local threads, MPI ranks or Slurm array tasks; and `sweep status|export|summary|merge`.
+// on local threads, MPI ranks or Slurm array tasks; its subcommands are sweep_<name>.cpp.
 #include <fmt/core.h>
 
 #include <cstdlib>
@@ -18,6 +18,7 @@
 #include "sweep/mpi.hpp"
 #include "sweep/report.hpp"
 #include "sweep/runner.hpp"
+#include "sweep_subcommands.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -39,27 +40,6 @@ std::optional<std::pair<std::size_t, std::size_t>> slurm_task() {
                                                  "and --task-count",
                                                  id, lo, s, k));
   return std::make_pair(static_cast<std::size_t>((i - lo) / s), static_cast<std::size_t>(k));
-}
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> items;
-  std::string item;
-  for (char c : text + ",") {
-    if (c != ',') {
-      item += c;
-    } else if (!item.empty()) {
-      items.push_back(item);
-      item.clear();
-    }
-  }
-  return items;
-}
-
-// "I of K" from the store's meta.
-std::pair<std::size_t, std::size_t> stored_task(const sweep::Store& store) {
-  std::size_t i = 0, k = 1;
-  if (const auto t = store.meta("task")) std::sscanf(t->c_str(), "%zu of %zu", &i, &k);
-  return {i, std::max<std::size_t>(k, 1)};
 }
 
 class SweepCommand : public Command {
@@ -156,10 +136,10 @@ class SweepCommand : public Command {
 
   int run() override {
     check();
-    if (status_->parsed()) return run_status();
-    if (export_->parsed()) return run_export();
-    if (summary_->parsed()) return run_summary();
-    if (merge_->parsed()) return run_merge();
+    if (status_->parsed()) return sweep_status(status_store_, status_spec_, json_);
+    if (export_->parsed()) return sweep_export(export_store_, format_, keys_, output_, force_);
+    if (summary_->parsed()) return sweep_summary(summary_store_, group_by_, key_, summary_format_);
+    if (merge_->parsed()) return sweep_merge(merge_out_, merge_parts_);
     return run_sweep();
   }
 
@@ -264,217 +244,6 @@ class SweepCommand : public Command {
                    "final (restitution sweep status %s)\n",
                    counts.not_final, files::shown(store_).c_str());
     return counts.failed > 0 || counts.not_final > 0 ? 3 : 0;
-  }
-
-  int run_status() {
-    const sweep::Store store(status_store_, true, "store");
-    std::optional<sweep::Spec> spec;
-    if (!status_spec_.empty()) {
-      spec = sweep::read_spec(status_spec_);
-    } else if (const auto text = store.meta("spec")) {
-      spec = sweep::parse_spec(*text, true);
-    }
-    const auto [index, count] = stored_task(store);
-    std::size_t done = 0, failed = 0, pending = 0, outside = 0, not_final = 0, points = 0;
-    const auto statuses = store.statuses();
-    std::unordered_map<std::string, bool> in_spec;
-    if (spec) {
-      const sweep::SweepPlan plan = sweep::plan_sweep(*spec, static_cast<unsigned>(free_cores()),
-                                                      index, count, [] { return interrupted(); });
-      points = plan.points.size();
-      for (const sweep::PlannedPoint& p : plan.points) {
-        in_spec[p.hash] = true;
-        const auto it = statuses.find(p.hash);
-        if (it == statuses.end()) ++pending;
-      }
-    }
-    std::vector<std::pair<std::string, std::string>> failures;
-    store.for_each([&](const sweep::Row& r) {
-      if (spec && !in_spec.count(r.hash)) ++outside;
-      if (r.status == "failed") {
-        ++failed;
-        if (failures.size() < 5) failures.emplace_back(r.hash, r.error);
-        return;
-      }
-      ++done;
-      const nlohmann::json result = sweep::stored_result(store, r);
-      const auto reason = result.is_object() ? result.find("stop_reason") : result.end();
-      if (!result.is_object() ||
-          (reason != result.end() &&
-           !(reason->is_string() &&
-             is_final(from_string<StopReason>(reason->get<std::string>(), "stop_reason")))))
-        ++not_final;
-    });
-    if (json_) {
-      nlohmann::json f = nlohmann::json::array();
-      for (const auto& [hash, error] : failures) f.push_back({{"hash", hash}, {"error", error}});
-      print_json({{"store", status_store_},
-                  {"spec_points", spec ? nlohmann::json(points) : nlohmann::json()},
-                  {"done", done},
-                  {"failed", failed},
-                  {"pending", spec ? nlohmann::json(pending) : nlohmann::json()},
-                  {"not_in_spec", outside},
-                  {"not_final", not_final},
-                  {"task_index", index},
-                  {"task_count", count},
-                  {"failures", f}},
-                 false);
-      return 0;
-    }
-    fmt::print("{}: {} rows", status_store_, done + failed);
-    if (spec)
-      fmt::print(" against a spec of {} points ({}, task {} of {})", points, spec->solver, index,
-                 count);
-    fmt::print("\n  done     {}{}\n  failed   {}\n", done,
-               not_final > 0
-                   ? fmt::format(" ({} not final: stopped before the end was proved)", not_final)
-                   : "",
-               failed);
-    if (spec) fmt::print("  pending  {}\n", pending);
-    if (outside > 0) fmt::print("  not in the spec  {}\n", outside);
-    for (const auto& [hash, error] : failures)
-      fmt::print("  failed {}: {}\n", hash.substr(0, 12), error);
-    return 0;
-  }
-
-  int run_export() {
-    // (The store is noted as an input when opened: --output can never name it.)
-    const sweep::Store store(export_store_, true, "store");
-    std::vector<std::string> keys = split(keys_);
-    if (keys.empty() && format_ == "csv") keys = {"eta", "collisions", "stop_reason"};
-    const auto write = [&](std::ostream& out) {
-      if (format_ == "csv") {
-        sweep::export_csv(store, keys, out);
-      } else {
-        sweep::export_jsonl(store, keys, out);
-      }
-    };
-    if (!output_.empty()) {
-      files::AtomicFile file(
-          output_, {"--output", format_ == "csv" ? "CSV export" : "JSONL export", force_, nullptr});
-      write(file.out());
-      file.commit();  // every write checked: a full disk is one line, the old file kept
-      return 0;
-    }
-    write(std::cout);
-    std::cout.flush();
-    if (!std::cout) {
-      std::cout.clear();
-      throw files::OutputError("stdout", "cannot write the export");
-    }
-    files::flush_stdout();
-    return 0;
-  }
-
-  int run_summary() {
-    const sweep::Store store(summary_store_, true, "store");
-    const std::vector<std::string> group_by = split(group_by_);
-    const std::vector<sweep::GroupSummary> groups = sweep::summarize_store(store, group_by, key_);
-    const auto number = [](double v) { return fmt::format("{:.9g}", v); };
-    if (summary_format_ == "json") {
-      nlohmann::json out = nlohmann::json::array();
-      for (const sweep::GroupSummary& g : groups) {
-        nlohmann::json group = nlohmann::json::object();
-        for (std::size_t i = 0; i < group_by.size(); ++i) group[group_by[i]] = g.group[i];
-        const Summary& s = g.stats;
-        out.push_back({{"group", group},
-                       {"key", key_},
-                       {"count", s.count},
-                       {"mean", s.mean},
-                       {"std", s.std},
-                       {"sem", s.sem},
-                       {"min", s.min},
-                       {"max", s.max},
-                       {"q05", s.q05},
-                       {"q50", s.q50},
-                       {"q95", s.q95}});
-      }
-      print_json(out, false);
-      return 0;
-    }
-    const bool csv = summary_format_ == "csv";
-    const std::vector<std::string> stats{"count", "mean", "std", "sem", "min",
-                                         "max",   "q05",  "q50", "q95"};
-    std::vector<std::vector<std::string>> table;
-    std::vector<std::string> header = group_by;
-    header.insert(header.end(), stats.begin(), stats.end());
-    table.push_back(header);
-    for (const sweep::GroupSummary& g : groups) {
-      std::vector<std::string> row;
-      for (const nlohmann::json& v : g.group)
-        row.push_back(v.is_string() ? v.get<std::string>() : v.dump());
-      const Summary& s = g.stats;
-      row.push_back(std::to_string(s.count));
-      for (double v : {s.mean, s.std, s.sem, s.min, s.max, s.q05, s.q50, s.q95})
-        row.push_back(number(v));
-      table.push_back(row);
-    }
-    std::vector<std::size_t> width(header.size(), 0);
-    for (const auto& row : table)
-      for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
-    if (!csv)
-      fmt::print("{} per group ({} done rows)\n", key_, [&] {
-        std::size_t n = 0;
-        for (const auto& g : groups) n += g.stats.count;
-        return n;
-      }());
-    for (const auto& row : table) {
-      std::string line;
-      for (std::size_t i = 0; i < row.size(); ++i) {
-        if (csv) {
-          line += (i ? "," : "") + row[i];
-        } else {
-          line += fmt::format("{:>{}}  ", row[i], width[i]);
-        }
-      }
-      line.erase(line.find_last_not_of(' ') + 1);
-      fmt::print("{}\n", line);
-    }
-    return 0;
-  }
-
-  int run_merge() {
-    // Every part a store file (a FIFO or a device refused before SQLite opens it), none the
-    // output itself (by any name): merging a store into itself would wait on its own lock.
-    for (const std::string& part : merge_parts_) {
-      files::require_regular(part, "parts", true);
-      if (files::same_file(part, merge_out_))
-        throw InputError("parts", files::shown(part) + " is the merged store itself (" +
-                                      files::shown(merge_out_) + ")");
-    }
-    sweep::Store out(merge_out_, false, "out");
-    out.lock();
-    std::optional<std::string> spec;
-    bool same_spec = true;
-    std::size_t added = 0;
-    for (const std::string& part : merge_parts_) {
-      added += out.merge_from(part);
-      const sweep::Store p(part, true, "parts");
-      const auto s = p.meta("spec");
-      if (!spec) {
-        spec = s;
-      } else if (s != spec) {
-        same_spec = false;
-      }
-    }
-    if (spec && same_spec) {
-      out.set_meta("spec", *spec);
-      for (const sweep::Store p(merge_parts_.front(), true, "parts");
-           const char* key : {"solver", "version", "provenance"}) {
-        if (const auto v = p.meta(key)) out.set_meta(key, *v);
-      }
-    } else if (!same_spec) {
-      std::fprintf(stderr,
-                   "warning: the parts were run with different specs; the merged store "
-                   "records none (sweep status --spec SPEC compares with one)\n");
-    }
-    out.set_meta("task", "0 of 1");
-    fmt::print(
-        "merged {} stores into {}: {} rows new or replacing failures; {} rows ({} done, "
-        "{} failed)\n",
-        merge_parts_.size(), merge_out_, added, out.count(), out.count("done"),
-        out.count("failed"));
-    return 0;
   }
 };
 
