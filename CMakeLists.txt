@@ -154,6 +154,7 @@ add_library(restitution_workflows STATIC
   src/run/chain_fields.cpp
   src/run/run_support.cpp
   src/run/hard.cpp
+  src/run/scan.cpp
   src/sweep/spec.cpp
   src/sweep/canonical.cpp
   src/sweep/store.cpp
@@ -194,7 +195,6 @@ add_library(restitution_cli STATIC
   src/cli/collide_command.cpp
   src/cli/beyond_command.cpp
   src/cli/thermal_options.cpp
-  src/cli/scan.cpp
   src/cli/plotting.cpp
   src/cli/spectrum_command.cpp
   src/cli/reproduce_command.cpp

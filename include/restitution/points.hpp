@@ -91,8 +91,11 @@ struct RunContext {
   std::function<std::unique_ptr<Observer>(const std::string& what, double velocity)> observer;
   // The spectrum solver's progress for a long spectrum.
   std::function<SpectrumProgress()> spectrum_progress;
-  // A loop of runs (thermal samples, scans): fraction done and a short text.
+  // A loop of runs (thermal samples): fraction done and a short text.
   std::function<void(double fraction, const std::string& text)> progress;
+  // A scan's loop (src/run/scan.hpp): its name ("zeta scan"), fraction done and a short text.
+  std::function<void(const std::string& scan, double fraction, const std::string& text)>
+      scan_progress;
   // Polled between the runs of a loop: true stops it (an interrupted result).
   std::function<bool()> should_stop;
   // Draws a figure with one of the plotting scripts (scripts/<name>): false when it failed.

@@ -1,17 +1,11 @@
 #pragma once
-// FROM:TO:COUNT, log-spaced: the scans of `soft --zeta-scan` and `md --velocity-scan`.
-#include <cstddef>
-#include <string>
+// The library's scan (src/run/scan.hpp) under the CLI's namespace, for the subcommands that run
+// their scan's loop themselves.
+#include "run/scan.hpp"
 
 namespace restitution::cli {
 
-struct Scan {
-  double from = 0, to = 0;
-  std::size_t count = 0;
-  double value(std::size_t i) const;  // from (to / from)^(i / (count - 1))
-};
-
-// InputError naming `flag` unless 0 < FROM <= TO and 1 <= COUNT <= 100000.
-Scan parse_scan(const std::string& text, const char* flag);
+using run::parse_scan;
+using run::Scan;
 
 }  // namespace restitution::cli

@@ -50,6 +50,12 @@ RunContext cli_context() {
     if (!*line) *line = std::make_unique<ProgressLine>("thermal samples");
     (*line)->update(fraction, text);
   };
+  auto scan_line = std::make_shared<std::unique_ptr<ProgressLine>>();
+  ctx.scan_progress = [scan_line](const std::string& scan, double fraction,
+                                  const std::string& text) {
+    if (!*scan_line) *scan_line = std::make_unique<ProgressLine>(scan);
+    (*scan_line)->update(fraction, text);
+  };
   ctx.should_stop = [] { return interrupted(); };
   ctx.figure = [](const std::string& script, const std::vector<std::string>& args) {
     return run_script(script, args);
