@@ -114,6 +114,9 @@ struct RunOutcome {
   nlohmann::json doc;
   std::string summary;
   StopReason stop_reason = StopReason::receded;
+  // What stopped when the result is not final, for the front end's warning ("the scan stopped
+  // (interrupted)"): the run, or the loop it ran.
+  std::string what = "the run";
   bool figure_failed = false;  // a figure the run was to draw could not be drawn (exit 1)
 };
 

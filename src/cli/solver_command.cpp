@@ -70,7 +70,7 @@ int run_point_command(const Solver& solver, const CLI::App& command, bool json, 
   RunContext ctx = cli_context();
   RunOutcome outcome = point.run(ctx);
   if (outcome.stop_reason == StopReason::interrupted && outcome.doc.is_null())
-    return exit_code(StopReason::interrupted, "the samples");
+    return exit_code(StopReason::interrupted, outcome.what.c_str());
   if (json) {
     outcome.doc["provenance"] = provenance_json();
     // (In a sweep the process is shared by many points: its peak is no point's.)
@@ -80,7 +80,7 @@ int run_point_command(const Solver& solver, const CLI::App& command, bool json, 
     fmt::print("{}", outcome.summary);
   }
   if (outcome.figure_failed) return 1;
-  return exit_code(outcome.stop_reason);
+  return exit_code(outcome.stop_reason, outcome.what.c_str());
 }
 
 }  // namespace restitution::cli

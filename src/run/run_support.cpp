@@ -145,6 +145,7 @@ RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx,
   RunOutcome out;
   if (draws.interrupted) {
     out.stop_reason = StopReason::interrupted;
+    out.what = "the samples";
     out.doc = nullptr;
     return out;
   }
@@ -188,6 +189,7 @@ RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx,
                   sum.tasaki_ratio) +
       fmt::format("  time: {:.3f} s\n", seconds);
   out.stop_reason = draws.not_final ? StopReason::horizon : StopReason::receded;
+  out.what = "a draw";
   return out;
 }
 
