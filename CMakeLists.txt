@@ -154,6 +154,7 @@ add_library(restitution_workflows STATIC
   src/run/chain_fields.cpp
   src/run/run_support.cpp
   src/run/hard.cpp
+  src/run/soft.cpp
   src/run/scan.cpp
   src/sweep/spec.cpp
   src/sweep/canonical.cpp

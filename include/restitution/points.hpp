@@ -12,6 +12,7 @@
 // so adding an option with a default keeps every stored point's hash.
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -102,6 +103,9 @@ struct RunContext {
   std::function<bool(const std::string& script, const std::vector<std::string>& args)> figure;
   // The "# key: value" head of every CSV file the run writes (its provenance).
   std::string csv_comment;
+  // Where a run writes rows as it goes when it has no file for them (a scan without out): the
+  // CLI's stdout. Null: such a run needs its file (InputError naming out).
+  std::ostream* stream = nullptr;
   // Notes on stderr (a large run's estimate, a resumed checkpoint's version): off in sweeps.
   bool notes = true;
 };

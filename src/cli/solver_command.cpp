@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <iostream>
 #include <memory>
 
 #include "output.hpp"
@@ -61,6 +62,7 @@ RunContext cli_context() {
     return run_script(script, args);
   };
   ctx.csv_comment = provenance_comment();
+  ctx.stream = &std::cout;
   ctx.notes = !quiet();
   return ctx;
 }

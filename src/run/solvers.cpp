@@ -5,7 +5,7 @@
 namespace restitution {
 
 std::span<const Solver> solvers() {
-  static const std::vector<Solver> table{run::hard_solver()};
+  static const std::vector<Solver> table{run::hard_solver(), run::soft_solver()};
   return table;
 }
 
