@@ -157,7 +157,10 @@ void check_hard(const PointOptions& p) {
     for (const char* name :
          {"preset", "n", "k", "ratio", "seed", "spread", "mass-spread", "chain", "solver",
           "velocity", "precision", "reference", "engine", "max-impacts"}) {
-      if (p.given(name)) throw InputError(name, "comes from the checkpoint with --resume");
+      // (A bare "chain" names the chain as a whole, not its file.)
+      if (p.given(name))
+        throw InputError(name == std::string("chain") ? "--chain" : name,
+                         "comes from the checkpoint with --resume");
     }
   } else {
     check_chain(p);
