@@ -46,9 +46,9 @@ enum class FieldRole {
 struct PointField {
   std::string name;
   FieldType type = FieldType::number;
-  nlohmann::json fallback;            // the default (null: none, e.g. no chain file)
-  std::vector<std::string> choices;   // text: the accepted words (empty: any text)
-  double lo = -1e308, hi = 1e308;     // number, count: the accepted range
+  nlohmann::json fallback;           // the default (null: none, e.g. no chain file)
+  std::vector<std::string> choices;  // text: the accepted words (empty: any text)
+  double lo = -1e308, hi = 1e308;    // number, count: the accepted range
   bool lo_closed = true, hi_closed = true;
   FieldRole role = FieldRole::physics;
   // In every identity since the first store layout (0.1.0). A field added later is false: it
@@ -127,8 +127,8 @@ struct RunOutcome {
 class Point;
 
 struct Solver {
-  std::string name;     // "hard"
-  std::string summary;  // one line
+  std::string name;                      // "hard"
+  std::string summary;                   // one line
   OptionGroup docs = OptionGroup::hard;  // its options' descriptions (schema.hpp)
   bool sweeps = true;                    // a sweep spec may name it
   bool checkpoints = false;              // --checkpoint / --resume

@@ -41,10 +41,10 @@ RunContext cli_context() {
   ctx.spectrum_progress = [] {
     auto line = std::make_shared<SpectrumProgressLine>();
     SpectrumProgress callback = line->callback();
-    return SpectrumProgress([line, callback](const char* phase, std::size_t done,
-                                             std::size_t total) {
-      return callback(phase, done, total);
-    });
+    return SpectrumProgress(
+        [line, callback](const char* phase, std::size_t done, std::size_t total) {
+          return callback(phase, done, total);
+        });
   };
   auto line = std::make_shared<std::unique_ptr<ProgressLine>>();
   ctx.progress = [line](double fraction, const std::string& text) {

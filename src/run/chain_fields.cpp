@@ -144,7 +144,8 @@ std::string chain_file_digest(const std::string& key, const std::string& path) {
     chain = chain_from_file(path);
   } catch (const InputError& e) {  // (its field is a key of the file, or the file's name)
     const bool named = e.field() == std::filesystem::path(path).filename().string();
-    throw InputError(key, files::shown(path) + ": " + (named ? "" : e.field() + ": ") + e.message());
+    throw InputError(key,
+                     files::shown(path) + ": " + (named ? "" : e.field() + ": ") + e.message());
   }
   const std::string digest = sweep::sha256_hex(sweep::canonical_json({{"masses", chain.masses},
                                                                       {"springs", chain.springs},
@@ -158,8 +159,9 @@ std::string chain_file_digest(const std::string& key, const std::string& path) {
 }
 
 std::vector<PointField> thermal_fields() {
-  return {word("initial", "cold", {"cold", "thermal"}), number("temperature", 0.0, 0, inf, true, false),
-          count("thermal-seed", 1), count("samples", 1, 1, static_cast<double>(max_thermal_samples))};
+  return {word("initial", "cold", {"cold", "thermal"}),
+          number("temperature", 0.0, 0, inf, true, false), count("thermal-seed", 1),
+          count("samples", 1, 1, static_cast<double>(max_thermal_samples))};
 }
 
 void check_thermal(const PointOptions& p) {
@@ -169,7 +171,8 @@ void check_thermal(const PointOptions& p) {
     }
     return;
   }
-  if (!p.given("temperature")) throw InputError("temperature", "--initial thermal needs a temperature");
+  if (!p.given("temperature"))
+    throw InputError("temperature", "--initial thermal needs a temperature");
 }
 
 nlohmann::json thermal_json(const PointOptions& p) {

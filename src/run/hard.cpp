@@ -127,14 +127,14 @@ void check_hard(const PointOptions& p) {
   const Precision precision = from_string<Precision>(p.text("precision"), "precision");
   if (p.given("out") && !records) throw InputError("out", "needs --record");
   if (p.given("modes") && !want_modes) throw InputError("modes", "needs --record modes");
-  if (p.given("record-dt") && !want_traj) throw InputError("record-dt", "needs --record trajectory");
+  if (p.given("record-dt") && !want_traj)
+    throw InputError("record-dt", "needs --record trajectory");
   if (from_string<HardWallEngine>(p.text("engine"), "engine") == HardWallEngine::convolution) {
     if (precision == Precision::extended)
       throw InputError("engine", "convolution runs in double precision (drop --precision)");
     if (p.flag("reference"))
       throw InputError("engine", "convolution has no reference search (drop --reference)");
-    if (want_traj)
-      throw InputError("record", "trajectory needs the modes engine (--engine modes)");
+    if (want_traj) throw InputError("record", "trajectory needs the modes engine (--engine modes)");
     if (p.given("modes"))
       throw InputError("modes",
                        "per-impact mode energies need the modes engine; convolution records "
@@ -312,11 +312,11 @@ RunOutcome run_resumed(const PointOptions& p, const RunContext& ctx) {
                  instruction_set());
   }
   const Stopwatch clock;
-  const std::unique_ptr<Observer> progress = observer_for(ctx, "hard wall (resumed)", info.velocity);
-  const HardWallResult result =
-      resume_hard_wall(resume, p.text("checkpoint"),
-                       p.given("checkpoint-every") ? p.number("checkpoint-every") : 0.0,
-                       progress.get());
+  const std::unique_ptr<Observer> progress =
+      observer_for(ctx, "hard wall (resumed)", info.velocity);
+  const HardWallResult result = resume_hard_wall(
+      resume, p.text("checkpoint"),
+      p.given("checkpoint-every") ? p.number("checkpoint-every") : 0.0, progress.get());
   write_records(p, ctx, result, info.chain, info.velocity, nullptr, nullptr, nullptr, nullptr);
   Report report{info.chain,     info.velocity, info.spectrum_solver, to_string(info.precision),
                 info.reference, 0.0,           clock.seconds(),      info.engine};
@@ -333,7 +333,8 @@ RunOutcome run_hard(const PointOptions& p, const RunContext& ctx) {
   std::optional<CheckpointLock> lock;
   if (p.given("checkpoint") || p.given("resume"))
     lock.emplace(p.given("checkpoint") ? p.text("checkpoint") : p.text("resume"));
-  if (p.flag("force") && p.given("checkpoint")) allow_replacing_checkpoint_target(p.text("checkpoint"));
+  if (p.flag("force") && p.given("checkpoint"))
+    allow_replacing_checkpoint_target(p.text("checkpoint"));
   if (p.given("resume")) return run_resumed(p, ctx);
   const bool want_modes = p.has("record", "modes"), want_traj = p.has("record", "trajectory");
   const double velocity = p.number("velocity");
@@ -356,8 +357,9 @@ RunOutcome run_hard(const PointOptions& p, const RunContext& ctx) {
   if (want_traj && chain.size() > max_normal_modes_size)
     throw InputError("record", "trajectory needs n <= " + std::to_string(max_normal_modes_size));
   const Stopwatch clock;
-  const Spectrum spectrum = restitution::spectrum(
-      chain, spectrum_solver(p), ctx.spectrum_progress ? ctx.spectrum_progress() : SpectrumProgress{});
+  const Spectrum spectrum =
+      restitution::spectrum(chain, spectrum_solver(p),
+                            ctx.spectrum_progress ? ctx.spectrum_progress() : SpectrumProgress{});
   const double spectrum_s = clock.seconds();
 
   std::optional<ModeEnergyRecorder> mode_energies;

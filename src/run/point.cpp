@@ -18,7 +18,8 @@ std::string shown(const nlohmann::json& value) {
 
 std::string range_text(const PointField& f) {
   const bool open_top = f.hi >= 1e308;
-  if (f.lo == 0 && open_top) return f.lo_closed ? "a finite number >= 0" : "a positive finite number";
+  if (f.lo == 0 && open_top)
+    return f.lo_closed ? "a finite number >= 0" : "a positive finite number";
   const auto num = [](double x) {
     char buffer[32];
     auto [p, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);

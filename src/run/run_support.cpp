@@ -1,11 +1,11 @@
 #include "run_support.hpp"
 
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <optional>
 
-#include "restitution/errors.hpp"
 #include "chain_fields.hpp"
+#include "restitution/errors.hpp"
 #include "restitution/files.hpp"
 
 namespace restitution::run {
@@ -117,9 +117,8 @@ ThermalDraws thermal_draws(std::uint64_t seed, std::size_t samples,
   return out;
 }
 
-RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx,
-                                   const Chain& chain, double mass, double velocity,
-                                   nlohmann::json base,
+RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx, const Chain& chain,
+                                   double mass, double velocity, nlohmann::json base,
                                    const std::function<ThermalDraw(std::uint64_t)>& one) {
   const double temperature = p.number("temperature");
   const std::uint64_t seed = p.count("thermal-seed");
@@ -154,10 +153,11 @@ RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx,
   const ThermalSummary sum = summarize_thermal(draws.eta, draws.e, temperature, mass, velocity);
   if (csv) {
     csv->close();
-    out.figure_failed = !(ctx.figure && ctx.figure("plot_beyond.py",
-                                                   {"histogram", (dir / "thermal_samples.csv").string(),
-                                                    (dir / "thermal_histogram").string(), chain.name,
-                                                    shortest(temperature)}));
+    out.figure_failed =
+        !(ctx.figure &&
+          ctx.figure("plot_beyond.py",
+                     {"histogram", (dir / "thermal_samples.csv").string(),
+                      (dir / "thermal_histogram").string(), chain.name, shortest(temperature)}));
   }
   nlohmann::json doc = std::move(base);
   doc.update(thermal_json(p));
@@ -176,13 +176,14 @@ RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx,
   doc["timing"] = {{"samples_s", seconds}};
   out.doc = std::move(doc);
   out.summary =
-      fmt::format("thermal samples: {} at T = {} (seeds {} .. {})\n", chain.name, temperature,
-                  seed, seed + samples - 1) +
+      fmt::format("thermal samples: {} at T = {} (seeds {} .. {})\n", chain.name, temperature, seed,
+                  seed + samples - 1) +
       fmt::format("  samples              {}\n", sum.samples) +
       fmt::format("  eta_mean             {:.12g}   eta_std {:.6g}\n", sum.eta_mean, sum.eta_std) +
-      fmt::format("  eta_quantiles        5% {:.9g}  25% {:.9g}  50% {:.9g}  75% {:.9g}  95% {:.9g}\n",
-                  sum.eta_quantiles[0], sum.eta_quantiles[1], sum.eta_quantiles[2],
-                  sum.eta_quantiles[3], sum.eta_quantiles[4]) +
+      fmt::format(
+          "  eta_quantiles        5% {:.9g}  25% {:.9g}  50% {:.9g}  75% {:.9g}  95% {:.9g}\n",
+          sum.eta_quantiles[0], sum.eta_quantiles[1], sum.eta_quantiles[2], sum.eta_quantiles[3],
+          sum.eta_quantiles[4]) +
       fmt::format("  velocity_ratio_mean  {:.12g}\n", sum.velocity_ratio_mean) +
       fmt::format("  p_eta_above_1        {:.6g}\n", sum.p_eta_above_1) +
       fmt::format("  tasaki_ratio         {:.6g}   max (e - 1) / sqrt(T / (M v^2))\n",

@@ -87,9 +87,8 @@ ThermalDraws thermal_draws(std::uint64_t seed, std::size_t samples,
 // `--samples N` of a point (hard, collide): the draws, thermal_samples.csv and its histogram with
 // `out` given, and the summary (JSON and text). `base` holds the keys the result starts from
 // (metadata and the solver's own).
-RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx,
-                                   const Chain& chain, double mass, double velocity,
-                                   nlohmann::json base,
+RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx, const Chain& chain,
+                                   double mass, double velocity, nlohmann::json base,
                                    const std::function<ThermalDraw(std::uint64_t)>& one);
 
 }  // namespace restitution::run

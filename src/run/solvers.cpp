@@ -1,6 +1,7 @@
 // The table of solvers: the one list every front end reads (points.hpp).
-#include "restitution/points.hpp"
 #include "solvers.hpp"
+
+#include "restitution/points.hpp"
 
 namespace restitution {
 
