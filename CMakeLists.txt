@@ -172,6 +172,8 @@ add_library(restitution_workflows STATIC
   src/run/hard_records.cpp
   src/run/progress_line.cpp
   src/run/provenance.cpp
+  src/run/soft.cpp
+  src/run/scan.cpp
   src/sweep/spec.cpp
   src/sweep/canonical.cpp
   src/sweep/store.cpp
@@ -211,7 +213,6 @@ add_library(restitution_cli STATIC
   src/cli/collide_command.cpp
   src/cli/beyond_command.cpp
   src/cli/thermal_options.cpp
-  src/cli/scan.cpp
   src/cli/plotting.cpp
   src/cli/spectrum_command.cpp
   src/cli/reproduce_command.cpp

@@ -12,6 +12,7 @@
 // so adding an option with a default keeps every stored point's hash.
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -91,14 +92,20 @@ struct RunContext {
   std::function<std::unique_ptr<Observer>(const std::string& what, double velocity)> observer;
   // The spectrum solver's progress for a long spectrum.
   std::function<SpectrumProgress()> spectrum_progress;
-  // A loop of runs (thermal samples, scans): fraction done and a short text.
+  // A loop of runs (thermal samples): fraction done and a short text.
   std::function<void(double fraction, const std::string& text)> progress;
+  // A scan's loop (src/run/scan.hpp): its name ("zeta scan"), fraction done and a short text.
+  std::function<void(const std::string& scan, double fraction, const std::string& text)>
+      scan_progress;
   // Polled between the runs of a loop: true stops it (an interrupted result).
   std::function<bool()> should_stop;
   // Draws a figure with one of the plotting scripts (scripts/<name>): false when it failed.
   std::function<bool(const std::string& script, const std::vector<std::string>& args)> figure;
   // The "# key: value" head of every CSV file the run writes (its provenance).
   std::string csv_comment;
+  // Where a run writes rows as it goes when it has no file for them (a scan without out): the
+  // CLI's stdout. Null: such a run needs its file (InputError naming out).
+  std::ostream* stream = nullptr;
   // Notes on stderr (a large run's estimate, a resumed checkpoint's version): off in sweeps.
   bool notes = true;
 };
@@ -111,6 +118,9 @@ struct RunOutcome {
   nlohmann::json doc;
   std::string summary;
   StopReason stop_reason = StopReason::receded;
+  // What stopped when the result is not final, for the front end's warning ("the scan stopped
+  // (interrupted)"): the run, or the loop it ran.
+  std::string what = "the run";
   bool figure_failed = false;  // a figure the run was to draw could not be drawn (exit 1)
 };
 

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <iostream>
 #include <memory>
 
 #include "output.hpp"
@@ -50,11 +51,18 @@ RunContext cli_context() {
     if (!*line) *line = std::make_unique<ProgressLine>("thermal samples");
     (*line)->update(fraction, text);
   };
+  auto scan_line = std::make_shared<std::unique_ptr<ProgressLine>>();
+  ctx.scan_progress = [scan_line](const std::string& scan, double fraction,
+                                  const std::string& text) {
+    if (!*scan_line) *scan_line = std::make_unique<ProgressLine>(scan);
+    (*scan_line)->update(fraction, text);
+  };
   ctx.should_stop = [] { return interrupted(); };
   ctx.figure = [](const std::string& script, const std::vector<std::string>& args) {
     return run_script(script, args);
   };
   ctx.csv_comment = provenance_comment();
+  ctx.stream = &std::cout;
   ctx.notes = !quiet();
   return ctx;
 }
@@ -64,7 +72,7 @@ int run_point_command(const Solver& solver, const CLI::App& command, bool json, 
   RunContext ctx = cli_context();
   RunOutcome outcome = point.run(ctx);
   if (outcome.stop_reason == StopReason::interrupted && outcome.doc.is_null())
-    return exit_code(StopReason::interrupted, "the samples");
+    return exit_code(StopReason::interrupted, outcome.what.c_str());
   if (json) {
     outcome.doc["provenance"] = provenance_json();
     // (In a sweep the process is shared by many points: its peak is no point's.)
@@ -74,7 +82,7 @@ int run_point_command(const Solver& solver, const CLI::App& command, bool json, 
     fmt::print("{}", outcome.summary);
   }
   if (outcome.figure_failed) return 1;
-  return exit_code(outcome.stop_reason);
+  return exit_code(outcome.stop_reason, outcome.what.c_str());
 }
 
 }  // namespace restitution::cli
