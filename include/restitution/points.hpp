@@ -112,6 +112,9 @@ struct RunOutcome {
   std::string summary;
   StopReason stop_reason = StopReason::receded;
   bool figure_failed = false;  // a figure the run was to draw could not be drawn (exit 1)
+  // What did not reach its proof, for the warning of a result that is not final: a loop of
+  // draws is not final through one of them.
+  std::string stopped = "the run";
 };
 
 class Point;

@@ -74,7 +74,7 @@ int run_point_command(const Solver& solver, const CLI::App& command, bool json, 
     fmt::print("{}", outcome.summary);
   }
   if (outcome.figure_failed) return 1;
-  return exit_code(outcome.stop_reason);
+  return exit_code(outcome.stop_reason, outcome.stopped.c_str());
 }
 
 }  // namespace restitution::cli

@@ -189,6 +189,7 @@ RunOutcome thermal_samples_outcome(const PointOptions& p, const RunContext& ctx,
                   sum.tasaki_ratio) +
       fmt::format("  time: {:.3f} s\n", seconds);
   out.stop_reason = draws.not_final ? StopReason::horizon : StopReason::receded;
+  out.stopped = "a draw";
   return out;
 }
 
