@@ -172,6 +172,7 @@ add_library(restitution_workflows STATIC
   src/run/hard_records.cpp
   src/run/progress_line.cpp
   src/run/provenance.cpp
+  src/run/collide.cpp
   src/sweep/spec.cpp
   src/sweep/canonical.cpp
   src/sweep/store.cpp

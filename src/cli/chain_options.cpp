@@ -61,7 +61,7 @@ std::string preset_flag(const CLI::App& command, const std::string& field) {
   };
   std::string preset = "homogeneous";
   if (given("--preset")) preset = command.get_option("--preset")->as<std::string>();
-  // Chain B is A's mirror image unless an --other-* option builds it (collide_command.cpp).
+  // Chain B is A's mirror image unless an --other-* option builds it (src/run/collide.cpp).
   bool built = false;
   if (other) {
     if (given("--other-chain")) return {};

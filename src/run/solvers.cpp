@@ -6,7 +6,7 @@
 namespace restitution {
 
 std::span<const Solver> solvers() {
-  static const std::vector<Solver> table{run::hard_solver()};
+  static const std::vector<Solver> table{run::hard_solver(), run::collide_solver()};
   return table;
 }
 

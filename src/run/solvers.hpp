@@ -5,5 +5,6 @@
 namespace restitution::run {
 
 Solver hard_solver();
+Solver collide_solver();
 
 }  // namespace restitution::run
