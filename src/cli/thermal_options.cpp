@@ -72,28 +72,21 @@ int ThermalCli::run_samples(const std::function<ThermalSample(std::uint64_t)>& o
     csv->out() << provenance_comment() << "seed,eta,e,collisions,stop_reason\n";
     csv->out().precision(17);
   }
-  std::vector<double> eta, e;
-  std::size_t not_final = 0;
   ProgressLine line("thermal samples");
   const Stopwatch clock;
-  for (std::size_t i = 0; i < samples; ++i) {
-    if (interrupted()) return exit_code(StopReason::interrupted, "the samples");
-    const std::uint64_t s = seed + i;
-    const ThermalSample r = one(s);
-    if (r.stop_reason == StopReason::interrupted)
-      return exit_code(StopReason::interrupted, "the samples");
-    if (!is_final(r.stop_reason)) ++not_final;
-    eta.push_back(r.eta);
-    e.push_back(r.e);
-    if (csv) {
-      csv->out() << s << ',' << r.eta << ',' << r.e << ',' << r.collisions << ','
-                 << to_string(r.stop_reason) << '\n';
-      csv->flush();  // a killed run keeps every draw; a lost one stops it
-    }
-    line.update(static_cast<double>(i + 1) / static_cast<double>(samples),
-                "draw " + std::to_string(i + 1) + " of " + std::to_string(samples));
-  }
-  const ThermalSummary sum = summarize_thermal(eta, e, temperature, mass, velocity);
+  const run::ThermalDraws draws = run::thermal_draws(
+      seed, samples, one,
+      [&](std::uint64_t s, const ThermalSample& r) {
+        if (!csv) return;
+        csv->out() << s << ',' << r.eta << ',' << r.e << ',' << r.collisions << ','
+                   << to_string(r.stop_reason) << '\n';
+        csv->flush();  // a killed run keeps every draw; a lost one stops it
+      },
+      [] { return interrupted(); },
+      [&](double fraction, const std::string& text) { line.update(fraction, text); });
+  if (draws.interrupted) return exit_code(StopReason::interrupted, "the samples");
+  const std::size_t not_final = draws.not_final;
+  const ThermalSummary sum = summarize_thermal(draws.eta, draws.e, temperature, mass, velocity);
   bool drawn = true;
   if (csv) {
     csv->close();

@@ -1,7 +1,8 @@
 #pragma once
 // The thermal initial state's options (`--initial thermal --temperature T --thermal-seed S
-// --samples N`, thermal.hpp), shared by `hard` and `collide`, and the sampling loop that turns N
-// draws into the summary (ThermalSummary), a CSV of the draws and a histogram.
+// --samples N`, thermal.hpp), shared by the subcommands with a thermal start, and for those whose
+// workflow is still here (`md`, `soft`) the summary of N draws (ThermalSummary), a CSV of the
+// draws and a histogram; the draws themselves are run::thermal_draws's.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
@@ -10,14 +11,11 @@
 
 #include "restitution/chain.hpp"
 #include "restitution/vocabulary.hpp"
+#include "run/run_support.hpp"
 
 namespace restitution::cli {
 
-struct ThermalSample {
-  double eta = 0, e = 0;
-  std::size_t collisions = 0;
-  StopReason stop_reason = StopReason::receded;
-};
+using ThermalSample = run::ThermalDraw;
 
 struct ThermalCli {
   std::string initial = "cold";
