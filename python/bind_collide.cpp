@@ -5,6 +5,7 @@
 #include "restitution/collide.hpp"
 #include "restitution/soft_wall.hpp"
 #include "restitution/thermal.hpp"
+#include "run/run_support.hpp"
 
 namespace restitution::python {
 
@@ -73,36 +74,28 @@ True
         PythonInterrupt interrupt;
         const Spectrum s = chosen_spectrum(chain, py::none(), solver_kind, interrupt);
         interrupt.raise_if_interrupted();
-        std::vector<double> eta, e;
-        std::vector<std::size_t> collisions;
-        std::size_t not_final = 0;
+        run::ThermalDraws draws;
         {
           py::gil_scoped_release release;
           // Ctrl-C: each run polls the observer, and the loop between runs (short runs may
           // never reach a poll); an interrupted draw is not counted.
-          for (std::size_t i = 0; i < samples && interrupt.between_runs(); ++i) {
-            double x = 0, r = 0;
-            std::size_t f = 0;
-            StopReason stop;
-            if (w == WallKind::hard) {
-              const HardWallResult h =
-                  hard_wall_thermal(chain, s, velocity, temperature, seed + i, &interrupt);
-              x = h.eta, r = h.velocity_ratio, f = h.collisions, stop = h.stop_reason;
-            } else {
-              const SoftWallResult h =
-                  soft_wall_thermal(chain, s, zeta, velocity, temperature, seed + i, &interrupt);
-              x = h.eta, r = h.velocity_ratio, f = h.collisions, stop = h.stop_reason;
-            }
-            if (stop == StopReason::interrupted) break;
-            not_final += !is_final(stop);
-            eta.push_back(x);
-            e.push_back(r);
-            collisions.push_back(f);
-          }
+          draws = run::thermal_draws(
+              seed, samples,
+              [&](std::uint64_t draw_seed) {
+                if (w == WallKind::hard) {
+                  const HardWallResult h =
+                      hard_wall_thermal(chain, s, velocity, temperature, draw_seed, &interrupt);
+                  return run::ThermalDraw{h.eta, h.velocity_ratio, h.collisions, h.stop_reason};
+                }
+                const SoftWallResult h =
+                    soft_wall_thermal(chain, s, zeta, velocity, temperature, draw_seed, &interrupt);
+                return run::ThermalDraw{h.eta, h.velocity_ratio, h.collisions, h.stop_reason};
+              },
+              nullptr, [&] { return !interrupt.between_runs(); }, nullptr);
         }
         interrupt.raise_if_interrupted();
         const ThermalSummary sum =
-            summarize_thermal(eta, e, temperature, chain.total_mass(), velocity);
+            summarize_thermal(draws.eta, draws.e, temperature, chain.total_mass(), velocity);
         py::dict d;
         d["samples"] = sum.samples;
         d["eta_mean"] = sum.eta_mean;
@@ -112,10 +105,11 @@ True
         d["velocity_ratio_mean"] = sum.velocity_ratio_mean;
         d["p_eta_above_1"] = sum.p_eta_above_1;
         d["tasaki_ratio"] = sum.tasaki_ratio;
-        d["not_final"] = not_final;
-        d["eta"] = py::array_t<double>(static_cast<py::ssize_t>(eta.size()), eta.data());
-        d["e"] = py::array_t<double>(static_cast<py::ssize_t>(e.size()), e.data());
-        d["collisions"] = collisions;
+        d["not_final"] = draws.not_final;
+        d["eta"] =
+            py::array_t<double>(static_cast<py::ssize_t>(draws.eta.size()), draws.eta.data());
+        d["e"] = py::array_t<double>(static_cast<py::ssize_t>(draws.e.size()), draws.e.data());
+        d["collisions"] = draws.collisions;
         return d;
       },
       py::arg("chain"), py::arg("temperature"), py::arg("samples") = 100, py::arg("seed") = 1,
