@@ -174,6 +174,7 @@ add_library(restitution_workflows STATIC
   src/run/provenance.cpp
   src/run/soft.cpp
   src/run/scan.cpp
+  src/run/collide.cpp
   src/sweep/spec.cpp
   src/sweep/canonical.cpp
   src/sweep/store.cpp

@@ -6,5 +6,6 @@ namespace restitution::run {
 
 Solver hard_solver();
 Solver soft_solver();
+Solver collide_solver();
 
 }  // namespace restitution::run
