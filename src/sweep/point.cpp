@@ -8,10 +8,12 @@
 namespace restitution::sweep {
 namespace {
 
-// A spec's key for a field the solver named: options.<field>, or the whole options.
-InputError spec_error(const Solver& s, const InputError& e) {
+// A spec's key for a field the solver named (or a key the spec gave that the solver does not
+// have): options.<field>, or the whole options.
+InputError spec_error(const Solver& s, const InputError& e, const nlohmann::json& given) {
   const std::string& field = e.field();
-  if (s.field(field) != nullptr) return InputError("options." + field, e.message());
+  if (s.field(field) != nullptr || (given.is_object() && given.contains(field)))
+    return InputError("options." + field, e.message());
   return InputError("options", field + ": " + e.message());
 }
 
@@ -48,7 +50,7 @@ Point sweep_point(const std::string& name, const nlohmann::json& given) {
   try {
     return Point(s, given);
   } catch (const InputError& e) {
-    throw spec_error(s, e);
+    throw spec_error(s, e, given);
   }
 }
 
@@ -57,7 +59,7 @@ nlohmann::json resolve_point(const std::string& name, const nlohmann::json& give
   try {
     return point.identity();
   } catch (const InputError& e) {
-    throw spec_error(point.solver(), e);
+    throw spec_error(point.solver(), e, given);
   }
 }
 
@@ -83,7 +85,7 @@ PointOutcome solve_point(const std::string& name, const nlohmann::json& given,
       };
       run = point.run(ctx);
     } catch (const InputError& e) {
-      throw spec_error(point.solver(), e);
+      throw spec_error(point.solver(), e, given);
     }
   } catch (const InputError& e) {
     out.error = line_of(e.what());
