@@ -208,10 +208,7 @@ add_library(restitution_cli STATIC
   src/cli/output.cpp
   src/cli/progress.cpp
   src/cli/provenance.cpp
-  src/cli/hard_command.cpp
   src/cli/md_command.cpp
-  src/cli/soft_command.cpp
-  src/cli/collide_command.cpp
   src/cli/beyond_command.cpp
   src/cli/thermal_options.cpp
   src/cli/plotting.cpp

@@ -51,6 +51,12 @@ struct PointField {
   double lo = -1e308, hi = 1e308;    // number, count: the accepted range
   bool lo_closed = true, hi_closed = true;
   FieldRole role = FieldRole::physics;
+  std::string help;   // what it is (the CLI's --help line, the options reference)
+  std::string group;  // the section it is listed in ("Chain", "Thermal initial state"; empty:
+                      // the solver's own)
+  bool file = false;  // text: the name of a file that must exist (a chain file, a checkpoint)
+  // A run field whose output is CSV on stdout (a scan): a JSON result cannot go there too.
+  bool writes_stdout = false;
   // In every identity since the first store layout (0.1.0). A field added later is false: it
   // enters a point's identity only when its value is not `fallback`, so points stored before it
   // existed keep their hashes. (Changing a field's fallback would change what those points
@@ -127,8 +133,10 @@ struct RunOutcome {
 class Point;
 
 struct Solver {
-  std::string name;                      // "hard"
-  std::string summary;                   // one line
+  std::string name;         // "hard"
+  std::string summary;      // one line
+  std::string description;  // what it computes, for `restitution <name> --help`
+  std::string footer;       // examples, units and exit codes, after the options in --help
   OptionGroup docs = OptionGroup::hard;  // its options' descriptions (schema.hpp)
   bool sweeps = true;                    // a sweep spec may name it
   bool checkpoints = false;              // --checkpoint / --resume

@@ -16,6 +16,7 @@
 #include "restitution/schema.hpp"
 #include "restitution/threads.hpp"
 #include "restitution/version.hpp"
+#include "solver_command.hpp"
 
 namespace restitution::cli {
 
@@ -72,11 +73,11 @@ int run(int argc, const char* const* argv, bool check_only) {
   app.fallthrough();  // --threads after the subcommand too
   app.require_subcommand(1);
   std::vector<std::unique_ptr<Command>> commands;
-  commands.push_back(make_hard_command(app));
+  // The solvers' subcommands, from the solver table (points.hpp), then the others.
+  for (const Solver& s : solvers())
+    if (s.name != "md") commands.push_back(make_solver_command(app, s));
   commands.push_back(make_md_command(app));
-  commands.push_back(make_collide_command(app));
   commands.push_back(make_beyond_command(app));
-  commands.push_back(make_soft_command(app));
   commands.push_back(make_spectrum_command(app));
   commands.push_back(make_reproduce_command(app));
   commands.push_back(make_schema_command(app));

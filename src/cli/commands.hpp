@@ -17,11 +17,8 @@ class Command {
   virtual int run() = 0;
 };
 
-std::unique_ptr<Command> make_hard_command(CLI::App& parent);
 std::unique_ptr<Command> make_md_command(CLI::App& parent);
-std::unique_ptr<Command> make_collide_command(CLI::App& parent);
 std::unique_ptr<Command> make_beyond_command(CLI::App& parent);
-std::unique_ptr<Command> make_soft_command(CLI::App& parent);
 std::unique_ptr<Command> make_spectrum_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
 std::unique_ptr<Command> make_schema_command(CLI::App& parent);

@@ -3,11 +3,16 @@
 // become the solver's point, the library runs it, and the result is printed as JSON or as the
 // text summary, with the exit code it calls for.
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <nlohmann/json.hpp>
 
+#include "commands.hpp"
 #include "restitution/points.hpp"
 
 namespace restitution::cli {
+
+// The subcommand of a solver of the table (points.hpp), built from its field list.
+std::unique_ptr<Command> make_solver_command(CLI::App& parent, const Solver& solver);
 
 // The options given on the command line, as the point's fields ({"n": "100", "record":
 // ["impacts"], "reference": true}): text as CLI11 has it, the point types it.

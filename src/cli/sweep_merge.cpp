@@ -57,8 +57,7 @@ int sweep_merge(const std::string& merge_out, const std::vector<std::string>& me
   fmt::print(
       "merged {} stores into {}: {} rows new or replacing failures; {} rows ({} done, "
       "{} failed)\n",
-      merge_parts.size(), merge_out, added, out.count(), out.count("done"),
-      out.count("failed"));
+      merge_parts.size(), merge_out, added, out.count(), out.count("done"), out.count("failed"));
   return 0;
 }
 

@@ -67,19 +67,37 @@ nlohmann::json plain(const nlohmann::json& v) {
 
 std::vector<PointField> chain_fields() {
   PointField file = word("chain", nullptr, {});
+  file.file = true;
   PointField threads = count("threads", 0, 0, 1024);
   threads.role = FieldRole::run;
   threads.fallback = nullptr;
-  return {word("preset", "homogeneous", {"homogeneous", "cushioned", "random"}),
-          count("n", 100, 2, 100'000'000),
-          number("k", 1.0, 0, inf, false, false),
-          number("ratio", 0.2, 0, 1, false, true),
-          count("seed", 1),
-          number("spread", 0.5, 0, 1, true, false),
-          number("mass-spread", 0.0, 0, 1, true, false),
-          file,
-          word("solver", "auto", enum_names<SpectrumSolver>()),
-          threads};
+  threads.group = "Run";
+  std::vector<PointField> f{word("preset", "homogeneous", {"homogeneous", "cushioned", "random"}),
+                            count("n", 100, 2, 100'000'000),
+                            number("k", 1.0, 0, inf, false, false),
+                            number("ratio", 0.2, 0, 1, false, true),
+                            count("seed", 1),
+                            number("spread", 0.5, 0, 1, true, false),
+                            number("mass-spread", 0.0, 0, 1, true, false),
+                            file,
+                            word("solver", "auto", enum_names<SpectrumSolver>()),
+                            threads};
+  for (PointField& x : f)
+    if (x.group.empty()) x.group = "Chain";
+  return f;
+}
+
+PointField& field_named(std::vector<PointField>& fields, const std::string& name) {
+  for (PointField& f : fields)
+    if (f.name == name) return f;
+  throw std::logic_error("no field '" + name + "'");
+}
+
+void describe(std::vector<PointField>& fields, const std::string& name, std::string help,
+              std::string group) {
+  PointField& f = field_named(fields, name);
+  f.help = std::move(help);
+  if (!group.empty()) f.group = std::move(group);
 }
 
 void check_chain(const PointOptions& p) {
@@ -87,7 +105,9 @@ void check_chain(const PointOptions& p) {
   if (p.given("chain")) {
     for (const char* preset_field : {"preset", "n", "k", "ratio", "seed", "spread", "mass-spread"})
       if (p.given(preset_field))
-        throw InputError(preset_field, "excludes chain (a chain file is the whole chain)");
+        throw InputError(preset_field,
+                         "cannot be given with --chain (a chain file is the whole "
+                         "chain)");
     return;
   }
   const std::string& preset = p.text("preset");
@@ -159,9 +179,23 @@ std::string chain_file_digest(const std::string& key, const std::string& path) {
 }
 
 std::vector<PointField> thermal_fields() {
-  return {word("initial", "cold", {"cold", "thermal"}),
-          number("temperature", 0.0, 0, inf, true, false), count("thermal-seed", 1),
-          count("samples", 1, 1, static_cast<double>(max_thermal_samples))};
+  std::vector<PointField> f{
+      word("initial", "cold", {"cold", "thermal"}), number("temperature", 0.0, 0, inf, true, false),
+      count("thermal-seed", 1), count("samples", 1, 1, static_cast<double>(max_thermal_samples))};
+  const std::string group = "Thermal initial state";
+  describe(f, "initial",
+           "Initial state: cold (the paper's: unstrained, at rest inside) or thermal (every "
+           "internal mode from the canonical ensemble at --temperature; conventions.md)",
+           group);
+  describe(f, "temperature",
+           "Temperature T of the thermal state, k_B = 1 (m a^2/t0^2, = m v_c^2 at v_c = 1)", group);
+  describe(f, "thermal-seed", "Seed of the thermal draws (default 1; --seed is the random chain's)",
+           group);
+  describe(f, "samples",
+           "Independent draws, seeds S .. S + N - 1: their eta statistics (with --out: "
+           "thermal_samples.csv and a histogram)",
+           group);
+  return f;
 }
 
 void check_thermal(const PointOptions& p) {

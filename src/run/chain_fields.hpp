@@ -48,6 +48,12 @@ nlohmann::json thermal_json(const PointOptions& p);
 PointField run_field(std::string name, FieldType type, nlohmann::json fallback,
                      std::vector<std::string> choices = {});
 
+// The field of that name in a field list (std::logic_error when there is none).
+PointField& field_named(std::vector<PointField>& fields, const std::string& name);
+// Sets a field's description (and its help section when `group` is not empty).
+void describe(std::vector<PointField>& fields, const std::string& name, std::string help,
+              std::string group = "");
+
 // The units block of a JSON result; `velocity` is v_c in the input units (a/t0).
 nlohmann::json units_json(double velocity = 1.0);
 // The keys every JSON result carries besides its result's fields: schema_version, params (every

@@ -73,6 +73,12 @@ std::vector<PointField> collide_fields() {
   f.push_back(run_field("record", FieldType::list, nlohmann::json::array(), {"impacts", "modes"}));
   f.push_back(run_field("out", FieldType::text, "out"));
   f.push_back(run_field("force", FieldType::flag, false));
+  for (const char* b :
+       {"other-preset", "other-n", "other-k", "other-ratio", "other-seed", "other-chain"})
+    field_named(f, b).group = "Chain B";
+  field_named(f, "other-chain").file = true;
+  describe(f, "out", "Directory for --record files (default out/)");
+  describe(f, "force", "Write into --out even if it holds files (they are overwritten)");
   return f;
 }
 
@@ -236,6 +242,24 @@ Solver collide_solver() {
   s.name = "collide";
   s.summary = "two chains colliding head-on, exact normal-mode dynamics";
   s.docs = OptionGroup::collide;
+  s.description =
+      "Two chains colliding head-on, solved exactly (conventions.md, \"Beyond the paper\"):\n"
+      "chain A (the chain options) moving right at --velocity, chain B moving left at\n"
+      "--other-velocity, each evolving in its own normal modes; every contact is an elastic\n"
+      "collision of A's last and B's first mass. Reports the coefficient of restitution e of\n"
+      "the c.m. velocities and eta = e^2.\n"
+      "Chain B: without --other-preset, -n, -k, -ratio, -seed and -chain, A's mirror image (A's\n"
+      "masses and springs in reverse order, so B's first mass is A's last): the collision is\n"
+      "then symmetric, and a cold one gives at any speeds the eta of A's last mass hitting a\n"
+      "hard wall (`hard` on A reversed; for a symmetric chain, on A). With --other-chain, that\n"
+      "file's chain, its first mass at the contact; with the other options above, the preset\n"
+      "they and A's other options make, its first mass at the contact.";
+  s.footer =
+      "Examples:\n"
+      "  restitution collide --n 100                        A and its mirror image (= a hard "
+      "wall)\n"
+      "  restitution collide --n 100 --other-n 200 --json   St Venant: e -> n_A / n_B\n"
+      "Units: m = a = 1; times in t0. Exit codes as for `hard`.";
   s.sweeps = true;
   s.checkpoints = false;
   s.fields = collide_fields();

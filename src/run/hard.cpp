@@ -103,6 +103,11 @@ std::vector<PointField> hard_fields() {
   f.push_back(run_field("checkpoint", FieldType::text, nullptr));
   f.push_back(run_field("checkpoint-every", FieldType::number, 60.0));
   f.push_back(run_field("resume", FieldType::text, nullptr));
+  f.back().file = true;
+  describe(f, "out", "Directory for --record files (default out/)");
+  describe(f, "force",
+           "Write into --out even if it holds files (they are overwritten); let --checkpoint "
+           "replace a file that is not a checkpoint");
   return f;
 }
 
@@ -396,6 +401,20 @@ Solver hard_solver() {
   s.name = "hard";
   s.summary = "a chain hitting a hard wall, exact normal-mode dynamics";
   s.docs = OptionGroup::hard;
+  s.description =
+      "A chain hitting a hard wall at x = 0, solved exactly by the normal-mode mapping\n"
+      "(paper Eqs. 8-13). Initial state: unstrained, every particle at -v_c, particle 1 at the\n"
+      "wall at t = 0. Prints eta = K_a/K_b (translational kinetic energy after/before) and the\n"
+      "per-impact story; the run ends when a bound proves no further impact is possible.";
+  s.footer =
+      "Examples:\n"
+      "  restitution hard --n 9 --k 8                         the paper's Fig. 2-4 chain\n"
+      "  restitution hard --preset cushioned --n 33 --ratio 0.2 --json\n"
+      "  restitution hard --chain chain.json --record impacts,modes --out out/run1\n"
+      "Units: m = a = v_c = 1; times in t0 (= a/v_c at the default --velocity 1), energies in\n"
+      "m a^2/t0^2.\n"
+      "Exit codes: 0 done (end proved), 2 bad input (one line on stderr), 3 stopped before the\n"
+      "end was proved (--max-impacts), 1 internal error.";
   s.sweeps = true;
   s.checkpoints = true;
   s.fields = hard_fields();

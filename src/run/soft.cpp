@@ -58,6 +58,17 @@ std::vector<PointField> soft_fields() {
   f.push_back(run_field("zeta-scan", FieldType::text, nullptr));
   f.push_back(run_field("out", FieldType::text, nullptr));
   f.push_back(run_field("force", FieldType::flag, false));
+  field_named(f, "resume").file = true;
+  field_named(f, "zeta-scan").writes_stdout = true;  // (without --out)
+  for (const char* name : {"checkpoint", "checkpoint-every", "resume"})
+    describe(f, name, option_help(OptionGroup::hard, name));
+  describe(f, "zeta-scan",
+           "FROM:TO:COUNT: eta(zeta) at COUNT log-spaced zeta, as CSV (both models, Eq. 20, "
+           "Eq. 21) on stdout or into --out/zeta_scan.csv");
+  describe(f, "out", "Directory for zeta_scan.csv (with --zeta-scan)");
+  describe(f, "force",
+           "Write into --out even if it holds files (they are overwritten); let --checkpoint "
+           "replace a file that is not a checkpoint");
   return f;
 }
 
@@ -289,6 +300,18 @@ Solver soft_solver() {
   s.name = "soft";
   s.summary = "a chain hitting a soft wall, exactly, beside the perturbation theory";
   s.docs = OptionGroup::soft;
+  s.description =
+      "A chain hitting a soft wall, solved exactly, beside the paper's perturbation theory\n"
+      "(Sec. V). Models: one-sided (force -zeta x_1 while x_1 < 0, the physical wall; exact\n"
+      "piecewise normal modes) or well (H_I = zeta x_1^2 / 2 on both sides, the paper's model;\n"
+      "eta after half a period of the lowest mode). Also prints Eq. 20 (any chain) and Eq. 21\n"
+      "(homogeneous chains) as eta_perturbative and eta_asymptotic.";
+  s.footer =
+      "Examples:\n"
+      "  restitution soft --n 100 --zeta 1e-4 --json\n"
+      "  restitution soft --preset cushioned --n 33 --zeta 5 --model well\n"
+      "  restitution soft --n 50 --zeta-scan 1e-6:1e4:41 --out out/scan   (zeta_scan.csv)\n"
+      "Units: zeta in m/t0^2 (springs k in the same units). Exit codes as for `hard`.";
   s.sweeps = true;
   s.checkpoints = true;
   s.fields = soft_fields();
