@@ -1,6 +1,6 @@
 // The MD module (md.hpp) against the exact engines: the paper's energy claim, fitted orders of
-// convergence for each integrator and impact rule, soft walls, the end-of-contact proof and a
-// plugged-in anharmonic bond.
+// convergence for each integrator and impact rule, soft walls, the end-of-contact proof, a
+// plugged-in anharmonic bond and the observer's interrupt.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -264,6 +264,28 @@ TEST(Md, NonlinearRunsEndWithTheirReason) {
   EXPECT_EQ(lj.stop_reason, StopReason::quiet);
   EXPECT_TRUE(is_final(lj.stop_reason));
   EXPECT_EQ(md(c, bond_options(BondKind::fpu_alpha, 1.0)).stop_reason, StopReason::unstable);
+}
+
+// The observer is asked every 512 steps through the loop control all engines share
+// (impact_loop.hpp); the stop it asks for ends the run there, as interrupted.
+TEST(Md, AnObserverStopsTheRunAtItsQuestion) {
+  struct StopAfter : Observer {
+    int left = 2, asked = 0;
+    bool keep_going(const State&) override {
+      ++asked;
+      return left-- > 0;
+    }
+  };
+  for (const Integrator integrator :
+       {Integrator::euler_cromer, Integrator::velocity_verlet, Integrator::yoshida4}) {
+    StopAfter observer;
+    MdOptions o;
+    o.integrator = integrator;
+    const MdResult r = md(homogeneous(100), o, &observer);
+    EXPECT_EQ(r.stop_reason, StopReason::interrupted);
+    EXPECT_EQ(observer.asked, 3);
+    EXPECT_EQ(r.steps, 3u * 512u);
+  }
 }
 
 TEST(Md, BadOptionsNameTheField) {

@@ -9,6 +9,10 @@
 // positions, x_{i+1} - x_i - a keeps only the digits of the motion above eps n a, and MD's eta
 // would depend on v and a), and the wall is at u_1 = x_1 = 0. Positions are formed only for
 // observers.
+//
+// The loop's control is the one every engine shares (impact_loop.hpp): the observer's
+// interrupt, and the stop reasons MD finds itself (an unstable state, the duration, the end's
+// proof). MD writes no checkpoints and has no impact cap.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -19,6 +23,7 @@
 #include <vector>
 
 #include "engine/bonds.hpp"
+#include "engine/impact_loop.hpp"
 #include "engine/md_end.hpp"
 #include "engine/md_options.hpp"
 #include "engine/md_walls.hpp"
@@ -43,6 +48,7 @@ class Integration {
         wall_(wall),
         opt_(opt),
         observer_(observer),
+        loop_(observer),
         n_(chain.size()),
         view_(*this) {
     u_.assign(n_, 0.0);
@@ -74,10 +80,7 @@ class Integration {
     while (true) {
       step(step_length());
       ++result_.steps;
-      if (const std::optional<StopReason> reason = after_step()) {
-        result_.stop_reason = *reason;
-        break;
-      }
+      if (after_step()) break;
     }
     end();
     return result_;
@@ -89,6 +92,7 @@ class Integration {
   const Wall wall_;
   const MdOptions& opt_;
   Observer* observer_;
+  ImpactLoop loop_;  // the interrupt and why the run stopped
   std::size_t n_;
 
   // What an observer sees: the particles now.
@@ -158,33 +162,38 @@ class Integration {
     }
   }
 
-  // The bookkeeping after a step, in order, and why the run stops there (if it does).
-  std::optional<StopReason> after_step() {
+  // The bookkeeping after a step, in order; true when the run stops there (loop_ says why).
+  bool after_step() {
     // A step beyond the stability limit, or a bond that gives way, shows first in particle 1.
-    if (!std::isfinite(u_[0]) || !std::isfinite(v_[0])) return StopReason::unstable;
+    if (!std::isfinite(u_[0]) || !std::isfinite(v_[0])) return loop_.stop(StopReason::unstable);
     track_contact();
-    if (result_.steps % opt_.energy_every == 0 && !sample_energy()) return StopReason::unstable;
-    if (observer_ && result_.steps % 512 == 0 && !observer_->keep_going(view_))
-      return StopReason::interrupted;
+    if (result_.steps % opt_.energy_every == 0 && !sample_energy())
+      return loop_.stop(StopReason::unstable);
+    // Asked every 512 steps: soon enough for a prompt stop, seldom enough to cost nothing.
+    if (result_.steps % 512 == 0 && loop_.interrupted(view_)) return true;
     if (sample_every_ && result_.steps % sample_every_ == 0) observer_->on_sample(view_);
     return end_reached();
   }
 
-  std::optional<StopReason> end_reached() const {
+  bool end_reached() {
     if constexpr (!Wall::lets_go) {
-      if (time_ >= opt_.duration * (1.0 - 1e-15)) return StopReason::duration;
+      if (time_ >= opt_.duration * (1.0 - 1e-15)) return loop_.stop(StopReason::duration);
     } else {
       const bool check = result_.steps % opt_.end_check_every == 0;
-      if (check && no_further_contact()) return StopReason::receded;
-      if (!Bond::linear && check && quiet()) return StopReason::quiet;
-      if (time_ >= opt_.duration || result_.steps >= max_md_steps) return StopReason::horizon;
+      if (check && no_further_contact()) return loop_.stop(StopReason::receded);
+      if (!Bond::linear && check && quiet()) return loop_.stop(StopReason::quiet);
+      if (time_ >= opt_.duration || result_.steps >= max_md_steps)
+        return loop_.stop(StopReason::horizon);
     }
-    return std::nullopt;
+    return false;
   }
 
+  // A state that is no longer finite at the end makes the run unstable, unless it was stopped
+  // from outside: an interrupt says only where it stopped.
   void end() {
-    if (!sample_energy() && result_.stop_reason != StopReason::interrupted)
-      result_.stop_reason = StopReason::unstable;
+    if (!sample_energy() && loop_.reason() != StopReason::interrupted)
+      loop_.stop(StopReason::unstable);
+    result_.stop_reason = loop_.reason();
     finish();
     if (observer_) observer_->on_finish(view_);
   }
