@@ -118,9 +118,9 @@ struct Named {
   Chain chain;
 };
 
-}  // namespace
-
-void section2_bracketing(Context& ctx) {
+// The paper's chains: homogeneous (9, k = 8), 100, (1001, k = 1000); cushioned 33 at 40 ratios
+// in [0.01, 1]; cushioned 0.2 at n = 10, 33, 100, 330, 1000.
+std::vector<Named> paper_chains() {
   std::vector<Named> chains{{"homogeneous(9, k = 8)", homogeneous(9, 8.0)},
                             {"homogeneous(100)", homogeneous(100)},
                             {"homogeneous(1001, k = 1000)", homogeneous(1001, 1000.0)}};
@@ -128,15 +128,47 @@ void section2_bracketing(Context& ctx) {
     chains.push_back({fmt::format("cushioned(33, {})", g6(r)), cushioned(33, r)});
   for (std::size_t n : {10u, 33u, 100u, 330u, 1000u})
     chains.push_back({fmt::format("cushioned({}, 0.2)", n), cushioned(n, 0.2)});
+  return chains;
+}
 
-  struct Tally {
-    json mismatched = json::array();
-    std::size_t mismatches = 0, impacts = 0, unproved = 0;
-    double worst = 0, worst_matched = 0;
-    std::string first;
-  };
-  // The judged step, a twentieth of the fastest period, and a five times finer one.
-  const std::vector<double> fractions{0.1, 0.02};
+// The bracketing runs at one step against the exact engine, over all chains.
+struct Tally {
+  json mismatched = json::array();
+  std::size_t mismatches = 0, impacts = 0, unproved = 0;
+  double worst = 0, worst_matched = 0;
+  std::string first;
+};
+
+// Where a run that did not match parts from the exact one: the first impact whose time
+// differs by more than a quarter of the interval before it; an abrupt parting (times equal to
+// 1e-9 at the impact before) is a root stepped over, a gradual one the chain's own sensitivity.
+json parting(const std::string& name, const BracketRun& run, const HardWallResult& exact,
+             double difference) {
+  std::size_t parts = 0, drifts = 0;
+  double before = 0;
+  const std::size_t common = std::min(run.times.size(), exact.impact_times.size());
+  for (std::size_t p = 1; p < common; ++p) {
+    const double interval = exact.impact_times[p] - exact.impact_times[p - 1];
+    const double apart = std::abs(run.times[p] - exact.impact_times[p]);
+    if (!drifts && apart > 1e-9 * exact.impact_times[p]) drifts = p + 1;
+    if (apart > 0.25 * interval) {
+      parts = p + 1;
+      break;
+    }
+    before = apart / exact.impact_times[p];
+  }
+  return {{"chain", name},
+          {"f", run.times.size()},
+          {"f_exact", exact.collisions},
+          {"eta_difference", difference},
+          {"apart_by_1e-9_from_impact", drifts},
+          {"parts_at_impact", parts},
+          {"relative_time_difference_before", before}};
+}
+
+// Each chain bracketed at each step h = fraction pi / omega_max: one tally per fraction.
+std::vector<Tally> bracket_all(const std::vector<Named>& chains,
+                               const std::vector<double>& fractions) {
   std::vector<Tally> tallies(fractions.size());
   for (const Named& item : chains) {
     const Chain& c = item.chain;
@@ -158,33 +190,15 @@ void section2_bracketing(Context& ctx) {
       }
       ++tally.mismatches;
       if (tally.first.empty()) tally.first = item.name;
-      // Where the two runs part: the first impact whose time differs by more than a quarter of
-      // the interval before it; an abrupt parting (times equal to 1e-9 at the impact before)
-      // is a root stepped over, a gradual one the chain's own sensitivity.
-      std::size_t parts = 0, drifts = 0;
-      double before = 0;
-      const std::size_t common = std::min(run.times.size(), exact.impact_times.size());
-      for (std::size_t p = 1; p < common; ++p) {
-        const double interval = exact.impact_times[p] - exact.impact_times[p - 1];
-        const double apart = std::abs(run.times[p] - exact.impact_times[p]);
-        if (!drifts && apart > 1e-9 * exact.impact_times[p]) drifts = p + 1;
-        if (apart > 0.25 * interval) {
-          parts = p + 1;
-          break;
-        }
-        before = apart / exact.impact_times[p];
-      }
-      tally.mismatched.push_back({{"chain", item.name},
-                                  {"f", run.times.size()},
-                                  {"f_exact", exact.collisions},
-                                  {"eta_difference", difference},
-                                  {"apart_by_1e-9_from_impact", drifts},
-                                  {"parts_at_impact", parts},
-                                  {"relative_time_difference_before", before}});
+      tally.mismatched.push_back(parting(item.name, run, exact, difference));
     }
   }
-  // The exact engine against itself in long double, for the chains that did not match: how
-  // many digits of eta the chain allows any double computation.
+  return tallies;
+}
+
+// The exact engine against itself in long double, for the chains that did not match: how
+// many digits of eta the chain allows any double computation.
+json self_comparison(const std::vector<Named>& chains, const std::vector<Tally>& tallies) {
   json self = json::object();
   for (const Tally& tally : tallies)
     for (const json& m : tally.mismatched) {
@@ -199,30 +213,38 @@ void section2_bracketing(Context& ctx) {
                     {"f_double", a.collisions},
                     {"f_extended", b.collisions}};
     }
-  auto summary = [&](const Tally& t) {
-    return json{{"all_match", t.mismatches == 0},
-                {"mismatches", t.mismatches},
-                {"chains", chains.size()},
-                {"worst_eta_difference", t.worst},
-                {"worst_eta_difference_matched", t.worst_matched},
-                {"first_mismatch", t.first},
-                {"impacts", t.impacts},
-                {"unproved_ends", t.unproved},
-                {"mismatched", t.mismatched}};
-  };
-  json measured = summary(tallies[0]);
-  measured["fine_step"] = summary(tallies[1]);
-  // Another reading: a mismatch counts only on a chain whose exact double-precision run is
-  // itself reproducible (its long-double run within 1e-9 in eta, the same f); on a chaotic one
-  // no double-precision search can meet the rule.
+  return self;
+}
+
+json summary(const Tally& t, std::size_t chains) {
+  return json{{"all_match", t.mismatches == 0},
+              {"mismatches", t.mismatches},
+              {"chains", chains},
+              {"worst_eta_difference", t.worst},
+              {"worst_eta_difference_matched", t.worst_matched},
+              {"first_mismatch", t.first},
+              {"impacts", t.impacts},
+              {"unproved_ends", t.unproved},
+              {"mismatched", t.mismatched}};
+}
+
+// Another reading: a mismatch counts only on a chain whose exact double-precision run is
+// itself reproducible (its long-double run within 1e-9 in eta, the same f); on a chaotic one
+// no double-precision search can meet the rule.
+bool all_match_where_reproducible(const Tally& tally, const json& self) {
   bool reproducible_match = true;
-  for (const json& m : tallies[0].mismatched) {
+  for (const json& m : tally.mismatched) {
     const json& e = self[m["chain"].get<std::string>()];
     if (std::abs(e["eta_double_minus_extended"].get<double>()) <= 1e-9 &&
         e["f_double"] == e["f_extended"])
       reproducible_match = false;
   }
-  measured["all_match_where_double_is_reproducible"] = reproducible_match;
+  return reproducible_match;
+}
+
+// Each mismatch and where it parts, then each chain's exact run against its long-double one.
+std::string mismatch_note(const std::vector<double>& fractions, const std::vector<Tally>& tallies,
+                          const json& self) {
   std::string note;
   for (std::size_t k = 0; k < fractions.size(); ++k)
     for (const json& m : tallies[k].mismatched)
@@ -244,6 +266,21 @@ void section2_bracketing(Context& ctx) {
         gap > 1e-9 ? " (chaotic at the 1e-9 level: docs/accuracy.md, Chaos)" : "");
   }
   if (note.empty()) note = "every chain matched at both steps";
+  return note;
+}
+
+}  // namespace
+
+void section2_bracketing(Context& ctx) {
+  const std::vector<Named> chains = paper_chains();
+  // The judged step, a twentieth of the fastest period, and a five times finer one.
+  const std::vector<double> fractions{0.1, 0.02};
+  const std::vector<Tally> tallies = bracket_all(chains, fractions);
+  const json self = self_comparison(chains, tallies);
+  json measured = summary(tallies[0], chains.size());
+  measured["fine_step"] = summary(tallies[1], chains.size());
+  measured["all_match_where_double_is_reproducible"] =
+      all_match_where_reproducible(tallies[0], self);
   ctx.claims.add(
       {.id = "bracketing",
        .section = "II",
@@ -264,7 +301,7 @@ void section2_bracketing(Context& ctx) {
            chains.size()),
        .command = "build/restitution hard --preset P --n N [--ratio R] --json  (the exact "
                   "engine; the bracketing search is src/reproduce/section2_bracketing.cpp)",
-       .note = note,
+       .note = mismatch_note(fractions, tallies, self),
        .alternatives = {
            {"finer step 0.02 pi / omega_max", check::of("fine_step/all_match", check::is_true())},
            {"mismatches counted on reproducible chains only",
