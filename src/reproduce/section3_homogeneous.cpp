@@ -451,25 +451,18 @@ double largest_deviation(const std::vector<double>& x, std::size_t from, std::si
 // "Significantly" off the plateau: more than 3%, the rule Sec. IV's phase break uses too.
 constexpr double plateau_tolerance = 0.03;
 
-}  // namespace
+const char* const nine_command =
+    "build/restitution hard --n 9 --k 8 --record modes,impacts,trajectory";
 
-// Figs. 2-4: the n = 9, k = 8 chain; the front speed and the plateau's rise with n.
-void section3_nine(Context& ctx) {
-  const Chain c = homogeneous(9, 8.0);
-  ModeEnergyRecorder energies(all_modes(c));
-  TrajectoryRecorder trajectory(c, 0.01, 0.25);
-  const HardWallResult r = hard(c, {&energies, &trajectory});
-  const std::string cmd = "build/restitution hard --n 9 --k 8 --record modes,impacts,trajectory";
-  const double unit = std::sqrt(1.0 / 8.0);
-
+// Figs. 2-4's data from the n = 9, k = 8 run; dt_star = dt_p / sqrt(m/k).
+void nine_figures(Context& ctx, const HardWallResult& r, const TrajectoryRecorder& trajectory,
+                  const ModeEnergyRecorder& energies, const std::vector<double>& dt_star) {
   ctx.out.figures["fig02"] = {
       {"chain", "homogeneous chain, n = 9, k = 8"},
       {"trajectory", trajectory_json(trajectory.trajectory())},
       {"impact_times", r.impact_times},
       {"fronts", fronts_json(fronts(trajectory.trajectory(), 1.0, median(intervals(r))))},
       {"sound_speed", std::sqrt(8.0)}};
-  std::vector<double> dt_star;
-  for (double dt : intervals(r)) dt_star.push_back(dt / unit);
   ctx.out.figures["fig03"] = {{"chain", "homogeneous chain, n = 9, k = 8"},
                               {"dt_star", dt_star},
                               {"v_star", r.impact_speeds},
@@ -479,10 +472,11 @@ void section3_nine(Context& ctx) {
   ctx.out.figures["fig04"] = {{"chain", "homogeneous chain, n = 9, k = 8"},
                               {"energies", energies.energies()},
                               {"total_energy", 0.5 * 9.0}};
+}
 
-  // Fig. 3: "these only deviate significantly from their plateau values for the first and last
-  // collisions": dt_p for p = 2..f-2 and v_p for p = 2..f-1 stay within the plateau rule.
-  const std::vector<double>& v = r.impact_speeds;
+// Fig. 3: "these only deviate significantly from their plateau values for the first and last
+// collisions": dt_p for p = 2..f-2 and v_p for p = 2..f-1 stay within the plateau rule.
+void fig3_plateau(Context& ctx, const std::vector<double>& dt_star, const std::vector<double>& v) {
   const double dt_inner = largest_deviation(dt_star, 1, dt_star.size() - 1);
   const double v_inner = largest_deviation(v, 1, v.size() - 1);
   ctx.claims.add({.id = "fig3_plateau",
@@ -499,10 +493,12 @@ void section3_nine(Context& ctx) {
                                        check::of("v_inner", check::at_most(plateau_tolerance))}),
                   .how = "largest |x_p / median - 1| over dt_p, p = 2..f-2, and v_p, p = 2..f-1; "
                          "'significantly' as in Sec. IV's phase rule, 3%",
-                  .command = cmd});
+                  .command = nine_command});
+}
 
-  // "From its value for n = 2 ... dt_p gradually rises to lambda sqrt(m/k); similarly v_p rises
-  // from v_c to kappa v_c": the plateau (median) against n.
+// "From its value for n = 2 ... dt_p gradually rises to lambda sqrt(m/k); similarly v_p rises
+// from v_c to kappa v_c": the plateau (median) against n.
+void fig3_rise(Context& ctx) {
   std::vector<double> sizes, dt_med, v_med;
   for (std::size_t n : {2u, 3u, 4u, 6u, 9u, 16u, 32u, 64u, 128u, 256u, 512u, 1024u}) {
     const HardWallResult h = hard(homogeneous(n));
@@ -545,32 +541,35 @@ void section3_nine(Context& ctx) {
        .how = "Spearman rank correlation of the median v_p / v_c with n, n = 2..1024; at least 0.9",
        .command = "build/restitution hard --n N --json  (kappa)",
        .note = rise_note});
+}
 
-  // Fig. 2: "a well defined front ... propagates up and down it at the speed of sound
-  // v_s = a sqrt(k/m)". Measured on a chain long enough to fit the front's speed away from the ends.
-  {
-    const std::size_t nf = 100;
-    const Chain h = homogeneous(nf);
-    TrajectoryRecorder path(h, 0.05, 0.25);
-    const HardWallResult hr = hard(h, {&path});
-    const Fronts f = fronts(path.trajectory(), 1.0, median(intervals(hr)));
-    const double down = front_speed(f.compression, nf / 4, 3 * nf / 4);
-    const double up = front_speed(f.release, nf / 4, 3 * nf / 4);
-    ctx.claims.add(
-        {.id = "front_speed",
-         .section = "III, Fig. 2",
-         .claim = "the compression front 'propagates up and down [the chain] at the speed of "
-                  "sound v_s = a sqrt(k/m)'",
-         .paper = 1.0,
-         .measured = {{"compression_front", down}, {"release_front", up}},
-         .check = check::all({check::of("compression_front", check::within_relative(1.0, 0.02)),
-                              check::of("release_front", check::within_relative(1.0, 0.02))}),
-         .how = "n = 100, k = 1: the time each particle is stopped (velocity above -v_c/2) and "
-                "sent back (above +v_c/2), a straight line through particles 25..75; its speed "
-                "in a sqrt(k/m), within 2%",
-         .command = "build/restitution hard --n 100 --record trajectory"});
-  }
+// Fig. 2: "a well defined front ... propagates up and down it at the speed of sound
+// v_s = a sqrt(k/m)". Measured on a chain long enough to fit the front's speed away from the ends.
+void front_speed_claim(Context& ctx) {
+  const std::size_t nf = 100;
+  const Chain h = homogeneous(nf);
+  TrajectoryRecorder path(h, 0.05, 0.25);
+  const HardWallResult hr = hard(h, {&path});
+  const Fronts f = fronts(path.trajectory(), 1.0, median(intervals(hr)));
+  const double down = front_speed(f.compression, nf / 4, 3 * nf / 4);
+  const double up = front_speed(f.release, nf / 4, 3 * nf / 4);
+  ctx.claims.add(
+      {.id = "front_speed",
+       .section = "III, Fig. 2",
+       .claim = "the compression front 'propagates up and down [the chain] at the speed of "
+                "sound v_s = a sqrt(k/m)'",
+       .paper = 1.0,
+       .measured = {{"compression_front", down}, {"release_front", up}},
+       .check = check::all({check::of("compression_front", check::within_relative(1.0, 0.02)),
+                            check::of("release_front", check::within_relative(1.0, 0.02))}),
+       .how = "n = 100, k = 1: the time each particle is stopped (velocity above -v_c/2) and "
+              "sent back (above +v_c/2), a straight line through particles 25..75; its speed "
+              "in a sqrt(k/m), within 2%",
+       .command = "build/restitution hard --n 100 --record trajectory"});
+}
 
+// Fig. 4: the energy the c.m. mode loses goes to j = 2 and back; E_2..E_4's oscillations.
+void fig4_claims(Context& ctx, const ModeEnergyRecorder& energies, const HardWallResult& r) {
   auto column = [&](std::size_t j) { return mode_column(energies, j); };
   const std::vector<double> e2 = column(1);
   const auto peak = static_cast<std::size_t>(std::max_element(e2.begin(), e2.end()) - e2.begin());
@@ -584,7 +583,7 @@ void section3_nine(Context& ctx) {
        .check =
            check::all({check::of("peak_p", check::equals(4)), check::of("f", check::equals(8))}),
        .how = "the p of max E_2^(p), and f, exactly",
-       .command = cmd});
+       .command = nine_command});
   for (std::size_t j = 2; j <= 4; ++j) {
     ctx.claims.add(
         {.id = fmt::format("fig4_E{}", j),
@@ -595,9 +594,28 @@ void section3_nine(Context& ctx) {
          .measured = oscillation_measurement(column(j - 1)),
          .check = oscillation_check(j),
          .how = oscillation_how,
-         .command = cmd,
+         .command = nine_command,
          .note = j == 4 ? "the paper: the trend breaks down for larger j, already for j = 4" : ""});
   }
+}
+
+}  // namespace
+
+// Figs. 2-4: the n = 9, k = 8 chain; the front speed and the plateau's rise with n, in this
+// order (the claims table keeps it).
+void section3_nine(Context& ctx) {
+  const Chain c = homogeneous(9, 8.0);
+  ModeEnergyRecorder energies(all_modes(c));
+  TrajectoryRecorder trajectory(c, 0.01, 0.25);
+  const HardWallResult r = hard(c, {&energies, &trajectory});
+  const double unit = std::sqrt(1.0 / 8.0);
+  std::vector<double> dt_star;
+  for (double dt : intervals(r)) dt_star.push_back(dt / unit);
+  nine_figures(ctx, r, trajectory, energies, dt_star);
+  fig3_plateau(ctx, dt_star, r.impact_speeds);
+  fig3_rise(ctx);
+  front_speed_claim(ctx);
+  fig4_claims(ctx, energies, r);
 }
 
 // Fig. 5: the n = 1001, k = 1000 chain's trapped energy by frequency.
