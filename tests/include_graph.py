@@ -10,11 +10,14 @@
 - the checkpoint format's generic part (checkpoint_io) reaches no solver header at all: each
   solver writes and reads its own sections;
 - the engine room reaches neither the command line (src/cli/) nor its generated headers;
+- the workflows (src/run/, src/sweep/) and the Python module (python/) never reach the command
+  line (src/cli/, generated/cli/): the CLI is a front end of the library, not a library;
 - every public header has its test file, tests/test_<header>.cpp.
 
 Prints the depth of each public header's include tree (the longest chain of project headers)."""
 import argparse
 import subprocess
+import sysconfig
 import sys
 from pathlib import Path
 
@@ -36,15 +39,19 @@ ENGINE_SOLVERS = {
     # the soft wall's engine returns SoftWallResult and reads and writes its options' section
     "soft_wall_engine.hpp": {"soft_wall.hpp"},
     "soft_wall_engine.cpp": {"soft_wall.hpp"},
-    # MD's integrators fill MdResult from MdOptions
+    # MD's integrators fill MdResult from MdOptions; its walls and resolved options read them
     "md_integration.hpp": {"md.hpp"},
+    "md_walls.hpp": {"md.hpp"},
+    "md_options.hpp": {"md.hpp"},
 }
 # The checkpoint format's generic part: no solver's header, directly or through another file.
 CHECKPOINT_IO = ("checkpoint_io.hpp", "checkpoint_io.cpp")
 
 
 def deps(compiler, source, generated, path, private=False):
-    args = [compiler, "-std=c++20", "-MM", f"-I{source / 'include'}", f"-I{generated}"]
+
+    args = [compiler, "-std=c++20", "-MM", f"-I{source / 'include'}", f"-I{generated}",
+            f"-I{generated / 'build'}", f"-isystem{sysconfig.get_paths()['include']}"]
     if private:
         args.append(f"-I{source / 'src'}")
     r = subprocess.run(args + [str(path)], capture_output=True, text=True)
@@ -120,6 +127,13 @@ def main():
         for d in reached:
             if (src / "cli") in d.parents or (generated / "cli") in d.parents:
                 failures.append(f"src/engine/{f.name} reaches the command line: {d}")
+    # The workflows (state points and the solver table, sweeps) and the Python module are
+    # clients of the library: neither reaches the command line's headers (src/cli/, generated/cli).
+    for folder in ("src/run", "src/sweep", "python"):
+        for f in sorted((a.source / folder).glob("*.[ch]pp")):
+            for d in deps(a.compiler, a.source, a.generated, f, private=True):
+                if (src / "cli") in d.parents or (generated / "cli") in d.parents:
+                    failures.append(f"{folder}/{f.name} reaches the command line: {d}")
     for name in sorted(set(ENGINE_SOLVERS) - {f.name for f in engine.glob("*.[ch]pp")}):
         failures.append(f"ENGINE_SOLVERS names src/engine/{name}, which does not exist")
     for h in headers:
@@ -133,7 +147,8 @@ def main():
         sys.exit(1)
     print("ok: no public header reaches src/; MD and chain files do not reach the modal engine; "
           "reproduce does not reach the command line; the engine room reaches solver headers only "
-          "where it fills their structs, checkpoint_io none, and never the command line")
+          "where it fills their structs, checkpoint_io none, and never the command line; the workflows "
+          "and Python do not reach the command line")
 
 
 main()
