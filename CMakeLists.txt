@@ -249,6 +249,7 @@ pybind11_add_module(restitution_python NO_EXTRAS
   python/bind_md.cpp
   python/bind_collide.cpp
   python/bind_sweep.cpp
+  python/bind_points.cpp
 )
 # The package `restitution` in build/python/restitution: the extension `_core`, the pure-Python
 # __init__.py that re-exports it, py.typed, and the stubs stubgen (Debian's mypy) makes from the

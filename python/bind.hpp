@@ -257,5 +257,6 @@ void bind_soft_wall(py::module_& m);
 void bind_md(py::module_& m);
 void bind_collide(py::module_& m);
 void bind_sweep(py::module_& m);
+void bind_points(py::module_& m);
 
 }  // namespace restitution::python

@@ -1,4 +1,4 @@
-// restitution.sweep() and restitution.Store: the CLI's sweep (src/cli/sweep_runner.hpp) on
+// restitution.sweep() and restitution.Store: the library's sweep (src/sweep/runner.hpp) on
 // local threads, and a store's rows as numpy structured arrays.
 #include <chrono>
 #include <cmath>

@@ -110,4 +110,5 @@ ratio of translational kinetic energy after and before (units m = a = v_c = 1 by
   bind_md(m);
   bind_collide(m);
   bind_sweep(m);
+  bind_points(m);
 }

@@ -67,14 +67,7 @@ class SolverCommand : public Command {
   std::deque<std::vector<std::string>> lists_;
   std::deque<bool> flags_;
 
-  std::string help(const PointField& f) const {
-    if (!f.help.empty()) return f.help;
-    for (OptionGroup g : {solver_.docs, OptionGroup::chain}) {
-      for (const OptionDoc& d : option_docs(g))
-        if (f.name == d.name) return option_help(g, f.name);
-    }
-    throw std::logic_error("the field '" + f.name + "' of " + solver_.name + " has no description");
-  }
+  std::string help(const PointField& f) const { return solver_.help(f); }
 
   void add(const PointField& f) {
     const std::string name = "--" + f.name;

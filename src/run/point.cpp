@@ -172,6 +172,15 @@ const PointField* Solver::field(std::string_view wanted) const {
   return nullptr;
 }
 
+std::string Solver::help(const PointField& f) const {
+  if (!f.help.empty()) return f.help;
+  for (OptionGroup g : {docs, OptionGroup::chain}) {
+    for (const OptionDoc& d : option_docs(g))
+      if (f.name == d.name) return option_help(g, f.name);
+  }
+  throw std::logic_error("the field '" + f.name + "' of " + name + " has no description");
+}
+
 const Solver& solver(std::string_view name) {
   std::string known;
   for (const Solver& s : solvers()) {
