@@ -150,6 +150,9 @@ struct Solver {
   std::function<RunOutcome(const PointOptions&, const RunContext&)> run;
 
   const PointField* field(std::string_view wanted) const;
+  // A field's description: its own help, else the solver's option docs (schema.hpp), else the
+  // chain's; std::logic_error when none has it (every field has one: a test asks).
+  std::string help(const PointField& f) const;
 };
 
 // Every solver, in the order the CLI lists them.
