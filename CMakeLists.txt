@@ -170,6 +170,7 @@ add_library(restitution_workflows STATIC
   src/run/run_support.cpp
   src/run/hard.cpp
   src/run/hard_records.cpp
+  src/run/md.cpp
   src/run/progress_line.cpp
   src/run/provenance.cpp
   src/run/soft.cpp

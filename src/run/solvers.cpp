@@ -6,7 +6,7 @@
 namespace restitution {
 
 std::span<const Solver> solvers() {
-  static const std::vector<Solver> table{run::hard_solver(), run::soft_solver(),
+  static const std::vector<Solver> table{run::hard_solver(), run::md_solver(), run::soft_solver(),
                                          run::collide_solver()};
   return table;
 }

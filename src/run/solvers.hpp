@@ -5,6 +5,7 @@
 namespace restitution::run {
 
 Solver hard_solver();
+Solver md_solver();
 Solver soft_solver();
 Solver collide_solver();
 
