@@ -209,9 +209,7 @@ add_library(restitution_cli STATIC
   src/cli/output.cpp
   src/cli/progress.cpp
   src/cli/provenance.cpp
-  src/cli/md_command.cpp
   src/cli/beyond_command.cpp
-  src/cli/thermal_options.cpp
   src/cli/plotting.cpp
   src/cli/spectrum_command.cpp
   src/cli/reproduce_command.cpp

@@ -74,9 +74,7 @@ int run(int argc, const char* const* argv, bool check_only) {
   app.require_subcommand(1);
   std::vector<std::unique_ptr<Command>> commands;
   // The solvers' subcommands, from the solver table (points.hpp), then the others.
-  for (const Solver& s : solvers())
-    if (s.name != "md") commands.push_back(make_solver_command(app, s));
-  commands.push_back(make_md_command(app));
+  for (const Solver& s : solvers()) commands.push_back(make_solver_command(app, s));
   commands.push_back(make_beyond_command(app));
   commands.push_back(make_spectrum_command(app));
   commands.push_back(make_reproduce_command(app));

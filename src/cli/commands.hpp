@@ -17,7 +17,6 @@ class Command {
   virtual int run() = 0;
 };
 
-std::unique_ptr<Command> make_md_command(CLI::App& parent);
 std::unique_ptr<Command> make_beyond_command(CLI::App& parent);
 std::unique_ptr<Command> make_spectrum_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);

@@ -90,6 +90,12 @@ std::vector<PointField> md_fields() {
   f.push_back(run_field("out", FieldType::text, "out"));
   f.push_back(run_field("force", FieldType::flag, false));
   f.push_back(run_field("record-dt", FieldType::number, 0.0));
+  describe(f, "compare", "Also run the exact normal-mode solver and report the difference");
+  describe(f, "record",
+           "Records to write into --out: impacts (impacts.csv; soft walls: contact starts), "
+           "trajectory (trajectory.csv: x_i(t))");
+  describe(f, "out", "Directory for --record files (default out/)");
+  describe(f, "force", "Write into --out even if it holds files (they are overwritten)");
   return f;
 }
 
@@ -342,6 +348,19 @@ Solver md_solver() {
   s.name = "md";
   s.summary = "molecular dynamics of the chain: integrators, walls and bonds";
   s.docs = OptionGroup::md;
+  s.description =
+      "Molecular dynamics of the chain in particle coordinates (paper Sec. II, last paragraph):\n"
+      "Euler-Cromer or velocity Verlet, against a hard wall, a one-sided soft wall (force\n"
+      "-zeta x_1 while x_1 < 0) or a harmonic well (zeta x_1^2 / 2). Same initial state as\n"
+      "`hard`. The run ends when the state proves no further contact (hard, soft), or after\n"
+      "--duration (well). Nonlinear bonds (--bond) beyond the paper: conventions.md.";
+  s.footer =
+      "Examples:\n"
+      "  restitution md --n 100 --integrator euler-cromer --compare     the paper's check\n"
+      "  restitution md --preset cushioned --n 33 --wall soft --zeta 50 --json\n"
+      "  restitution md --n 20 --bond fpu-beta --beta 1 --velocity-scan 0.01:3:13 --out scan\n"
+      "Units: m = a = v_c = 1; times in t0 (= a/v_c at the default --velocity 1). Exit codes as\n"
+      "for `hard`.";
   s.sweeps = true;
   s.checkpoints = false;
   s.fields = md_fields();
