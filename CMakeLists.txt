@@ -170,6 +170,7 @@ add_library(restitution_workflows STATIC
   src/run/run_support.cpp
   src/run/hard.cpp
   src/run/hard_records.cpp
+  src/run/md.cpp
   src/run/progress_line.cpp
   src/run/provenance.cpp
   src/run/soft.cpp
@@ -208,9 +209,7 @@ add_library(restitution_cli STATIC
   src/cli/output.cpp
   src/cli/progress.cpp
   src/cli/provenance.cpp
-  src/cli/md_command.cpp
   src/cli/beyond_command.cpp
-  src/cli/thermal_options.cpp
   src/cli/plotting.cpp
   src/cli/spectrum_command.cpp
   src/cli/reproduce_command.cpp
