@@ -27,8 +27,7 @@ nlohmann::json to_json(const py::handle& v, const std::string& key) {
   if (py::isinstance<py::float_>(v)) return v.cast<double>();
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
   const py::object os = py::module_::import("os");
-  if (py::isinstance(v, os.attr("PathLike")))
-    return os.attr("fspath")(v).cast<std::string>();
+  if (py::isinstance(v, os.attr("PathLike"))) return os.attr("fspath")(v).cast<std::string>();
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
     nlohmann::json list = nlohmann::json::array();
     for (const py::handle& item : v) list.push_back(to_json(item, key));
@@ -94,7 +93,7 @@ field a dict (name, keyword, type, default, choices, identity, run, help): the o
 `restitution <solver> --help`, sweep specs and run_point() accept.
 
 >>> [s["name"] for s in restitution.solvers()]
-['hard', 'soft', 'md', 'collide']
+['hard', 'md', 'soft', 'collide']
 )");
   m.def(
       "run_point",
