@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -48,7 +49,8 @@ struct PointField {
   FieldType type = FieldType::number;
   nlohmann::json fallback;           // the default (null: none, e.g. no chain file)
   std::vector<std::string> choices;  // text: the accepted words (empty: any text)
-  double lo = -1e308, hi = 1e308;    // number, count: the accepted range
+  double lo = -std::numeric_limits<double>::infinity();  // number, count: the accepted range
+  double hi = std::numeric_limits<double>::infinity();
   bool lo_closed = true, hi_closed = true;
   FieldRole role = FieldRole::physics;
   std::string help;   // what it is (the CLI's --help line, the options reference)

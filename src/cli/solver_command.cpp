@@ -153,7 +153,6 @@ RunContext cli_context() {
   };
   ctx.csv_comment = provenance_comment();
   ctx.stream = &std::cout;
-  ctx.notes = !quiet();
   return ctx;
 }
 
@@ -165,8 +164,7 @@ int run_point_command(const Solver& solver, const CLI::App& command, bool json, 
     return exit_code(StopReason::interrupted, outcome.what.c_str());
   if (json) {
     outcome.doc["provenance"] = provenance_json();
-    // (In a sweep the process is shared by many points: its peak is no point's.)
-    outcome.doc["peak_memory_mb"] = quiet() ? nlohmann::json() : nlohmann::json(peak_memory_mb());
+    outcome.doc["peak_memory_mb"] = peak_memory_mb();
     print_json(outcome.doc, one_line);
   } else {
     fmt::print("{}", outcome.summary);

@@ -52,9 +52,13 @@ class SweepCommand : public Command {
         "point is identified by the SHA-256 of its resolved options; rerunning resumes (done\n"
         "points are skipped). Runs on --workers threads, on every rank under mpirun, or on a\n"
         "Slurm array task's share (--task-index/--task-count, from SLURM_ARRAY_TASK_ID).");
+    std::string names;  // (the solver table's sweep solvers)
+    for (const std::string& n : sweep::sweep_solvers()) names += (names.empty() ? "" : " | ") + n;
     app_->footer(
         "Spec:\n"
-        "  solver = \"hard\"        # hard | soft | md\n"
+        "  solver = \"hard\"        # " +
+        names +
+        "\n"
         "  combine = \"product\"    # or \"zip\"\n"
         "  [options]              # any long option of the solver, without the dashes\n"
         "  preset = \"random\"\n"

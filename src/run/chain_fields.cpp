@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -51,7 +52,7 @@ PointField word(std::string name, nlohmann::json fallback, std::vector<std::stri
   return f;
 }
 
-constexpr double inf = 1e308;
+constexpr double inf = std::numeric_limits<double>::infinity();
 
 // A number written as JSON the way the first layout's params did: integral values as integers.
 nlohmann::json plain(const nlohmann::json& v) {

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <limits>
 #include <ostream>
 
 #include "chain_fields.hpp"
@@ -19,7 +20,7 @@
 namespace restitution::run {
 namespace {
 
-constexpr double inf = 1e308;
+constexpr double inf = std::numeric_limits<double>::infinity();
 
 // The other-* fields that build chain B from a preset (other-chain is B's file).
 constexpr const char* other_preset_fields[] = {"other-preset", "other-n", "other-k", "other-ratio",

@@ -17,7 +17,7 @@ std::string shown(const nlohmann::json& value) {
 }
 
 std::string range_text(const PointField& f) {
-  const bool open_top = f.hi >= 1e308;
+  const bool open_top = std::isinf(f.hi);
   if (f.lo == 0 && open_top)
     return f.lo_closed ? "a finite number >= 0" : "a positive finite number";
   const auto num = [](double x) {

@@ -1,7 +1,7 @@
 #pragma once
 // A sweep's spec: the solver, and its options where a list or an "A:B" range is an axis.
 //
-//   solver = "hard"          # hard | soft | md
+//   solver = "hard"          # a solver of the table that sweeps (points.hpp)
 //   combine = "product"      # every combination of the axes; "zip": the i-th of each
 //   [options]                # any long option of the solver, without the dashes
 //   n = [100, 1000]

@@ -403,3 +403,21 @@ def test_convolution_engine_gives_the_modes_engines_answer_and_says_which_ran(tm
     assert sorted(p.name for p in out.iterdir()) == ["final_modes.csv", "impacts.csv"]
     rows = [l for l in (out / "final_modes.csv").read_text().splitlines() if not l.startswith("#")]
     assert len(rows) == 1 + 300
+
+
+def test_reference_options_tables_are_the_solver_table():
+    # docs/reference/options.md's tables are `restitution schema <solver> --options` verbatim: the
+    # solver table's field list, the same one the subcommand's --help and a sweep spec read.
+    page = (ROOT / "docs" / "reference" / "options.md").read_text()
+    blocks = dict(re.findall(r"<!-- options (\w+) -->\n(.*?)<!-- end options -->", page, re.S))
+    assert set(blocks) == {"hard", "soft", "md", "collide"}, sorted(blocks)
+    for solver, table in blocks.items():
+        r = run("schema", solver, "--options")
+        assert r.returncode == 0, r.stderr
+        assert table == r.stdout, f"options.md's {solver} table differs from `schema {solver} --options`"
+        # Every option of the table is an option of the subcommand, and the other way round.
+        listed = set(re.findall(r"^\| `(--[\w-]+)` \|", table, re.M))
+        help_text = run(solver, "--help").stdout
+        offered = set(re.findall(r"^\s+(--[\w-]+)", help_text, re.M)) - {"--help", "--json",
+                                                                          "--jsonl"}
+        assert listed == offered, (solver, listed ^ offered)

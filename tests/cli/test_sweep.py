@@ -303,7 +303,7 @@ def test_failures_are_recorded_and_retried_on_request(tmp_path):
     assert r.returncode == 3 and "1 points failed" in r.stderr, r.stderr
     with sqlite3.connect(store) as db:
         (error, started), = db.execute("SELECT error, started FROM results WHERE status='failed'")
-    assert error == "--solver: closed-form needs a homogeneous chain (equal masses and springs)"
+    assert error == "options.solver: closed-form needs a homogeneous chain (equal masses and springs)"
     status = sweep("status", store)
     assert "failed   1" in status.stdout and "closed-form needs" in status.stdout
     assert "2 points (2 already stored): 0 done" in sweep(spec, "--store", store).stdout

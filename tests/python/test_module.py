@@ -319,3 +319,53 @@ def test_convolution_engine_from_python():
                          (dict(precision="extended"), "engine")):
         with pytest.raises(ValueError, match=name):
             rs.hard_wall(c, engine="convolution", **kwargs)
+
+
+def test_the_solver_table_is_the_clis():
+    # solvers() is the table the CLI builds its subcommands from: each solver's fields are the
+    # subcommand's options (keywords with '_' for '-'), each with its description.
+    table = rs.solvers()
+    names = [s["name"] for s in table]
+    assert sorted(names) == ["collide", "hard", "md", "soft"], names
+    for s in table:
+        help_text = subprocess.run([EXE, s["name"], "--help"], capture_output=True,
+                                   text=True).stdout
+        offered = set(re.findall(r"^\s+--([\w-]+)", help_text, re.M)) - {"help", "json", "jsonl"}
+        assert {f["name"] for f in s["fields"]} == offered, s["name"]
+        assert all(f["help"] and f["keyword"] == f["name"].replace("-", "_") for f in s["fields"])
+        # The identity: the physics fields; the run fields are the front end's.
+        assert all(f["identity"] != f["run"] for f in s["fields"])
+
+
+@pytest.mark.parametrize("solver,options", [
+    ("hard", {"n": 9, "k": 8}),
+    ("hard", {"preset": "random", "n": 30, "seed": 3, "mass_spread": 0.2}),
+    ("soft", {"n": 10, "zeta": 2, "model": "well"}),
+    ("md", {"n": 8, "bond": "fpu-beta", "beta": 0.5}),
+    ("collide", {"n": 8, "other_n": 12}),
+])
+def test_run_point_gives_the_clis_json(solver, options):
+    # The same point through Python and through the command line: the same document, bit for
+    # bit, less what describes the process (timing, provenance, memory, threads).
+    doc = rs.run_point(solver, **options)
+    args = []
+    for key, value in options.items():
+        args += [f"--{key.replace('_', '-')}", str(value)]
+    cli = json.loads(subprocess.run([EXE, "--threads", "1", solver, *args, "--json"],
+                                    capture_output=True, text=True, timeout=120).stdout)
+    for d in (doc, cli):
+        for key in ("timing", "provenance", "peak_memory_mb", "threads_used", "threads"):
+            d.pop(key, None)
+        d["params"].pop("threads", None)
+    assert doc == cli
+
+
+def test_run_point_names_the_option_it_refuses():
+    with pytest.raises(ValueError, match=r"^n: "):
+        rs.run_point("hard", n=1)
+    with pytest.raises(ValueError, match=r"^colour: "):
+        rs.run_point("hard", colour="red")
+    with pytest.raises(ValueError, match=r"^solver: "):
+        rs.run_point("elastic")
+    with pytest.raises(TypeError, match=r"^n: "):
+        rs.run_point("hard", n={"a": 1})
