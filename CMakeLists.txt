@@ -176,8 +176,9 @@ add_library(restitution_workflows STATIC
   src/run/soft.cpp
   src/run/scan.cpp
   src/run/collide.cpp
+  src/run/spectrum.cpp
   src/sweep/spec.cpp
-  src/sweep/canonical.cpp
+  src/run/canonical.cpp
   src/sweep/store.cpp
   src/sweep/report.cpp
   src/sweep/point.cpp
@@ -205,13 +206,11 @@ endif()
 # The CLI as a library (the executable's main, and the option-parsing fuzzer, link it).
 add_library(restitution_cli STATIC
   src/cli/app.cpp
-  src/cli/chain_options.cpp
   src/cli/output.cpp
   src/cli/progress.cpp
   src/cli/provenance.cpp
   src/cli/beyond_command.cpp
   src/cli/plotting.cpp
-  src/cli/spectrum_command.cpp
   src/cli/reproduce_command.cpp
   src/cli/schema_command.cpp
   src/cli/solver_command.cpp
@@ -309,7 +308,10 @@ install(TARGETS restitution RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES scripts/plot_figures.py scripts/plot_beyond.py docs/data/eq16_asymptote.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/restitution)
 # The public face only: src/engine/ is the engine room and stays out of the installed tree.
-install(DIRECTORY include/restitution DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# (points.hpp, the solver table, is the workflows' header: its code is in restitution_workflows,
+# which the front ends link and the package does not install.)
+install(DIRECTORY include/restitution DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN points.hpp EXCLUDE)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/restitution/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/restitution)
 install(EXPORT restitutionTargets NAMESPACE restitution::

@@ -6,6 +6,7 @@
 #include "bind.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/points.hpp"
+#include "restitution/threads.hpp"
 
 namespace restitution::python {
 namespace {
@@ -93,7 +94,7 @@ field a dict (name, keyword, type, default, choices, identity, run, help): the o
 `restitution <solver> --help`, sweep specs and run_point() accept.
 
 >>> [s["name"] for s in restitution.solvers()]
-['hard', 'md', 'soft', 'collide']
+['hard', 'md', 'soft', 'collide', 'spectrum']
 )");
   m.def(
       "run_point",
@@ -106,6 +107,10 @@ field a dict (name, keyword, type, default, choices, identity, run, help): the o
           given[field] = to_json(value, field);
         }
         const Point point(s, given, /*allow_run_fields=*/true);
+        // threads= caps this call's threads, as the CLI's --threads caps a run's.
+        const ThreadScope scope(point.options().is_null("threads")
+                                    ? max_threads()
+                                    : static_cast<int>(point.options().count("threads")));
         PythonInterrupt interrupt;
         RunOutcome outcome;
         {
@@ -123,6 +128,7 @@ field a dict (name, keyword, type, default, choices, identity, run, help): the o
             return std::make_unique<Lent>(interrupt);
           };
           ctx.should_stop = [&] { return !interrupt.between_runs(); };
+          ctx.spectrum_progress = [&] { return interrupt.spectrum_callback(); };
           outcome = point.run(ctx);
         }
         interrupt.raise_if_interrupted();

@@ -6,7 +6,7 @@
 
 #include "restitution/errors.hpp"
 #include "restitution/points.hpp"
-#include "sweep/canonical.hpp"
+#include "run/canonical.hpp"
 
 namespace restitution {
 namespace {
@@ -71,7 +71,7 @@ TEST(Points, TheIdentityHoldsThePhysicsFieldsOnly) {
       EXPECT_TRUE(id["options"].contains(f.name)) << f.name;
     }
   }
-  EXPECT_EQ(p.hash(), sweep::sha256_hex(sweep::canonical_json(id)));
+  EXPECT_EQ(p.hash(), run::sha256_hex(run::canonical_json(id)));
 }
 
 TEST(Points, AnOptionAddedWithADefaultKeepsEveryStoredHash) {

@@ -142,7 +142,9 @@ struct Solver {
   OptionGroup docs = OptionGroup::hard;  // its options' descriptions (schema.hpp)
   bool sweeps = true;                    // a sweep spec may name it
   bool checkpoints = false;              // --checkpoint / --resume
-  std::vector<PointField> fields;        // every option, physics and run
+  // Its result is a file or the JSON: the CLI wants --out or --json (no text summary alone).
+  bool output_required = false;
+  std::vector<PointField> fields;  // every option, physics and run
   // The options together: combinations the field list alone cannot judge, without reading
   // files or building chains. InputError naming the field.
   std::function<void(const PointOptions&)> check;

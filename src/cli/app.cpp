@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "chain_options.hpp"
 #include "commands.hpp"
 #include "git_hash.hpp"
 #include "progress.hpp"
@@ -37,7 +36,6 @@ namespace {
 // The library names its parameters ("zeta", "mass_spread"); where the command has the option
 // of that name, the message names the flag. ("chain" is the chain as a whole, however given.)
 std::string field_as_flag(const CLI::App& command, const std::string& field) {
-  if (std::string flag = preset_flag(command, field); !flag.empty()) return flag;
   if (field.empty() || field == "chain" ||
       field.find_first_not_of("abcdefghijklmnopqrstuvwxyz_-") != std::string::npos)
     return field;
@@ -76,7 +74,6 @@ int run(int argc, const char* const* argv, bool check_only) {
   // The solvers' subcommands, from the solver table (points.hpp), then the others.
   for (const Solver& s : solvers()) commands.push_back(make_solver_command(app, s));
   commands.push_back(make_beyond_command(app));
-  commands.push_back(make_spectrum_command(app));
   commands.push_back(make_reproduce_command(app));
   commands.push_back(make_schema_command(app));
   commands.push_back(make_sweep_command(app));

@@ -18,7 +18,6 @@ class Command {
 };
 
 std::unique_ptr<Command> make_beyond_command(CLI::App& parent);
-std::unique_ptr<Command> make_spectrum_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
 std::unique_ptr<Command> make_schema_command(CLI::App& parent);
 std::unique_ptr<Command> make_sweep_command(CLI::App& parent);

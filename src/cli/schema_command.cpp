@@ -80,9 +80,9 @@ class SchemaCommand : public Command {
         "schema",
         "The JSON keys of a result (name, unit, meaning) as a Markdown table, from the same list\n"
         "that the JSON writer, the text summaries and the Python attributes use.");
-    app_->add_option("result", result_, "hard, soft, well, md, perturbative or collide")
-        ->required()
-        ->check(CLI::IsMember({"hard", "soft", "well", "md", "perturbative", "collide"}));
+    app_->add_option("result", result_,
+                     "hard, soft, well, md, perturbative or collide; with --options, a solver")
+        ->required();
     app_->add_flag("--options", options_,
                    "The solver's options instead (its field list in the solver table: type, "
                    "default, whether it is part of a sweep point's identity, meaning)");
@@ -101,7 +101,11 @@ class SchemaCommand : public Command {
         {"md", table<MdResult>},
         {"perturbative", table<PerturbativeResult>},
         {"collide", table<CollideResult>}};
-    fmt::print("{}", tables.at(result_)());
+    const auto table = tables.find(result_);
+    if (table == tables.end())
+      throw InputError(
+          "result", "'" + result_ + "' is not one of hard, soft, well, md, perturbative, collide");
+    fmt::print("{}", table->second());
     return 0;
   }
 

@@ -13,6 +13,7 @@
 #include "restitution/errors.hpp"
 #include "restitution/schema.hpp"
 #include "restitution/threads.hpp"
+#include "run/chain_fields.hpp"
 
 namespace restitution::cli {
 namespace {
@@ -45,6 +46,8 @@ class SolverCommand : public Command {
 
   void check() const override {
     const Point point = parsed_point(solver_, *app_);
+    if (solver_.output_required && !(json_ || jsonl_) && !point.options().given("out"))
+      throw InputError("out", "give --out FILE.csv or --json");
     if (!(json_ || jsonl_)) return;
     for (const PointField& f : solver_.fields)
       if (f.writes_stdout && point.options().given(f.name))
@@ -109,7 +112,7 @@ nlohmann::json given_options(const Solver& solver, const CLI::App& command) {
     const PointField* f = solver.field(name);
     if (f == nullptr || o->count() == 0) continue;
     if (f->type == FieldType::flag) {
-      given[name] = true;
+      given[name] = o->as<bool>();  // (--check-digits=false is false)
     } else if (f->type == FieldType::list) {
       given[name] = o->results();
     } else if (!o->results().empty()) {
@@ -159,7 +162,14 @@ RunContext cli_context() {
 int run_point_command(const Solver& solver, const CLI::App& command, bool json, bool one_line) {
   const Point point = parsed_point(solver, command);
   RunContext ctx = cli_context();
-  RunOutcome outcome = point.run(ctx);
+  RunOutcome outcome;
+  try {
+    outcome = point.run(ctx);
+  } catch (const InputError& e) {  // (a chain's springs or masses: the preset option made them)
+    const std::string made_by = run::preset_field(point.options(), e.field());
+    if (made_by.empty()) throw;
+    throw InputError(made_by, e.message());
+  }
   if (outcome.stop_reason == StopReason::interrupted && outcome.doc.is_null())
     return exit_code(StopReason::interrupted, outcome.what.c_str());
   if (json) {

@@ -15,7 +15,7 @@
 #include "restitution/thermal.hpp"
 #include "restitution/threads.hpp"
 #include "restitution/version.hpp"
-#include "sweep/canonical.hpp"
+#include "run/canonical.hpp"
 
 namespace restitution::run {
 namespace {
@@ -102,7 +102,7 @@ void describe(std::vector<PointField>& fields, const std::string& name, std::str
 }
 
 void check_chain(const PointOptions& p) {
-  spectrum_solver(p);
+  spectrum_solver_of(p);
   if (p.given("chain")) {
     for (const char* preset_field : {"preset", "n", "k", "ratio", "seed", "spread", "mass-spread"})
       if (p.given(preset_field))
@@ -140,8 +140,32 @@ Chain build_chain(const PointOptions& p) {
   }
 }
 
-SpectrumSolver spectrum_solver(const PointOptions& p) {
+SpectrumSolver spectrum_solver_of(const PointOptions& p) {
   return from_string<SpectrumSolver>(p.text("solver"), "solver");
+}
+
+std::string preset_field(const PointOptions& p, const std::string& field) {
+  const bool other = field.rfind("other_", 0) == 0;
+  const std::string what = other ? field.substr(6) : field;
+  if (what != "springs" && what != "masses") return {};
+  const auto given = [&](const char* name) { return p.values().contains(name) && p.given(name); };
+  std::string preset = given("preset") ? p.text("preset") : "homogeneous";
+  // Chain B is A's mirror image unless an other-* field builds it (collide).
+  bool built = false;
+  if (other) {
+    if (given("other-chain")) return {};
+    built = given("other-preset") || given("other-n") || given("other-k") || given("other-ratio") ||
+            given("other-seed");
+    if (given("other-preset")) preset = p.text("other-preset");
+  }
+  if (given("chain") && !built) return {};
+  const auto own = [&](const char* name, const char* other_name) {
+    return std::string(built && given(other_name) ? other_name : name);
+  };
+  if (what == "masses") return preset == "random" ? "mass-spread" : "";
+  if (preset == "cushioned") return own("ratio", "other-ratio");
+  if (preset == "random") return "spread";
+  return own("k", "other-k");
 }
 
 std::string chain_file_digest(const std::string& key, const std::string& path) {
@@ -168,10 +192,10 @@ std::string chain_file_digest(const std::string& key, const std::string& path) {
     throw InputError(key,
                      files::shown(path) + ": " + (named ? "" : e.field() + ": ") + e.message());
   }
-  const std::string digest = sweep::sha256_hex(sweep::canonical_json({{"masses", chain.masses},
-                                                                      {"springs", chain.springs},
-                                                                      {"spacing", chain.spacing},
-                                                                      {"name", chain.name}}));
+  const std::string digest = run::sha256_hex(run::canonical_json({{"masses", chain.masses},
+                                                                  {"springs", chain.springs},
+                                                                  {"spacing", chain.spacing},
+                                                                  {"name", chain.name}}));
   if (seen) {
     const std::lock_guard<std::mutex> lock(mutex);
     known[version] = digest;

@@ -24,7 +24,13 @@ std::vector<PointField> chain_fields();
 void check_chain(const PointOptions& p);
 // The chain the fields describe (a preset, or the chain file): InputError naming the field.
 Chain build_chain(const PointOptions& p);
-SpectrumSolver spectrum_solver(const PointOptions& p);
+SpectrumSolver spectrum_solver_of(const PointOptions& p);
+
+// The preset field that made a chain's springs or masses, for an error the library reports on
+// the chain as a whole ("springs", "masses"; "other_springs", "other_masses" for collide's chain
+// B): "k", "ratio", "spread", "mass-spread" or their other-* forms. Empty for any other field,
+// and for a chain from a file, where the field is the file's own key.
+std::string preset_field(const PointOptions& p, const std::string& field);
 
 // The SHA-256 of the canonical JSON of the chain a file holds (masses, springs, spacing, name),
 // not of its bytes: editing the chain makes new state points, reformatting the file does not.

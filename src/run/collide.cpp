@@ -189,7 +189,7 @@ RunOutcome run_collide(const PointOptions& p, const RunContext& ctx) {
   const Chain a = build_chain(p);
   const Chain b = other_chain(p, a);
   const double velocity = p.number("velocity"), other_velocity = p.number("other-velocity");
-  const SpectrumSolver solver = spectrum_solver(p);
+  const SpectrumSolver solver = spectrum_solver_of(p);
   CollideOptions o;
   o.velocity = velocity;
   o.other_velocity = other_velocity;

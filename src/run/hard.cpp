@@ -270,7 +270,7 @@ RunOutcome run_thermal(const PointOptions& p, const RunContext& ctx, const Chain
   const Stopwatch clock;
   const double velocity = p.number("velocity");
   const double temperature = p.number("temperature");
-  const Spectrum spectrum = restitution::spectrum(chain, spectrum_solver(p));
+  const Spectrum spectrum = restitution::spectrum(chain, spectrum_solver_of(p));
   const double spectrum_s = clock.seconds();
   if (sampling(p)) {
     return thermal_samples_outcome(
@@ -358,12 +358,12 @@ RunOutcome run_hard(const PointOptions& p, const RunContext& ctx) {
   if (thermal(p)) return run_thermal(p, ctx, chain);
   announce_large_run(chain.size(), options.precision == Precision::extended,
                      chosen_engine(chain, options) == HardWallEngine::convolution, ctx.notes);
-  if (spectrum_solver(p) == SpectrumSolver::closed_form && !chain.homogeneous())
+  if (spectrum_solver_of(p) == SpectrumSolver::closed_form && !chain.homogeneous())
     throw InputError("solver", "closed-form needs a homogeneous chain (equal masses and springs)");
   check_hard_wall_records(chain, options, want_modes, want_traj);
   const Stopwatch clock;
   const Spectrum spectrum =
-      restitution::spectrum(chain, spectrum_solver(p),
+      restitution::spectrum(chain, spectrum_solver_of(p),
                             ctx.spectrum_progress ? ctx.spectrum_progress() : SpectrumProgress{});
   const double spectrum_s = clock.seconds();
 

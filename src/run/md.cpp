@@ -285,7 +285,7 @@ RunOutcome run_md(const PointOptions& p, const RunContext& ctx) {
   double exact_s = 0;
   if (p.flag("compare")) {
     const Stopwatch exact_clock;
-    exact = exact_eta(chain, options.wall, options.zeta, velocity, spectrum_solver(p));
+    exact = exact_eta(chain, options.wall, options.zeta, velocity, spectrum_solver_of(p));
     exact_s = exact_clock.seconds();
   }
   if (!p.list("record").empty()) {

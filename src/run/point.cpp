@@ -1,12 +1,14 @@
 // State points: a solver's options typed by its field list, and their identity.
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 #include "chain_fields.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/points.hpp"
-#include "sweep/canonical.hpp"
+#include "run/canonical.hpp"
 
 namespace restitution {
 namespace {
@@ -36,10 +38,12 @@ double as_number(const PointField& f, const nlohmann::json& v) {
   if (v.is_number()) {
     x = v.get<double>();
     ok = true;
-  } else if (v.is_string()) {
+  } else if (v.is_string()) {  // (strtod: a command line's "+8", " 1" and hex floats too)
     const std::string& t = v.get_ref<const std::string&>();
-    auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
-    ok = !t.empty() && ec == std::errc() && p == t.data() + t.size();
+    char* end = nullptr;
+    errno = 0;
+    x = t.empty() ? 0.0 : std::strtod(t.c_str(), &end);
+    ok = !t.empty() && end == t.c_str() + t.size() && errno != ERANGE;
   }
   const bool in = ok && std::isfinite(x) && (f.lo_closed ? x >= f.lo : x > f.lo) &&
                   (f.hi_closed ? x <= f.hi : x < f.hi);
@@ -105,7 +109,8 @@ nlohmann::json typed(const PointField& f, const nlohmann::json& v) {
       return as_word(f, v);
     case FieldType::flag:
       if (v.is_boolean()) return v;
-      throw InputError(f.name, "expected true or false, got " + shown(v));
+      throw InputError(f.name, "expected true or false, got " + std::string(v.type_name()) + " " +
+                                   v.dump().substr(0, 40));
     case FieldType::list: {
       nlohmann::json words = nlohmann::json::array();
       if (v.is_array()) {
@@ -206,6 +211,9 @@ Point::Point(const Solver& solver, const nlohmann::json& given, bool allow_run_f
                        "a sweep runs one thread per solver)");
     if (value.is_null()) continue;  // (as not given)
     values[key] = typed(*f, value);
+    // A flag given as false is its default: not given (a check like "is not available with
+    // --initial thermal" asks what was asked for).
+    if (f->type == FieldType::flag && !values[key].get<bool>()) continue;
     names.insert(key);
   }
   for (const PointField& f : solver.fields)
@@ -220,7 +228,7 @@ nlohmann::json Point::identity() const {
     if (f.role != FieldRole::physics) continue;
     const nlohmann::json& v = options_.values().at(f.name);
     // (canonical_json writes 1.0 as 1: a field's double default and a given integer agree.)
-    if (f.since_first || sweep::canonical_json(v) != sweep::canonical_json(f.fallback))
+    if (f.since_first || run::canonical_json(v) != run::canonical_json(f.fallback))
       options[f.name] = v;
   }
   nlohmann::json state = {{"solver", solver_->name}, {"options", options}};
@@ -236,7 +244,7 @@ nlohmann::json Point::identity() const {
 }
 
 std::string Point::hash() const {
-  return sweep::sha256_hex(sweep::canonical_json(identity()));
+  return run::sha256_hex(run::canonical_json(identity()));
 }
 
 }  // namespace restitution

@@ -282,7 +282,7 @@ RunOutcome run_soft(const PointOptions& p, const RunContext& ctx) {
   if (p.given("resume")) return run_resumed(p, ctx);
   const Chain chain = build_chain(p);
   const Spectrum free =
-      restitution::spectrum(chain, spectrum_solver(p),
+      restitution::spectrum(chain, spectrum_solver_of(p),
                             ctx.spectrum_progress ? ctx.spectrum_progress() : SpectrumProgress{});
   if (thermal(p)) return run_thermal(p, ctx, chain, free);
   if (p.given("zeta-scan")) return run_scan(p, ctx, chain, free);

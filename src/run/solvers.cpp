@@ -7,7 +7,7 @@ namespace restitution {
 
 std::span<const Solver> solvers() {
   static const std::vector<Solver> table{run::hard_solver(), run::md_solver(), run::soft_solver(),
-                                         run::collide_solver()};
+                                         run::collide_solver(), run::spectrum_solver()};
   return table;
 }
 

@@ -8,5 +8,6 @@ Solver hard_solver();
 Solver md_solver();
 Solver soft_solver();
 Solver collide_solver();
+Solver spectrum_solver();  // (not a sweep solver: its result is arrays)
 
 }  // namespace restitution::run

@@ -4,6 +4,7 @@
 
 #include "restitution/errors.hpp"
 #include "restitution/threads.hpp"
+#include "run/chain_fields.hpp"
 
 namespace restitution::sweep {
 namespace {
@@ -80,11 +81,19 @@ PointOutcome solve_point(const std::string& name, const nlohmann::json& given,
       RunContext ctx;
       ctx.notes = false;
       ctx.should_stop = should_stop;
+      // (A long spectrum polls too: a sweep stops within a second of its signal.)
+      ctx.spectrum_progress = [&] {
+        return SpectrumProgress(
+            [&](const char*, std::size_t, std::size_t) { return !(should_stop && should_stop()); });
+      };
       ctx.observer = [&](const std::string&, double) -> std::unique_ptr<Observer> {
         return std::make_unique<StopWhenAsked>(should_stop);
       };
       run = point.run(ctx);
     } catch (const InputError& e) {
+      // (a chain's springs or masses: the preset option that made them is the key)
+      const std::string made_by = run::preset_field(point.options(), e.field());
+      if (!made_by.empty()) throw InputError("options." + made_by, e.message());
       throw spec_error(point.solver(), e, given);
     }
   } catch (const InputError& e) {

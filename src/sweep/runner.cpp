@@ -17,8 +17,8 @@
 #include "restitution/files.hpp"
 #include "restitution/version.hpp"
 #include "restitution/vocabulary.hpp"
+#include "run/canonical.hpp"
 #include "run/provenance.hpp"
-#include "sweep/canonical.hpp"
 
 namespace restitution::sweep {
 namespace {
@@ -81,8 +81,8 @@ std::string utc_now_ms() {
 
 SweepPlan plan_sweep(Spec spec, unsigned threads, std::size_t task_index, std::size_t task_count,
                      const std::function<bool()>& should_stop) {
-  if (std::find(sweep_solvers().begin(), sweep_solvers().end(), spec.solver) ==
-      sweep_solvers().end()) {
+  const std::vector<std::string> sweeping = sweep_solvers();
+  if (std::find(sweeping.begin(), sweeping.end(), spec.solver) == sweeping.end()) {
     resolve_point(spec.solver, nlohmann::json::object());  // the one line naming the solver
   }
   const std::size_t size = spec.size();

@@ -410,7 +410,7 @@ def test_reference_options_tables_are_the_solver_table():
     # solver table's field list, the same one the subcommand's --help and a sweep spec read.
     page = (ROOT / "docs" / "reference" / "options.md").read_text()
     blocks = dict(re.findall(r"<!-- options (\w+) -->\n(.*?)<!-- end options -->", page, re.S))
-    assert set(blocks) == {"hard", "soft", "md", "collide"}, sorted(blocks)
+    assert set(blocks) == {"hard", "soft", "md", "collide", "spectrum"}, sorted(blocks)
     for solver, table in blocks.items():
         r = run("schema", solver, "--options")
         assert r.returncode == 0, r.stderr

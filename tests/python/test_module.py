@@ -326,7 +326,7 @@ def test_the_solver_table_is_the_clis():
     # subcommand's options (keywords with '_' for '-'), each with its description.
     table = rs.solvers()
     names = [s["name"] for s in table]
-    assert sorted(names) == ["collide", "hard", "md", "soft"], names
+    assert sorted(names) == ["collide", "hard", "md", "soft", "spectrum"], names
     for s in table:
         help_text = subprocess.run([EXE, s["name"], "--help"], capture_output=True,
                                    text=True).stdout

@@ -1,7 +1,7 @@
 // A state point's identity: equal points share one text and one hash, whatever their spelling.
 #include <gtest/gtest.h>
 
-#include "sweep/canonical.hpp"
+#include "run/canonical.hpp"
 
 namespace restitution::sweep {
 namespace {

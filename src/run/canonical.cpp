@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace restitution::sweep {
+namespace restitution::run {
 namespace {
 
 nlohmann::json normalised(const nlohmann::json& value) {
@@ -48,4 +48,4 @@ std::string sha256_hex(std::string_view bytes) {
   return text;
 }
 
-}  // namespace restitution::sweep
+}  // namespace restitution::run
