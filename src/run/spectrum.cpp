@@ -1,5 +1,7 @@
 // The `spectrum` solver's point: the normal modes the solvers use (spectrum.hpp), free or with
 // particle 1 on a wall spring (the harmonic well's K'), as a CSV file and a JSON document.
+#include "restitution/spectrum.hpp"
+
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -9,7 +11,6 @@
 #include "chain_fields.hpp"
 #include "restitution/errors.hpp"
 #include "restitution/files.hpp"
-#include "restitution/spectrum.hpp"
 #include "run_support.hpp"
 #include "solvers.hpp"
 
