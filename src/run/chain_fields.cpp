@@ -20,38 +20,6 @@
 namespace restitution::run {
 namespace {
 
-PointField number(std::string name, double fallback, double lo, double hi, bool lo_closed,
-                  bool hi_closed) {
-  PointField f;
-  f.name = std::move(name);
-  f.type = FieldType::number;
-  f.fallback = fallback;
-  f.lo = lo;
-  f.hi = hi;
-  f.lo_closed = lo_closed;
-  f.hi_closed = hi_closed;
-  return f;
-}
-
-PointField count(std::string name, std::uint64_t fallback, double lo = 0, double hi = 1.9e19) {
-  PointField f;
-  f.name = std::move(name);
-  f.type = FieldType::count;
-  f.fallback = fallback;
-  f.lo = lo;
-  f.hi = hi;
-  return f;
-}
-
-PointField word(std::string name, nlohmann::json fallback, std::vector<std::string> choices) {
-  PointField f;
-  f.name = std::move(name);
-  f.type = FieldType::text;
-  f.fallback = std::move(fallback);
-  f.choices = std::move(choices);
-  return f;
-}
-
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // A number written as JSON the way the first layout's params did: integral values as integers.
@@ -66,23 +34,56 @@ nlohmann::json plain(const nlohmann::json& v) {
 
 }  // namespace
 
+PointField number_field(std::string name, double fallback, double lo, double hi, bool lo_closed,
+                        bool hi_closed) {
+  PointField f;
+  f.name = std::move(name);
+  f.type = FieldType::number;
+  f.fallback = fallback;
+  f.lo = lo;
+  f.hi = hi;
+  f.lo_closed = lo_closed;
+  f.hi_closed = hi_closed;
+  return f;
+}
+
+PointField count_field(std::string name, std::uint64_t fallback, double lo, double hi) {
+  PointField f;
+  f.name = std::move(name);
+  f.type = FieldType::count;
+  f.fallback = fallback;
+  f.lo = lo;
+  f.hi = hi;
+  return f;
+}
+
+PointField word_field(std::string name, nlohmann::json fallback, std::vector<std::string> choices) {
+  PointField f;
+  f.name = std::move(name);
+  f.type = FieldType::text;
+  f.fallback = std::move(fallback);
+  f.choices = std::move(choices);
+  return f;
+}
+
 std::vector<PointField> chain_fields() {
-  PointField file = word("chain", nullptr, {});
+  PointField file = word_field("chain", nullptr, {});
   file.file = true;
-  PointField threads = count("threads", 0, 0, 1024);
+  PointField threads = count_field("threads", 0, 0, 1024);
   threads.role = FieldRole::run;
   threads.fallback = nullptr;
   threads.group = "Run";
-  std::vector<PointField> f{word("preset", "homogeneous", {"homogeneous", "cushioned", "random"}),
-                            count("n", 100, 2, 100'000'000),
-                            number("k", 1.0, 0, inf, false, false),
-                            number("ratio", 0.2, 0, 1, false, true),
-                            count("seed", 1),
-                            number("spread", 0.5, 0, 1, true, false),
-                            number("mass-spread", 0.0, 0, 1, true, false),
-                            file,
-                            word("solver", "auto", enum_names<SpectrumSolver>()),
-                            threads};
+  std::vector<PointField> f{
+      word_field("preset", "homogeneous", {"homogeneous", "cushioned", "random"}),
+      count_field("n", 100, 2, 100'000'000),
+      number_field("k", 1.0, 0, inf, false, false),
+      number_field("ratio", 0.2, 0, 1, false, true),
+      count_field("seed", 1),
+      number_field("spread", 0.5, 0, 1, true, false),
+      number_field("mass-spread", 0.0, 0, 1, true, false),
+      file,
+      word_field("solver", "auto", enum_names<SpectrumSolver>()),
+      threads};
   for (PointField& x : f)
     if (x.group.empty()) x.group = "Chain";
   return f;
@@ -204,9 +205,10 @@ std::string chain_file_digest(const std::string& key, const std::string& path) {
 }
 
 std::vector<PointField> thermal_fields() {
-  std::vector<PointField> f{
-      word("initial", "cold", {"cold", "thermal"}), number("temperature", 0.0, 0, inf, true, false),
-      count("thermal-seed", 1), count("samples", 1, 1, static_cast<double>(max_thermal_samples))};
+  std::vector<PointField> f{word_field("initial", "cold", {"cold", "thermal"}),
+                            number_field("temperature", 0.0, 0, inf, true, false),
+                            count_field("thermal-seed", 1),
+                            count_field("samples", 1, 1, static_cast<double>(max_thermal_samples))};
   const std::string group = "Thermal initial state";
   describe(f, "initial",
            "Initial state: cold (the paper's: unstrained, at rest inside) or thermal (every "

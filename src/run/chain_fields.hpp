@@ -18,6 +18,13 @@ namespace restitution::run {
 // The JSON layout's version: 1 is the first with schema_version, params and provenance.
 inline constexpr int json_schema_version = 1;
 
+// A physics field of each type: a number in its range (each end open or closed), a whole number
+// in [lo, hi], a word (one of `choices` when they are given).
+PointField number_field(std::string name, double fallback, double lo, double hi, bool lo_closed,
+                        bool hi_closed);
+PointField count_field(std::string name, std::uint64_t fallback, double lo = 0, double hi = 1.9e19);
+PointField word_field(std::string name, nlohmann::json fallback, std::vector<std::string> choices);
+
 // preset, n, k, ratio, seed, spread, mass-spread, chain, solver (physics) and threads (run).
 std::vector<PointField> chain_fields();
 // The preset options only one preset uses, and a chain file excluding them all.

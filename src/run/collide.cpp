@@ -26,50 +26,19 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr const char* other_preset_fields[] = {"other-preset", "other-n", "other-k", "other-ratio",
                                                "other-seed"};
 
-PointField number(const char* name, double fallback, double lo, bool lo_closed, double hi,
-                  bool hi_closed) {
-  PointField f;
-  f.name = name;
-  f.fallback = fallback;
-  f.lo = lo;
-  f.lo_closed = lo_closed;
-  f.hi = hi;
-  f.hi_closed = hi_closed;
-  return f;
-}
-
-PointField count(const char* name, std::uint64_t fallback, double lo, double hi) {
-  PointField f;
-  f.name = name;
-  f.type = FieldType::count;
-  f.fallback = fallback;
-  f.lo = lo;
-  f.hi = hi;
-  return f;
-}
-
-PointField text(const char* name, nlohmann::json fallback, std::vector<std::string> choices) {
-  PointField f;
-  f.name = name;
-  f.type = FieldType::text;
-  f.fallback = std::move(fallback);
-  f.choices = std::move(choices);
-  return f;
-}
-
 std::vector<PointField> collide_fields() {
   std::vector<PointField> f = chain_fields();
   // Chain B, with the chain fields' types and ranges; none given: B is A's mirror image.
-  f.push_back(text("other-preset", "homogeneous", {"homogeneous", "cushioned", "random"}));
-  f.push_back(count("other-n", 100, 2, 100'000'000));
-  f.push_back(number("other-k", 1.0, 0, false, inf, false));
-  f.push_back(number("other-ratio", 0.2, 0, false, 1, true));
-  f.push_back(count("other-seed", 1, 0, 1.9e19));
-  f.push_back(text("other-chain", nullptr, {}));
+  f.push_back(word_field("other-preset", "homogeneous", {"homogeneous", "cushioned", "random"}));
+  f.push_back(count_field("other-n", 100, 2, 100'000'000));
+  f.push_back(number_field("other-k", 1.0, 0, inf, false, false));
+  f.push_back(number_field("other-ratio", 0.2, 0, 1, false, true));
+  f.push_back(count_field("other-seed", 1, 0, 1.9e19));
+  f.push_back(word_field("other-chain", nullptr, {}));
   // The speeds: either may be 0, their sum (the closing speed) may not (check_collide).
-  f.push_back(number("velocity", 1.0, 0, true, inf, false));
-  f.push_back(number("other-velocity", 0.0, 0, true, inf, false));
-  f.push_back(count("max-impacts", 0, 0, 1.9e19));  // 0: automatic (collide.hpp)
+  f.push_back(number_field("velocity", 1.0, 0, inf, true, false));
+  f.push_back(number_field("other-velocity", 0.0, 0, inf, true, false));
+  f.push_back(count_field("max-impacts", 0, 0, 1.9e19));  // 0: automatic (collide.hpp)
   for (PointField& t : thermal_fields()) f.push_back(t);
   f.push_back(run_field("record", FieldType::list, nlohmann::json::array(), {"impacts", "modes"}));
   f.push_back(run_field("out", FieldType::text, "out"));

@@ -52,17 +52,6 @@ std::vector<std::size_t> parse_modes(const std::string& text, std::size_t n) {
   return modes;
 }
 
-// A recorder's InputError names its parameter, record_dt; the point names its field.
-template <class F>
-auto as_field_error(F&& f) {
-  try {
-    return f();
-  } catch (const InputError& e) {
-    if (e.field() != "record_dt") throw;
-    throw InputError("record-dt", e.message());
-  }
-}
-
 std::vector<PointField> hard_fields() {
   std::vector<PointField> f = chain_fields();
   PointField velocity;
@@ -203,7 +192,7 @@ nlohmann::json digits_check(const Chain& chain, const Spectrum& spectrum, HardWa
   const std::unique_ptr<Observer> progress =
       observer_for(ctx, "hard wall, extended precision check", options.velocity);
   const HardWallResult extended =
-      as_field_error([&] { return hard_wall(chain, spectrum, options, progress.get()); });
+      record_dt_as_field([&] { return hard_wall(chain, spectrum, options, progress.get()); });
   const double difference = std::abs(standard.eta - extended.eta);
   const double digits =
       difference > 0 ? std::min(17.0, -std::log10(difference / std::abs(extended.eta))) : 17.0;
@@ -375,7 +364,7 @@ RunOutcome run_hard(const PointOptions& p, const RunContext& ctx) {
   const std::unique_ptr<Observer> progress = observer_for(ctx, "hard wall", velocity);
   ObserverList observers = records.observers(progress.get());
   const HardWallResult result =
-      as_field_error([&] { return hard_wall(chain, spectrum, options, &observers); });
+      record_dt_as_field([&] { return hard_wall(chain, spectrum, options, &observers); });
   const double dynamics_s = clock.seconds() - spectrum_s;
 
   Report report{chain,

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "restitution/errors.hpp"
+#include "run_support.hpp"
 
 namespace restitution::run {
 
@@ -41,12 +42,7 @@ HardWallRecords hard_wall_records(const Chain& chain, const Spectrum& spectrum,
   if (trajectory) {
     const double dt =
         record_dt > 0 ? record_dt : 2.0 * std::numbers::pi / spectrum.omega.back() / 20.0;
-    try {
-      r.trajectory.emplace(chain, dt);
-    } catch (const InputError& e) {  // (the recorder names its parameter)
-      if (e.field() != "record_dt") throw;
-      throw InputError("record-dt", e.message());
-    }
+    record_dt_as_field([&] { return &r.trajectory.emplace(chain, dt); });
   }
   return r;
 }

@@ -32,48 +32,21 @@ namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-// A number the CLI checks as finite in (lo, hi): positive and finite unless told.
+// A number the CLI checks as finite in (lo, inf): positive and finite unless told.
 PointField number(std::string name, double fallback, double lo = 0.0) {
-  PointField f;
-  f.name = std::move(name);
-  f.fallback = fallback;
-  f.lo = lo;
-  f.hi = infinity;
-  f.lo_closed = false;
-  f.hi_closed = false;
-  return f;
-}
-
-PointField word(std::string name, std::string fallback, std::vector<std::string> choices) {
-  PointField f;
-  f.name = std::move(name);
-  f.type = FieldType::text;
-  f.fallback = std::move(fallback);
-  f.choices = std::move(choices);
-  return f;
-}
-
-// The library names the recorder's parameter record_dt; the point names its field.
-template <class F>
-auto as_field_error(F&& f) {
-  try {
-    return f();
-  } catch (const InputError& e) {
-    if (e.field() != "record_dt") throw;
-    throw InputError("record-dt", e.message());
-  }
+  return number_field(std::move(name), fallback, lo, infinity, false, false);
 }
 
 std::vector<PointField> md_fields() {
   std::vector<PointField> f = chain_fields();
-  f.push_back(word("integrator", "velocity-verlet", enum_names<Integrator>()));
+  f.push_back(word_field("integrator", "velocity-verlet", enum_names<Integrator>()));
   f.push_back(number("dt", 0.0));
-  f.push_back(word("wall", "hard", enum_names<WallKind>()));
+  f.push_back(word_field("wall", "hard", enum_names<WallKind>()));
   f.push_back(number("zeta", 0.0));
-  f.push_back(word("impact", "auto", enum_names<ImpactRule>()));
+  f.push_back(word_field("impact", "auto", enum_names<ImpactRule>()));
   f.push_back(number("velocity", 1.0));
   f.push_back(number("duration", 0.0));
-  f.push_back(word("bond", "harmonic", enum_names<BondKind>()));
+  f.push_back(word_field("bond", "harmonic", enum_names<BondKind>()));
   f.push_back(number("alpha", 0.0, -infinity));
   f.push_back(number("beta", 0.0, -infinity));
   for (const char* name : {"toda-a", "toda-b", "epsilon", "hertz-k"})
@@ -271,14 +244,14 @@ RunOutcome run_md(const PointOptions& p, const RunContext& ctx) {
   if (want_traj) {
     const double step = options.dt > 0 ? options.dt : default_md_step(chain, options);
     const double record_dt = p.number("record-dt");
-    as_field_error(
+    record_dt_as_field(
         [&] { return &trajectory.emplace(chain, record_dt > 0 ? record_dt : 100.0 * step); });
   }
   const std::unique_ptr<Observer> progress = observer_for(ctx, "md", velocity);
   ObserverList observers{progress.get(), trajectory ? &*trajectory : nullptr};
 
   const Stopwatch clock;
-  const MdResult result = as_field_error([&] { return md(chain, options, &observers); });
+  const MdResult result = record_dt_as_field([&] { return md(chain, options, &observers); });
   const double md_s = clock.seconds();
 
   std::optional<ExactResult> exact;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "restitution/chain.hpp"
+#include "restitution/errors.hpp"
 #include "restitution/observer.hpp"
 #include "restitution/points.hpp"
 #include "restitution/schema.hpp"
@@ -30,6 +31,18 @@ std::filesystem::path record_directory(const std::string& out, bool force);
 // estimate exceeds what the machine has available, and with `notes` says on stderr how long and
 // how much it will take when that is more than a minute (docs/performance.md's rates).
 void announce_large_run(std::size_t n, bool extended, bool convolution, bool notes);
+
+// Runs f; a recorder's InputError names its parameter, record_dt: the point names its field,
+// record-dt.
+template <class F>
+auto record_dt_as_field(F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    if (e.field() != "record_dt") throw;
+    throw InputError("record-dt", e.message());
+  }
+}
 
 // The context's observer for one run, or none.
 std::unique_ptr<Observer> observer_for(const RunContext& ctx, const std::string& what,
